@@ -1,0 +1,86 @@
+cmake_minimum_required(VERSION 3.25)
+project(taxisim VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(TAXISIM_WERROR "Treat warnings as errors (the test build turns this on)" OFF)
+option(TAXISIM_TESTS "Build the test suite" ON)
+
+include(GNUInstallDirs)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
+pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+
+set(TAXISIM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes)
+if(TAXISIM_WERROR)
+  list(APPEND TAXISIM_WARNINGS -Werror)
+endif()
+
+function(taxisim_target_defaults tgt)
+  target_compile_options(${tgt} PRIVATE ${TAXISIM_WARNINGS})
+  # POSIX interfaces (mkstemp, fsync, strdup) are used at the edges only.
+  target_compile_definitions(${tgt} PRIVATE _POSIX_C_SOURCE=200809L)
+endfunction()
+
+# --- core: pure physics, libm + GSL only -------------------------------------------------------
+add_library(ts_core STATIC
+  src/core/ts_atmosphere.c
+  src/core/ts_aero.c
+  src/core/ts_thrust.c
+  src/core/ts_tyre.c
+  src/core/ts_gear.c
+  src/core/ts_schedule.c
+  src/core/ts_model.c
+  src/core/ts_dynamics.c
+  src/core/ts_sim.c
+  src/core/ts_stats.c)
+target_include_directories(ts_core PUBLIC src/core)
+target_link_libraries(ts_core PUBLIC PkgConfig::GSL m)
+taxisim_target_defaults(ts_core)
+
+# --- scenario: aircraft and scenario files -> validated ts_model -----------------------------------
+add_library(tsc_scenario STATIC
+  src/scenario/tsc_error.c
+  src/scenario/tsc_ini.c
+  src/scenario/tsc_value.c
+  src/scenario/tsc_assets.c
+  src/scenario/tsc_aircraft.c
+  src/scenario/tsc_scenario.c)
+target_include_directories(tsc_scenario PUBLIC src/scenario)
+target_link_libraries(tsc_scenario PUBLIC ts_core PkgConfig::INIH)
+target_compile_definitions(tsc_scenario PRIVATE
+  TAXISIM_INSTALL_ASSETS="${CMAKE_INSTALL_FULL_DATADIR}/taxisim"
+  TAXISIM_SOURCE_ASSETS="${CMAKE_CURRENT_SOURCE_DIR}/assets")
+taxisim_target_defaults(tsc_scenario)
+
+# --- output: CSV, JSON summary, atomic files ---------------------------------------------------------
+add_library(tso_output STATIC
+  src/output/tso_file.c
+  src/output/tso_csv.c
+  src/output/tso_summary.c)
+target_include_directories(tso_output PUBLIC src/output)
+target_link_libraries(tso_output PUBLIC ts_core tsc_scenario PkgConfig::CJSON)
+taxisim_target_defaults(tso_output)
+
+# --- command line -----------------------------------------------------------------------------------
+add_executable(taxisim
+  src/cli/main.c
+  src/cli/cli_simulate.c)
+target_include_directories(taxisim PRIVATE src/cli)
+target_compile_definitions(taxisim PRIVATE TAXISIM_VERSION="${PROJECT_VERSION}")
+target_link_libraries(taxisim PRIVATE ts_core tsc_scenario tso_output)
+taxisim_target_defaults(taxisim)
+
+install(TARGETS taxisim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/taxisim)
+
+if(TAXISIM_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

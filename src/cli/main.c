@@ -1,0 +1,79 @@
+/* taxisim: aircraft ground-dynamics simulator (Georgieva & Serbezov 3-DOF model, Airbus A319). */
+#include <signal.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "cli.h"
+
+#ifndef TAXISIM_VERSION
+#define TAXISIM_VERSION "unknown"
+#endif
+
+static volatile sig_atomic_t g_signal; /* the one process-wide flag, set by the signal handler */
+
+static void on_signal(int sig) { g_signal = sig; }
+
+int cli_interrupted(void) { return (int)g_signal; }
+
+void cli_install_signals(void)
+{
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+}
+
+static void usage(FILE *f)
+{
+  fprintf(f,
+          "usage: taxisim COMMAND [ARGS]\n"
+          "\n"
+          "Simulates an airliner on the ground (3-DOF model of Georgieva & Serbezov, ICMT 2017).\n"
+          "\n"
+          "commands:\n"
+          "  simulate SCENARIO [-o FILE.csv] [--summary FILE.json]   trajectory as CSV\n"
+          "  help [COMMAND]                                          this text, or a command's\n"
+          "\n"
+          "options:\n"
+          "  --version    print the version\n"
+          "\n"
+          "Exit status: 0 success, 1 runtime failure, 2 bad usage or bad input.\n");
+}
+
+static int help(int argc, char **argv)
+{
+  if (argc < 2) {
+    usage(stdout);
+    return CLI_OK;
+  }
+  if (strcmp(argv[1], "simulate") == 0) {
+    cli_simulate_help();
+    return CLI_OK;
+  }
+  fprintf(stderr, "taxisim help: unknown command '%s'; commands: simulate, help\n", argv[1]);
+  return CLI_USAGE;
+}
+
+int main(int argc, char **argv)
+{
+  gsl_set_error_handler_off(); /* GSL reports through return codes; never abort() the process */
+  if (argc < 2) {
+    usage(stderr);
+    return CLI_USAGE;
+  }
+  const char *cmd = argv[1];
+  if (strcmp(cmd, "--version") == 0 || strcmp(cmd, "version") == 0) {
+    printf("taxisim %s\n", TAXISIM_VERSION);
+    return CLI_OK;
+  }
+  if (strcmp(cmd, "help") == 0 || strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0)
+    return help(argc - 1, argv + 1);
+  if (strcmp(cmd, "simulate") == 0)
+    return cli_simulate(argc - 1, argv + 1);
+  fprintf(stderr, "taxisim: unknown command '%s'; try 'taxisim help'\n", cmd);
+  return CLI_USAGE;
+}

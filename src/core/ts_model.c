@@ -1,0 +1,44 @@
+#include "ts_model.h"
+
+#include <string.h>
+
+#include "ts_atmosphere.h"
+
+void ts_model_defaults(ts_model *m)
+{
+  memset(m, 0, sizeof *m);
+  m->env.rolling_resistance = 0.02;
+  m->env.gravity = TS_G0;
+  m->solver.rel_tol = 1e-9;
+  m->solver.abs_tol = 1e-9;
+  m->solver.slip_speed_min = 1.0;
+  m->solver.roll_speed_eps = 0.05;
+  m->solver.rest_speed = 0.05;
+  m->sample_rate = 50.0;
+  ts_schedule_constant(&m->ctl.steering, 0.0);
+  ts_schedule_constant(&m->ctl.throttle_left, 0.0);
+  ts_schedule_constant(&m->ctl.throttle_right, 0.0);
+}
+
+double ts_model_izz_estimate(const ts_aircraft *ac, double m_kg)
+{
+  const double rz = 0.25 * (ac->span + ac->length) * ac->gyration_ratio;
+  return m_kg * rz * rz;
+}
+
+int ts_model_derive(ts_model *m)
+{
+  m->lxm = m->ac.mlg_aft_lemac - m->cg * m->ac.mac;
+  m->lxn = m->ac.wheelbase - m->lxm;
+  m->lym = m->ac.half_track;
+  m->lye = m->ac.engine_arm;
+  m->izz = m->izz_override > 0.0 ? m->izz_override : ts_model_izz_estimate(&m->ac, m->mass);
+  ts_atmosphere a = ts_atmosphere_at(m->env.elevation, m->env.isa_deviation);
+  m->rho = a.density;
+  m->pressure = a.pressure;
+  m->temperature = a.temperature;
+  m->sound_speed = a.sound_speed;
+  m->cl = m->ac.cl[m->flaps];
+  m->cd = m->ac.cd[m->flaps];
+  return (m->lxm > 0.0 && m->lxn > 0.0) ? 0 : -1;
+}

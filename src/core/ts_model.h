@@ -1,0 +1,128 @@
+/* ts_model.h: constant model (aircraft, environment, controls, solver) and time-varying state.
+ *
+ * Units: SI and radians throughout. Body axes x forward, y right (starboard), z down; yaw rate r
+ * positive nose-right. Earth axes X north, Y east; heading psi clockwise from X.
+ * A ts_model is filled by the scenario layer, completed by ts_model_derive() and then only read:
+ * every core function takes (const ts_model *, state). */
+#ifndef TS_MODEL_H
+#define TS_MODEL_H
+
+#include "ts_schedule.h"
+
+#define TS_G0 9.80665 /* standard gravity [m/s^2] */
+#define TS_PI 3.14159265358979323846
+
+typedef enum ts_gear_id { TS_GEAR_NOSE = 0, TS_GEAR_LEFT = 1, TS_GEAR_RIGHT = 2, TS_GEAR_COUNT = 3 } ts_gear_id;
+
+typedef enum ts_tyre_law {
+  TS_TYRE_LINEAR = 0, /* Fy = C(Fz) * alpha, C the Rankin fit's initial slope (the paper's law) */
+  TS_TYRE_RANKIN = 1  /* saturating Fy = 2 Fmax aopt a / (aopt^2 + a^2) (physics-notes 1.1) */
+} ts_tyre_law;
+
+typedef enum ts_lapse_law {
+  TS_LAPSE_NONE = 0,        /* thrust independent of speed and pressure */
+  TS_LAPSE_BARTEL_YOUNG = 1 /* Bartel & Young (2008) take-off lapse in Mach and p/p0 */
+} ts_lapse_law;
+
+typedef enum ts_flaps { TS_FLAPS_CLEAN = 0, TS_FLAPS_CONF1F = 1 } ts_flaps;
+
+/* Rankin-type saturating tyre fit, per tyre, Fz per tyre in N. */
+typedef struct ts_tyre_fit {
+  double fmax_a2, fmax_a1;             /* Fmax = a2 Fz^2 + a1 Fz            [N]   */
+  double aopt_a2, aopt_a1, aopt_a0;    /* alpha_opt = a2 Fz^2 + a1 Fz + a0  [deg] */
+} ts_tyre_fit;
+
+/* Aircraft type data, from assets/aircraft/<type>.ini. */
+typedef struct ts_aircraft {
+  double span, length;          /* [m] wing span, overall length (Izz estimate, drawing) */
+  double wing_area;             /* [m^2] reference area S */
+  double mac;                   /* [m] mean aerodynamic chord */
+  double wheelbase;             /* [m] nose gear to main gear, along x */
+  double mlg_aft_lemac;         /* [m] main-gear axle aft of the MAC leading edge */
+  double half_track;            /* [m] lyM: main gear lateral offset from the centre line */
+  double engine_arm;            /* [m] lyE: engine thrust line lateral offset */
+  double gyration_ratio;        /* Raymer Rz-bar: Izz = m ((b + L)/4 Rz-bar)^2 */
+  int nose_tyres, main_tyres;   /* tyres on the nose gear, on each main gear */
+  ts_tyre_law tyre_law;
+  ts_tyre_fit nose_fit, main_fit;
+  double steer_max;             /* [rad] nose-wheel steering authority (tiller) */
+  double max_thrust;            /* [N] static sea-level thrust of one engine */
+  double bypass_ratio;          /* engine BPR, for the lapse law */
+  ts_lapse_law lapse;
+  double cl[2], cd[2];          /* ground-attitude lift and drag coefficients per ts_flaps */
+  double mass_min, mass_max;    /* [kg] accepted operating masses */
+  double cg_min, cg_max;        /* accepted CG range, fraction of MAC */
+} ts_aircraft;
+
+typedef struct ts_environment {
+  double elevation;             /* [m] airport elevation (pressure altitude) */
+  double isa_deviation;         /* [K] temperature above ISA */
+  double rolling_resistance;    /* muR, dimensionless */
+  double gravity;               /* [m/s^2] */
+} ts_environment;
+
+typedef struct ts_controls {
+  ts_schedule steering;         /* nose-wheel angle delta(t) [rad], + = wheel turned right */
+  ts_schedule throttle_left;    /* fraction of maximum thrust, 0..1 */
+  ts_schedule throttle_right;
+} ts_controls;
+
+typedef struct ts_solver {
+  double rel_tol, abs_tol;      /* GSL odeiv2 error control */
+  double slip_speed_min;        /* [m/s] floor on the wheel's rolling speed in the slip angle */
+  double roll_speed_eps;        /* [m/s] rolling resistance fades linearly to 0 below this */
+  double rest_speed;            /* [m/s] below this, with thrust under breakaway, the aircraft is at rest */
+} ts_solver;
+
+typedef struct ts_state {
+  double t;                     /* [s] */
+  double x, y;                  /* [m] CG position, earth axes (north, east) */
+  double psi;                   /* [rad] heading */
+  double vx, vy;                /* [m/s] CG velocity, body axes */
+  double r;                     /* [rad/s] yaw rate */
+} ts_state;
+
+/* Everything the renderer and the CSV need at one output time. Gear forces are in wheel axes:
+ * fx along the wheel's heading (rolling resistance), fy across it (cornering), fz the normal load. */
+typedef struct ts_sample {
+  ts_state s;
+  double delta;                 /* [rad] nose-wheel steering angle */
+  double alpha[TS_GEAR_COUNT];  /* [rad] slip angle per gear, + = force to the wheel's right */
+  double fx[TS_GEAR_COUNT], fy[TS_GEAR_COUNT], fz[TS_GEAR_COUNT]; /* [N] per gear */
+  double drag, lift;            /* [N] */
+  double thrust_left, thrust_right; /* [N] */
+  int at_rest;                  /* 1 once the aircraft has stopped and is held by static friction */
+} ts_sample;
+
+typedef struct ts_model {
+  ts_aircraft ac;
+  ts_environment env;
+  ts_controls ctl;
+  ts_solver solver;
+  double mass;                  /* [kg] */
+  double cg;                    /* CG position, fraction of MAC aft of its leading edge */
+  ts_flaps flaps;
+  double izz_override;          /* [kg m^2]; 0 = Raymer estimate scaled with mass */
+  ts_state initial;
+  double duration;              /* [s] */
+  double sample_rate;           /* [Hz] output samples */
+
+  /* derived by ts_model_derive() */
+  double lxn, lxm;              /* [m] nose gear ahead of, main gear behind the CG */
+  double lym, lye;              /* [m] main-gear and engine lateral arms */
+  double izz;                   /* [kg m^2] */
+  double rho, pressure, temperature, sound_speed; /* airport atmosphere, SI */
+  double cl, cd;                /* coefficients of the selected configuration */
+} ts_model;
+
+/* Defaults for the parts a scenario may leave out (environment, solver). Zeroes everything else. */
+void ts_model_defaults(ts_model *m);
+
+/* Completes the derived fields. Returns 0, or -1 when the geometry is inconsistent (CG behind
+ * the main gear or ahead of the nose gear), in which case the model must not be used. */
+int ts_model_derive(ts_model *m);
+
+/* Yaw inertia at mass m_kg from the radius of gyration (physics-notes section 3). */
+double ts_model_izz_estimate(const ts_aircraft *ac, double m_kg);
+
+#endif

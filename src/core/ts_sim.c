@@ -1,0 +1,166 @@
+#include "ts_sim.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+
+#include "ts_dynamics.h"
+#include "ts_thrust.h"
+
+enum { NY = 6 };
+
+static void state_to_y(const ts_state *s, double y[NY])
+{
+  y[0] = s->x; y[1] = s->y; y[2] = s->psi; y[3] = s->vx; y[4] = s->vy; y[5] = s->r;
+}
+
+static ts_state y_to_state(double t, const double y[NY])
+{
+  ts_state s = { t, y[0], y[1], y[2], y[3], y[4], y[5] };
+  return s;
+}
+
+static int rhs(double t, const double y[], double dydt[], void *params)
+{
+  const ts_model *m = params;
+  const ts_state s = y_to_state(t, y);
+  ts_forces f;
+  ts_dynamics_forces(m, &s, &f);
+  const ts_state_rate d = ts_dynamics_rate(m, &s, &f);
+  dydt[0] = d.x; dydt[1] = d.y; dydt[2] = d.psi; dydt[3] = d.vx; dydt[4] = d.vy; dydt[5] = d.r;
+  return GSL_SUCCESS;
+}
+
+size_t ts_sim_sample_count(const ts_model *m)
+{
+  return (size_t)floor(m->duration * m->sample_rate + 1e-9) + 1;
+}
+
+/* Static thrust exceeds what rolling friction can hold: the aircraft starts (or keeps) moving. */
+static int thrust_breaks_away(const ts_model *m, double t)
+{
+  const double thrust = ts_thrust_engine(m, ts_schedule_eval(&m->ctl.throttle_left, t), 0.0)
+                      + ts_thrust_engine(m, ts_schedule_eval(&m->ctl.throttle_right, t), 0.0);
+  return thrust > m->env.rolling_resistance * m->mass * m->env.gravity;
+}
+
+static int comes_to_rest(const ts_model *m, const ts_state *s)
+{
+  const double arm = fmax(m->lxn, fmax(m->lxm, m->lym));
+  return hypot(s->vx, s->vy) < m->solver.rest_speed && fabs(s->r) * arm < m->solver.rest_speed
+      && !thrust_breaks_away(m, s->t);
+}
+
+int ts_sim_init(ts_sim *sim, const ts_model *m)
+{
+  memset(sim, 0, sizeof *sim);
+  sim->m = m;
+  gsl_odeiv2_system *sys = malloc(sizeof *sys);
+  if (!sys)
+    return -1;
+  sys->function = rhs;
+  sys->jacobian = NULL;
+  sys->dimension = NY;
+  sys->params = (void *)m;
+  gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(sys, gsl_odeiv2_step_rk8pd, 1e-3,
+                                                       m->solver.abs_tol, m->solver.rel_tol);
+  if (!d) {
+    free(sys);
+    return -1;
+  }
+  sim->system = sys;
+  sim->driver = d;
+  sim->state = m->initial;
+  sim->state.t = 0.0;
+  sim->count = ts_sim_sample_count(m);
+  return 0;
+}
+
+void ts_sim_free(ts_sim *sim)
+{
+  if (sim->driver)
+    gsl_odeiv2_driver_free(sim->driver);
+  free(sim->system);
+  sim->driver = NULL;
+  sim->system = NULL;
+}
+
+const char *ts_sim_error(const ts_sim *sim)
+{
+  if (sim->gsl_status == GSL_SUCCESS)
+    return "state became non-finite";
+  return gsl_strerror(sim->gsl_status);
+}
+
+/* Integrates from sim->state.t to t_end, stopping at every schedule breakpoint on the way. */
+static int advance(ts_sim *sim, double t_end)
+{
+  const ts_model *m = sim->m;
+  double y[NY];
+  state_to_y(&sim->state, y);
+  double t = sim->state.t;
+  while (t < t_end) {
+    double stop = ts_schedule_next_break(&m->ctl.steering, t, t_end);
+    stop = fmin(stop, ts_schedule_next_break(&m->ctl.throttle_left, t, t_end));
+    stop = fmin(stop, ts_schedule_next_break(&m->ctl.throttle_right, t, t_end));
+    int st = gsl_odeiv2_driver_apply(sim->driver, &t, stop, y);
+    if (st != GSL_SUCCESS) {
+      sim->gsl_status = st;
+      return -1;
+    }
+    t = stop; /* the driver lands on stop exactly; keep the breakpoint bit-exact */
+  }
+  sim->state = y_to_state(t_end, y);
+  for (int i = 0; i < NY; i++)
+    if (!isfinite(y[i]))
+      return -1;
+  return 0;
+}
+
+ts_sim_status ts_sim_next(ts_sim *sim, ts_sample *out)
+{
+  const ts_model *m = sim->m;
+  if (sim->index >= sim->count)
+    return TS_SIM_DONE;
+  const double t = (double)sim->index / m->sample_rate;
+
+  if (sim->index > 0) {
+    if (sim->at_rest && thrust_breaks_away(m, sim->state.t)) {
+      sim->at_rest = 0;
+      gsl_odeiv2_driver_reset(sim->driver);
+    }
+    if (sim->at_rest)
+      sim->state.t = t;
+    else if (advance(sim, t) != 0)
+      return TS_SIM_ERROR;
+  }
+  if (!sim->at_rest && comes_to_rest(m, &sim->state)) {
+    sim->at_rest = 1;
+    sim->state.vx = sim->state.vy = sim->state.r = 0.0;
+  }
+  ts_sim_sample_at(m, &sim->state, sim->at_rest, out);
+  sim->index++;
+  return TS_SIM_SAMPLE;
+}
+
+void ts_sim_sample_at(const ts_model *m, const ts_state *s, int at_rest, ts_sample *out)
+{
+  ts_forces f;
+  ts_dynamics_forces(m, s, &f);
+  out->s = *s;
+  out->delta = f.delta;
+  for (int g = 0; g < TS_GEAR_COUNT; g++) {
+    out->alpha[g] = f.alpha[g];
+    out->fx[g] = f.fx[g];
+    out->fy[g] = f.fy[g];
+    out->fz[g] = f.fz[g];
+  }
+  out->drag = f.aero.drag;
+  out->lift = f.aero.lift;
+  out->thrust_left = f.thrust_left;
+  out->thrust_right = f.thrust_right;
+  out->at_rest = at_rest;
+}

@@ -1,0 +1,118 @@
+#include "tsc_aircraft.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#include "tsc_ini.h"
+
+#define DEG (TS_PI / 180.0)
+
+typedef struct num_key {
+  const char *section, *key;
+  double *dst;
+  tsc_range range;
+  double scale;     /* file unit -> SI */
+} num_key;
+
+static int copy_text(tsc_ini *ini, const char *section, const char *key, char *dst, size_t cap,
+                     tsc_error *err)
+{
+  tsc_entry *e = tsc_ini_find(ini, section, key);
+  if (!e)
+    return tsc_ini_fail_missing(ini, section, key, "text", err);
+  if (strlen(e->value) >= cap)
+    return tsc_ini_fail(ini, e, err, "longer than %zu characters", cap - 1);
+  strcpy(dst, e->value);
+  return 0;
+}
+
+int tsc_aircraft_load(const char *path, ts_aircraft *ac, tsc_aircraft_info *info, tsc_error *err)
+{
+  static const char *const k_aircraft[] = { "name", NULL };
+  static const char *const k_geometry[] = { "span", "length", "wing_area", "mac", "wheelbase", "mlg_aft_lemac",
+                                            "half_track", "engine_arm", NULL };
+  static const char *const k_limits[] = { "mass_min", "mass_max", "cg_min", "cg_max", "steering_max", NULL };
+  static const char *const k_inertia[] = { "gyration_ratio", NULL };
+  static const char *const k_gear[] = { "nose_tyres", "main_tyres", NULL };
+  static const char *const k_tyres[] = { "law", "nose_fmax_a2", "nose_fmax_a1", "nose_aopt_a2", "nose_aopt_a1",
+                                         "nose_aopt_a0", "main_fmax_a2", "main_fmax_a1", "main_aopt_a2",
+                                         "main_aopt_a1", "main_aopt_a0", NULL };
+  static const char *const k_engines[] = { "designation", "max_thrust", "bypass_ratio", "lapse", NULL };
+  static const char *const k_aero[] = { "cl_clean", "cd_clean", "cl_conf1f", "cd_conf1f", NULL };
+  static const tsc_schema schema[] = { { "aircraft", k_aircraft }, { "geometry", k_geometry }, { "limits", k_limits },
+                                       { "inertia", k_inertia }, { "gear", k_gear }, { "tyres", k_tyres },
+                                       { "engines", k_engines }, { "aero", k_aero } };
+  static const char *const laws[] = { "linear", "rankin", NULL };
+  static const char *const lapses[] = { "none", "bartel_young", NULL };
+  memset(ac, 0, sizeof *ac);
+  memset(info, 0, sizeof *info);
+
+  tsc_ini ini;
+  int rc = tsc_ini_load(&ini, path, err);
+  double nose_tyres = 0, main_tyres = 0;
+  const tsc_range len = { 0, 200, 1, "m", "length" };
+  const tsc_range coef = { -10, 10, 0, "", "coefficient" };
+  const tsc_range fit = { -1e3, 1e3, 0, "", "fit coefficient" };
+  const num_key keys[] = {
+    { "geometry", "span", &ac->span, len, 1 },
+    { "geometry", "length", &ac->length, len, 1 },
+    { "geometry", "wing_area", &ac->wing_area, { 0, 2000, 1, "m^2", "wing area" }, 1 },
+    { "geometry", "mac", &ac->mac, len, 1 },
+    { "geometry", "wheelbase", &ac->wheelbase, len, 1 },
+    { "geometry", "mlg_aft_lemac", &ac->mlg_aft_lemac, { -50, 50, 0, "m", "length" }, 1 },
+    { "geometry", "half_track", &ac->half_track, len, 1 },
+    { "geometry", "engine_arm", &ac->engine_arm, { 0, 100, 0, "m", "length" }, 1 },
+    { "limits", "mass_min", &ac->mass_min, { 0, 1e6, 1, "kg", "mass" }, 1 },
+    { "limits", "mass_max", &ac->mass_max, { 0, 1e6, 1, "kg", "mass" }, 1 },
+    { "limits", "cg_min", &ac->cg_min, { -100, 200, 0, "% MAC", "CG" }, 0.01 },
+    { "limits", "cg_max", &ac->cg_max, { -100, 200, 0, "% MAC", "CG" }, 0.01 },
+    { "limits", "steering_max", &ac->steer_max, { 0, 90, 1, "deg", "steering angle" }, DEG },
+    { "inertia", "gyration_ratio", &ac->gyration_ratio, { 0, 1, 1, "", "radius of gyration ratio" }, 1 },
+    { "gear", "nose_tyres", &nose_tyres, { 1, 4, 0, "", "tyre count" }, 1 },
+    { "gear", "main_tyres", &main_tyres, { 1, 8, 0, "", "tyre count" }, 1 },
+    { "tyres", "nose_fmax_a2", &ac->nose_fit.fmax_a2, fit, 1 },
+    { "tyres", "nose_fmax_a1", &ac->nose_fit.fmax_a1, fit, 1 },
+    { "tyres", "nose_aopt_a2", &ac->nose_fit.aopt_a2, fit, 1 },
+    { "tyres", "nose_aopt_a1", &ac->nose_fit.aopt_a1, fit, 1 },
+    { "tyres", "nose_aopt_a0", &ac->nose_fit.aopt_a0, fit, 1 },
+    { "tyres", "main_fmax_a2", &ac->main_fit.fmax_a2, fit, 1 },
+    { "tyres", "main_fmax_a1", &ac->main_fit.fmax_a1, fit, 1 },
+    { "tyres", "main_aopt_a2", &ac->main_fit.aopt_a2, fit, 1 },
+    { "tyres", "main_aopt_a1", &ac->main_fit.aopt_a1, fit, 1 },
+    { "tyres", "main_aopt_a0", &ac->main_fit.aopt_a0, fit, 1 },
+    { "engines", "max_thrust", &ac->max_thrust, { 0, 2e6, 1, "N", "thrust" }, 1 },
+    { "engines", "bypass_ratio", &ac->bypass_ratio, { 0, 20, 0, "", "bypass ratio" }, 1 },
+    { "aero", "cl_clean", &ac->cl[TS_FLAPS_CLEAN], coef, 1 },
+    { "aero", "cd_clean", &ac->cd[TS_FLAPS_CLEAN], { 0, 10, 0, "", "coefficient" }, 1 },
+    { "aero", "cl_conf1f", &ac->cl[TS_FLAPS_CONF1F], coef, 1 },
+    { "aero", "cd_conf1f", &ac->cd[TS_FLAPS_CONF1F], { 0, 10, 0, "", "coefficient" }, 1 },
+  };
+  if (rc == 0)
+    rc = tsc_ini_check_schema(&ini, schema, (int)(sizeof schema / sizeof schema[0]), err);
+  if (rc == 0)
+    rc = copy_text(&ini, "aircraft", "name", info->name, sizeof info->name, err);
+  if (rc == 0)
+    rc = copy_text(&ini, "engines", "designation", info->engine, sizeof info->engine, err);
+  for (size_t i = 0; rc == 0 && i < sizeof keys / sizeof keys[0]; i++) {
+    double v = 0;
+    if (tsc_ini_number(&ini, keys[i].section, keys[i].key, 1, keys[i].range, &v, err) < 0)
+      rc = -1;
+    else
+      *keys[i].dst = v * keys[i].scale;
+  }
+  int law = 0, lapse = 0;
+  if (rc == 0 && tsc_ini_choice(&ini, "tyres", "law", 1, laws, "tyre law", &law, err) < 0)
+    rc = -1;
+  if (rc == 0 && tsc_ini_choice(&ini, "engines", "lapse", 1, lapses, "thrust lapse law", &lapse, err) < 0)
+    rc = -1;
+  if (rc == 0 && (nose_tyres != (int)nose_tyres || main_tyres != (int)main_tyres))
+    rc = tsc_fail(err, "%s: [gear] tyre counts must be whole numbers", path);
+  if (rc == 0 && (ac->mass_min >= ac->mass_max || ac->cg_min >= ac->cg_max))
+    rc = tsc_fail(err, "%s: [limits] each minimum must be below its maximum", path);
+  ac->nose_tyres = (int)nose_tyres;
+  ac->main_tyres = (int)main_tyres;
+  ac->tyre_law = (ts_tyre_law)law;
+  ac->lapse = (ts_lapse_law)lapse;
+  tsc_ini_free(&ini);
+  return rc;
+}

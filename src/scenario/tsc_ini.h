@@ -1,0 +1,89 @@
+/* tsc_ini.h: an INI file read whole, parsed with libinih, kept as (section, key, value, line)
+ * entries so that later validation can name the line of every value.
+ *
+ * Beyond what inih checks, loading rejects: unreadable, empty or oversized files, NUL bytes,
+ * lines longer than inih's limit, keys outside a section and keys given twice. An indented line
+ * continues the previous value (joined with a space), for long schedules. */
+#ifndef TSC_INI_H
+#define TSC_INI_H
+
+#include <stddef.h>
+
+#include "tsc_error.h"
+
+#define TSC_INI_MAX_BYTES (1 << 20)
+#define TSC_INI_MAX_LINE 199
+#define TSC_INI_MAX_VALUE 16384
+
+typedef struct tsc_entry {
+  char section[64];
+  char key[64];
+  char *value;
+  int line;
+} tsc_entry;
+
+typedef struct tsc_section {
+  char name[64];
+  int line;
+} tsc_section;
+
+typedef struct tsc_ini {
+  const char *path;
+  tsc_entry *entries;
+  int count, cap;
+  tsc_section *sections;
+  int nsections, section_cap;
+  int last_line;
+} tsc_ini;
+
+/* Reads and parses path. On failure fills err (naming the file) and returns -1; free anyway. */
+int tsc_ini_load(tsc_ini *ini, const char *path, tsc_error *err);
+void tsc_ini_free(tsc_ini *ini);
+
+/* The entry for section/key, or NULL. */
+tsc_entry *tsc_ini_find(tsc_ini *ini, const char *section, const char *key);
+
+/* Line of the section's header, or 0 if the section is absent. */
+int tsc_ini_section_line(const tsc_ini *ini, const char *section);
+
+/* The sections a file may have and the keys each may hold. */
+typedef struct tsc_schema {
+  const char *section;
+  const char *const *keys;   /* NULL-terminated */
+} tsc_schema;
+
+/* Every section and key must appear in schema (n entries). Reports the first offender in file
+ * order, with the allowed names. */
+int tsc_ini_check_schema(const tsc_ini *ini, const tsc_schema *schema, int n, tsc_error *err);
+
+/* Error for a value: "PATH:LINE: [section] key = value: " followed by the formatted problem. */
+int tsc_ini_fail(const tsc_ini *ini, const tsc_entry *e, tsc_error *err, const char *fmt, ...) TSC_PRINTF(4, 5);
+
+/* Error for a missing required key, naming where the section is (or that it is missing). */
+int tsc_ini_fail_missing(const tsc_ini *ini, const char *section, const char *key, const char *what,
+                         tsc_error *err);
+
+#endif
+
+#ifndef TSC_INI_RANGE
+#define TSC_INI_RANGE
+/* Allowed values of a number: lo..hi (lo excluded when lo_open), with its unit and meaning. */
+typedef struct tsc_range {
+  double lo, hi;
+  int lo_open;
+  const char *unit;    /* "kg", "% MAC", "" */
+  const char *what;    /* "aircraft mass" */
+} tsc_range;
+
+/* Looks up a number and checks its range. Returns 1 when found and valid, 0 when absent and not
+ * required (*out untouched), -1 on error (err filled). */
+int tsc_ini_number(tsc_ini *ini, const char *section, const char *key, int required, tsc_range range,
+                   double *out, tsc_error *err);
+
+/* Message text for a range, e.g. "35400 to 75500 kg" or "more than 0 and at most 3600 s". */
+void tsc_range_text(tsc_range range, char *out, size_t cap);
+#endif
+
+/* Looks up a word among choices (NULL-terminated); *out is its index. Returns like tsc_ini_number. */
+int tsc_ini_choice(tsc_ini *ini, const char *section, const char *key, int required,
+                   const char *const *choices, const char *what, int *out, tsc_error *err);

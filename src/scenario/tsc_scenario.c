@@ -1,0 +1,186 @@
+#include "tsc_scenario.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#include "tsc_assets.h"
+#include "tsc_ini.h"
+#include "tsc_value.h"
+
+#define DEG (TS_PI / 180.0)
+
+static int read_name(tsc_ini *ini, tsc_scenario *sc, tsc_error *err)
+{
+  tsc_entry *e = tsc_ini_find(ini, "scenario", "name");
+  if (!e)
+    return tsc_ini_fail_missing(ini, "scenario", "name", "the scenario's name, used for output folders", err);
+  size_t n = strlen(e->value);
+  if (n == 0 || n >= sizeof sc->name || e->value[0] == '.'
+      || strspn(e->value, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") != n)
+    return tsc_ini_fail(ini, e, err, "a name is 1 to %zu letters, digits, '_', '-' or '.', not starting with '.'",
+                        sizeof sc->name - 1);
+  strcpy(sc->name, e->value);
+  e = tsc_ini_find(ini, "scenario", "description");
+  if (e) {
+    if (strlen(e->value) >= sizeof sc->description)
+      return tsc_ini_fail(ini, e, err, "description longer than %zu characters", sizeof sc->description - 1);
+    strcpy(sc->description, e->value);
+  }
+  return 0;
+}
+
+/* A schedule key: values checked against [lo, hi] in the file's unit, then scaled to SI. */
+static int read_schedule(tsc_ini *ini, tsc_entry *e, double lo, double hi, const char *unit,
+                         const char *limit_name, double scale, ts_schedule *out, tsc_error *err)
+{
+  char why[320];
+  if (tsc_parse_schedule(e->value, out, why, sizeof why) != 0)
+    return tsc_ini_fail(ini, e, err, "%s", why);
+  for (int i = 0; i < out->n; i++) {
+    if (out->v[i] < lo || out->v[i] > hi) {
+      if (out->n == 1)
+        return tsc_ini_fail(ini, e, err, "%g %s is outside %s (%g to %g %s)", out->v[i], unit, limit_name, lo, hi, unit);
+      return tsc_ini_fail(ini, e, err, "point %d: %g %s is outside %s (%g to %g %s)", i + 1, out->v[i], unit,
+                          limit_name, lo, hi, unit);
+    }
+    out->v[i] *= scale;
+  }
+  return 0;
+}
+
+static int read_aircraft(tsc_ini *ini, const char *assets_dir, tsc_scenario *sc, tsc_error *err)
+{
+  ts_model *m = &sc->model;
+  tsc_entry *e = tsc_ini_find(ini, "aircraft", "type");
+  if (!e)
+    return tsc_ini_fail_missing(ini, "aircraft", "type", "a file name under assets/aircraft/, e.g. a319", err);
+  tsc_error why;
+  if (strlen(e->value) >= sizeof sc->aircraft_type
+      || tsc_assets_aircraft(assets_dir, e->value, sc->aircraft_path, sizeof sc->aircraft_path, &why) != 0)
+    return tsc_ini_fail(ini, e, err, "%s", strlen(e->value) >= sizeof sc->aircraft_type ? "name too long" : why.msg);
+  strcpy(sc->aircraft_type, e->value);
+  if (tsc_aircraft_load(sc->aircraft_path, &m->ac, &sc->aircraft, err) != 0)
+    return -1;
+
+  const ts_aircraft *ac = &m->ac;
+  char what[128];
+  snprintf(what, sizeof what, "%s operating mass", sc->aircraft.name);
+  if (tsc_ini_number(ini, "aircraft", "mass", 1, (tsc_range){ ac->mass_min, ac->mass_max, 0, "kg", what },
+                     &m->mass, err) < 0)
+    return -1;
+  double cg = 0;
+  snprintf(what, sizeof what, "centre of gravity (%s limits)", sc->aircraft.name);
+  if (tsc_ini_number(ini, "aircraft", "cg", 1, (tsc_range){ ac->cg_min * 100, ac->cg_max * 100, 0, "% MAC", what },
+                     &cg, err) < 0)
+    return -1;
+  m->cg = cg / 100.0;
+  static const char *const flaps[] = { "clean", "1+F", NULL };
+  int f = TS_FLAPS_CLEAN;
+  if (tsc_ini_choice(ini, "aircraft", "flaps", 0, flaps, "flap configuration", &f, err) < 0)
+    return -1;
+  m->flaps = (ts_flaps)f;
+  if (tsc_ini_number(ini, "aircraft", "izz", 0, (tsc_range){ 0, 1e9, 1, "kg m^2", "yaw inertia" },
+                     &m->izz_override, err) < 0)
+    return -1;
+  return 0;
+}
+
+static int read_initial(tsc_ini *ini, ts_model *m, tsc_error *err)
+{
+  double yaw_rate = 0, heading = 0;
+  if (tsc_ini_number(ini, "initial", "vx", 0, (tsc_range){ 0, 120, 0, "m/s", "forward speed" }, &m->initial.vx, err) < 0
+      || tsc_ini_number(ini, "initial", "vy", 0, (tsc_range){ -20, 20, 0, "m/s", "lateral speed" }, &m->initial.vy, err) < 0
+      || tsc_ini_number(ini, "initial", "yaw_rate", 0, (tsc_range){ -60, 60, 0, "deg/s", "yaw rate" }, &yaw_rate, err) < 0
+      || tsc_ini_number(ini, "initial", "x", 0, (tsc_range){ -1e6, 1e6, 0, "m", "north position" }, &m->initial.x, err) < 0
+      || tsc_ini_number(ini, "initial", "y", 0, (tsc_range){ -1e6, 1e6, 0, "m", "east position" }, &m->initial.y, err) < 0
+      || tsc_ini_number(ini, "initial", "heading", 0, (tsc_range){ -360, 360, 0, "deg", "heading" }, &heading, err) < 0)
+    return -1;
+  m->initial.r = yaw_rate * DEG;
+  m->initial.psi = heading * DEG;
+  return 0;
+}
+
+static int read_controls(tsc_ini *ini, ts_model *m, tsc_error *err)
+{
+  tsc_entry *both = tsc_ini_find(ini, "controls", "thrust");
+  tsc_entry *left = tsc_ini_find(ini, "controls", "thrust_left");
+  tsc_entry *right = tsc_ini_find(ini, "controls", "thrust_right");
+  if (both && (left || right))
+    return tsc_ini_fail(ini, left ? left : right, err,
+                        "give either thrust (both engines) or thrust_left and thrust_right, not both (thrust is at line %d)",
+                        both->line);
+  if (!both && !left && !right)
+    return tsc_ini_fail_missing(ini, "controls", "thrust",
+                                "% of maximum thrust, 0 to 100, a number or a schedule 't:value, ...'; "
+                                "or thrust_left and thrust_right", err);
+  if (!both && (!left || !right))
+    return tsc_ini_fail_missing(ini, "controls", left ? "thrust_right" : "thrust_left",
+                                "thrust_left and thrust_right go together, % of maximum thrust, 0 to 100", err);
+  if (both) {
+    if (read_schedule(ini, both, 0, 100, "%", "the thrust range", 0.01, &m->ctl.throttle_left, err) != 0)
+      return -1;
+    m->ctl.throttle_right = m->ctl.throttle_left;
+  } else if (read_schedule(ini, left, 0, 100, "%", "the thrust range", 0.01, &m->ctl.throttle_left, err) != 0
+             || read_schedule(ini, right, 0, 100, "%", "the thrust range", 0.01, &m->ctl.throttle_right, err) != 0) {
+    return -1;
+  }
+  tsc_entry *steer = tsc_ini_find(ini, "controls", "steering");
+  if (steer) {
+    const double lim = m->ac.steer_max / DEG;
+    if (read_schedule(ini, steer, -lim, lim, "deg", "the nose-wheel steering limit", DEG, &m->ctl.steering, err) != 0)
+      return -1;
+  }
+  return 0;
+}
+
+static int read_environment(tsc_ini *ini, ts_model *m, tsc_error *err)
+{
+  if (tsc_ini_number(ini, "environment", "elevation", 0, (tsc_range){ -500, 4500, 0, "m", "airport elevation" },
+                     &m->env.elevation, err) < 0
+      || tsc_ini_number(ini, "environment", "isa_deviation", 0, (tsc_range){ -60, 60, 0, "K", "ISA temperature deviation" },
+                        &m->env.isa_deviation, err) < 0
+      || tsc_ini_number(ini, "environment", "rolling_resistance", 0, (tsc_range){ 0, 0.5, 0, "", "rolling resistance coefficient" },
+                        &m->env.rolling_resistance, err) < 0)
+    return -1;
+  return 0;
+}
+
+int tsc_scenario_load(const char *path, const char *assets_dir, tsc_scenario *sc, tsc_error *err)
+{
+  static const char *const k_scenario[] = { "name", "description", "duration", "sample_rate", NULL };
+  static const char *const k_aircraft[] = { "type", "mass", "cg", "flaps", "izz", NULL };
+  static const char *const k_initial[] = { "vx", "vy", "yaw_rate", "x", "y", "heading", NULL };
+  static const char *const k_controls[] = { "thrust", "thrust_left", "thrust_right", "steering", NULL };
+  static const char *const k_environment[] = { "elevation", "isa_deviation", "rolling_resistance", NULL };
+  static const tsc_schema schema[] = { { "scenario", k_scenario }, { "aircraft", k_aircraft }, { "initial", k_initial },
+                                       { "controls", k_controls }, { "environment", k_environment } };
+  memset(sc, 0, sizeof *sc);
+  ts_model *m = &sc->model;
+  ts_model_defaults(m);
+
+  tsc_ini ini;
+  int rc = tsc_ini_load(&ini, path, err);
+  if (rc == 0)
+    rc = tsc_ini_check_schema(&ini, schema, (int)(sizeof schema / sizeof schema[0]), err);
+  if (rc == 0)
+    rc = read_name(&ini, sc, err);
+  if (rc == 0 && tsc_ini_number(&ini, "scenario", "duration", 1, (tsc_range){ 0, 3600, 1, "s", "duration" },
+                                &m->duration, err) < 0)
+    rc = -1;
+  if (rc == 0 && tsc_ini_number(&ini, "scenario", "sample_rate", 0, (tsc_range){ 0, 1000, 1, "Hz", "output sample rate" },
+                                &m->sample_rate, err) < 0)
+    rc = -1;
+  if (rc == 0)
+    rc = read_aircraft(&ini, assets_dir, sc, err);
+  if (rc == 0)
+    rc = read_initial(&ini, m, err);
+  if (rc == 0)
+    rc = read_controls(&ini, m, err);
+  if (rc == 0)
+    rc = read_environment(&ini, m, err);
+  if (rc == 0 && ts_model_derive(m) != 0)
+    rc = tsc_fail(err, "%s: the CG at %.1f %% MAC lies outside the gear base of %s", path, m->cg * 100,
+                  sc->aircraft_path);
+  tsc_ini_free(&ini);
+  return rc;
+}

@@ -1,0 +1,1 @@
+# tests are added in the next commit
