@@ -1,1 +1,25 @@
-# tests are added in the next commit
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+
+add_library(tt_support STATIC support/tt.c)
+target_include_directories(tt_support PUBLIC support)
+target_link_libraries(tt_support PUBLIC ts_core tsc_scenario PkgConfig::CMOCKA)
+target_compile_definitions(tt_support PRIVATE TT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+taxisim_target_defaults(tt_support)
+
+# One test program per module: tests/test_<module>.c
+function(taxisim_unit_test module)
+  add_executable(test_${module} test_${module}.c)
+  target_link_libraries(test_${module} PRIVATE tt_support tso_output ts_core tsc_scenario)
+  target_compile_definitions(test_${module} PRIVATE TT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  taxisim_target_defaults(test_${module})
+  add_test(NAME ${module} COMMAND test_${module})
+endfunction()
+
+foreach(m ts_atmosphere ts_thrust ts_tyre ts_gear ts_schedule ts_dynamics ts_sim ts_stats
+          tsc_value tsc_ini tsc_assets tsc_aircraft tsc_scenario tso_file tso_csv tso_summary paper_cases)
+  taxisim_unit_test(${m})
+endforeach()
+
+# The command line, end to end: exit codes, messages, no partial outputs, determinism.
+add_test(NAME cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,120 @@
+/* Equations of motion: corrected kinematics, transport terms, moments (physics-notes 6, 7.3). */
+#include "tt.h"
+
+#include <math.h>
+
+#include "ts_dynamics.h"
+#include "ts_gear.h"
+
+static void kinematics_rotate_body_velocity(void **st)
+{
+  (void)st;
+  ts_model m;
+  tt_a319(&m, 60000, 25);
+  ts_forces f = { 0 };
+  ts_state s = { 0, 0, 0, 0.0, 0.0, 2.0, 0.0 };           /* pure Vy at psi = 0 */
+  ts_state_rate d = ts_dynamics_rate(&m, &s, &f);
+  assert_near(d.x, 0.0, 1e-15);
+  assert_near(d.y, 2.0, 1e-15);                            /* the paper's eq. (2) gives -2 */
+  s.psi = TS_PI / 2;                                       /* heading east, moving forward */
+  s.vx = 3.0;
+  s.vy = 0.0;
+  d = ts_dynamics_rate(&m, &s, &f);
+  assert_near(d.x, 0.0, 1e-12);
+  assert_near(d.y, 3.0, 1e-12);
+}
+
+static void transport_terms(void **st)
+{
+  (void)st;
+  ts_model m;
+  tt_a319(&m, 60000, 25);
+  ts_forces f = { 0 };                                     /* no forces at all */
+  ts_state s = { 0, 0, 0, 0, 10.0, 0.5, 0.2 };
+  ts_state_rate d = ts_dynamics_rate(&m, &s, &f);
+  assert_near(d.vx, 0.5 * 0.2, 1e-15);                     /* + Vy r */
+  assert_near(d.vy, -10.0 * 0.2, 1e-15);                   /* - Vx r */
+  assert_near(d.r, 0.0, 0.0);
+}
+
+static void straight_symmetric_has_no_lateral_force(void **st)
+{
+  (void)st;
+  ts_model m;
+  tt_a319(&m, 62400, 21);
+  tt_throttle(&m, 0.2);
+  ts_state s = { 1.0, 0, 0, 0, 10.0, 0, 0 };
+  ts_forces f;
+  ts_dynamics_forces(&m, &s, &f);
+  assert_true(f.sum_fy == 0.0);
+  assert_true(f.sum_mz == 0.0);
+  for (int g = 0; g < TS_GEAR_COUNT; g++)
+    assert_true(f.alpha[g] == 0.0);
+  /* longitudinal balance: thrust - drag - muR (W - L) */
+  const double w = 62400 * TS_G0 - f.aero.lift;
+  assert_rel(f.sum_fx, f.thrust_left + f.thrust_right - f.aero.drag - 0.02 * w, 1e-12);
+}
+
+static void engine_asymmetry_moment(void **st)
+{
+  (void)st;
+  ts_model m;
+  tt_a319(&m, 62200, 21);
+  m.ac.lapse = TS_LAPSE_NONE;
+  ts_schedule_constant(&m.ctl.throttle_left, 1.0);
+  ts_schedule_constant(&m.ctl.throttle_right, 0.0);
+  ts_state s = { 0, 0, 0, 0, 10.0, 0, 0 };
+  ts_forces f;
+  ts_dynamics_forces(&m, &s, &f);
+  /* physics-notes 7.3: one engine at 97.9 kN gives 5.75 x 97.9 = 563 kN m, nose right */
+  assert_rel(f.sum_mz, 563e3, 1e-3);
+}
+
+static void steering_right_turns_right(void **st)
+{
+  (void)st;
+  ts_model m;
+  tt_a319(&m, 62400, 21);
+  ts_schedule_constant(&m.ctl.steering, 10 * TT_DEG);
+  ts_state s = { 0, 0, 0, 0, 10.0, 0, 0 };
+  ts_forces f;
+  ts_dynamics_forces(&m, &s, &f);
+  assert_true(f.alpha[TS_GEAR_NOSE] > 0.0);
+  assert_true(f.fy[TS_GEAR_NOSE] > 0.0);
+  assert_true(f.sum_mz > 0.0);                             /* nose-right yaw acceleration */
+  assert_true(f.sum_fy > 0.0);
+}
+
+static void mirror_state_mirrors_forces(void **st)
+{
+  (void)st;
+  ts_model a, b;
+  tt_a319(&a, 55000, 30);
+  tt_a319(&b, 55000, 30);
+  ts_schedule_constant(&a.ctl.steering, 7 * TT_DEG);
+  ts_schedule_constant(&b.ctl.steering, -7 * TT_DEG);
+  tt_throttle(&a, 0.15);
+  tt_throttle(&b, 0.15);
+  ts_state sa = { 0, 0, 0, 0.3, 9.0, 0.4, 0.05 };
+  ts_state sb = { 0, 0, 0, -0.3, 9.0, -0.4, -0.05 };
+  ts_forces fa, fb;
+  ts_dynamics_forces(&a, &sa, &fa);
+  ts_dynamics_forces(&b, &sb, &fb);
+  assert_rel(fb.sum_fx, fa.sum_fx, 1e-12);
+  assert_rel(-fb.sum_fy, fa.sum_fy, 1e-12);
+  assert_rel(-fb.sum_mz, fa.sum_mz, 1e-12);
+  assert_rel(fb.fy[TS_GEAR_LEFT], -fa.fy[TS_GEAR_RIGHT], 1e-12);
+}
+
+int main(void)
+{
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(kinematics_rotate_body_velocity),
+    cmocka_unit_test(transport_terms),
+    cmocka_unit_test(straight_symmetric_has_no_lateral_force),
+    cmocka_unit_test(engine_asymmetry_moment),
+    cmocka_unit_test(steering_right_turns_right),
+    cmocka_unit_test(mirror_state_mirrors_forces),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

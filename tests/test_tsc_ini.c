@@ -1,0 +1,143 @@
+#include "tt.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#include "tsc_ini.h"
+
+static int load(const char *content, tsc_ini *ini, tsc_error *err)
+{
+  return tsc_ini_load(ini, tt_write("t.ini", content), err);
+}
+
+static void entries_carry_lines(void **st)
+{
+  (void)st;
+  tsc_ini ini;
+  tsc_error err;
+  assert_int_equal(load("; comment\n[a]\nx = 1\n\n[b]\n# c\ny = two words ; inline\n", &ini, &err), 0);
+  tsc_entry *x = tsc_ini_find(&ini, "a", "x");
+  tsc_entry *y = tsc_ini_find(&ini, "b", "y");
+  assert_non_null(x);
+  assert_non_null(y);
+  assert_int_equal(x->line, 3);
+  assert_int_equal(y->line, 7);
+  assert_string_equal(y->value, "two words");
+  assert_int_equal(tsc_ini_section_line(&ini, "b"), 5);
+  assert_null(tsc_ini_find(&ini, "a", "y"));
+  tsc_ini_free(&ini);
+}
+
+static void continuation_lines_join(void **st)
+{
+  (void)st;
+  tsc_ini ini;
+  tsc_error err;
+  assert_int_equal(load("[c]\ns = 0:0, 1:2,\n    3:4, 5:6\nz = 1\n", &ini, &err), 0);
+  assert_string_equal(tsc_ini_find(&ini, "c", "s")->value, "0:0, 1:2, 3:4, 5:6");
+  assert_string_equal(tsc_ini_find(&ini, "c", "z")->value, "1");
+  tsc_ini_free(&ini);
+}
+
+static void rejects(const char *content, const char *needle)
+{
+  tsc_ini ini;
+  tsc_error err;
+  assert_int_equal(load(content, &ini, &err), -1);
+  if (!strstr(err.msg, needle))
+    fail_msg("message '%s' lacks '%s'", err.msg, needle);
+  assert_non_null(strstr(err.msg, "t.ini"));
+  tsc_ini_free(&ini);
+}
+
+static void bad_files(void **st)
+{
+  (void)st;
+  rejects("", "empty");
+  rejects("  \n\n", "empty");
+  rejects("[a]\nx = 1\nx = 2\n", "t.ini:3: [a] x: given twice (first at line 2)");
+  rejects("x = 1\n", "t.ini:1: key 'x' is outside any [section]");
+  rejects("[a]\nthis line has no equals sign\n", "t.ini:2: cannot parse");
+  rejects("[a\n", "t.ini:1: cannot parse");
+  static char longline[400];
+  memset(longline, 'x', sizeof longline);
+  memcpy(longline, "[a]\nk = ", 8);
+  longline[sizeof longline - 2] = '\n';
+  longline[sizeof longline - 1] = '\0';
+  rejects(longline, "t.ini:2: line longer than 199 characters");
+}
+
+static void binary_garbage(void **st)
+{
+  (void)st;
+  const char *path = tt_write("bin.ini", "");
+  FILE *f = fopen(path, "wb");
+  const unsigned char junk[] = { 0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H' };
+  fwrite(junk, 1, sizeof junk, f);
+  fclose(f);
+  tsc_ini ini;
+  tsc_error err;
+  assert_int_equal(tsc_ini_load(&ini, path, &err), -1);
+  assert_non_null(strstr(err.msg, "bin.ini:3: NUL byte"));
+  tsc_ini_free(&ini);
+}
+
+static void missing_file(void **st)
+{
+  (void)st;
+  tsc_ini ini;
+  tsc_error err;
+  assert_int_equal(tsc_ini_load(&ini, "/nonexistent/x.ini", &err), -1);
+  assert_string_equal(err.msg, "/nonexistent/x.ini: cannot open: No such file or directory");
+  tsc_ini_free(&ini);
+}
+
+static void schema_names_the_allowed_keys(void **st)
+{
+  (void)st;
+  static const char *const keys[] = { "mass", "cg", NULL };
+  const tsc_schema schema[] = { { "aircraft", keys } };
+  tsc_ini ini;
+  tsc_error err;
+  assert_int_equal(load("[aircraft]\nmass = 1\nmas = 2\n", &ini, &err), 0);
+  assert_int_equal(tsc_ini_check_schema(&ini, schema, 1, &err), -1);
+  assert_non_null(strstr(err.msg, "t.ini:3: [aircraft] mas: unknown key"));
+  assert_non_null(strstr(err.msg, "mass, cg"));
+  tsc_ini_free(&ini);
+  assert_int_equal(load("[aircraft]\nmass = 1\n[wind]\n", &ini, &err), 0);
+  assert_int_equal(tsc_ini_check_schema(&ini, schema, 1, &err), -1);
+  assert_non_null(strstr(err.msg, "t.ini:3: unknown section [wind]; allowed: [aircraft]"));
+  tsc_ini_free(&ini);
+}
+
+static void numbers_with_ranges(void **st)
+{
+  (void)st;
+  tsc_ini ini;
+  tsc_error err;
+  double v = -1;
+  assert_int_equal(load("[s]\nd = 0\ne = 5\n", &ini, &err), 0);
+  const tsc_range r = { 0, 10, 1, "s", "duration" };
+  assert_int_equal(tsc_ini_number(&ini, "s", "d", 1, r, &v, &err), -1);
+  assert_non_null(strstr(err.msg, "t.ini:2: [s] d = 0: duration out of range; allowed more than 0 and at most 10 s"));
+  assert_int_equal(tsc_ini_number(&ini, "s", "e", 1, r, &v, &err), 1);
+  assert_near(v, 5, 0);
+  assert_int_equal(tsc_ini_number(&ini, "s", "f", 0, r, &v, &err), 0);
+  assert_int_equal(tsc_ini_number(&ini, "s", "f", 1, r, &v, &err), -1);
+  assert_non_null(strstr(err.msg, "t.ini:1: [s] f: required key missing"));
+  tsc_ini_free(&ini);
+}
+
+int main(void)
+{
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(entries_carry_lines),
+    cmocka_unit_test(continuation_lines_join),
+    cmocka_unit_test(bad_files),
+    cmocka_unit_test(binary_garbage),
+    cmocka_unit_test(missing_file),
+    cmocka_unit_test(schema_names_the_allowed_keys),
+    cmocka_unit_test(numbers_with_ranges),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,238 @@
+/* Scenario files: a valid file resolves to SI, and every bad input of issue 2 fails with one
+ * message that names the file, the line, the key, the value and what is allowed. */
+#include "tt.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "tsc_scenario.h"
+
+static const char base[] =
+  "[scenario]\n"                    /* 1 */
+  "name = test_case\n"              /* 2 */
+  "duration = 20\n"                 /* 3 */
+  "sample_rate = 25\n"              /* 4 */
+  "[aircraft]\n"                    /* 5 */
+  "type = a319\n"                   /* 6 */
+  "mass = 62400\n"                  /* 7 */
+  "cg = 21\n"                       /* 8 */
+  "flaps = clean\n"                 /* 9 */
+  "[initial]\n"                     /* 10 */
+  "vx = 10\n"                       /* 11 */
+  "heading = 90\n"                  /* 12 */
+  "yaw_rate = 1\n"                  /* 13 */
+  "[controls]\n"                    /* 14 */
+  "thrust = 18.2\n"                 /* 15 */
+  "steering = 0:0, 2:0, 4:10, 9:10\n" /* 16 */
+  "[environment]\n"                 /* 17 */
+  "elevation = 25\n"                /* 18 */
+  "isa_deviation = 5.9\n"           /* 19 */
+  "rolling_resistance = 0.02\n";    /* 20 */
+
+static tsc_scenario sc;
+
+/* base with the line starting with `key =` replaced by `line` (or removed when line is "") */
+static const char *variant(const char *key, const char *line)
+{
+  static char out[4096];
+  out[0] = '\0';
+  char copy[sizeof base];
+  strcpy(copy, base);
+  size_t klen = strlen(key);
+  int replaced = 0;
+  for (char *l = strtok(copy, "\n"); l; l = strtok(NULL, "\n")) {
+    if (!replaced && strncmp(l, key, klen) == 0 && l[klen] == ' ') {
+      replaced = 1;
+      if (line[0])
+        strcat(strcat(out, line), "\n");
+      continue;
+    }
+    strcat(strcat(out, l), "\n");
+  }
+  if (!replaced)
+    fail_msg("no key %s in base", key);
+  return tt_write("bad.ini", out);
+}
+
+static void expect_error(const char *path, const char *const *needles)
+{
+  tsc_error err;
+  assert_int_equal(tsc_scenario_load(path, NULL, &sc, &err), -1);
+  for (; *needles; needles++)
+    if (!strstr(err.msg, *needles))
+      fail_msg("message\n  %s\nlacks\n  %s", err.msg, *needles);
+}
+
+#define EXPECT(path, ...) expect_error((path), (const char *const[]){ __VA_ARGS__, NULL })
+
+static void valid_file_resolves_to_si(void **st)
+{
+  (void)st;
+  tsc_error err;
+  if (tsc_scenario_load(tt_write("ok.ini", base), NULL, &sc, &err) != 0)
+    fail_msg("%s", err.msg);
+  const ts_model *m = &sc.model;
+  assert_string_equal(sc.name, "test_case");
+  assert_near(m->duration, 20, 0);
+  assert_near(m->sample_rate, 25, 0);
+  assert_near(m->mass, 62400, 0);
+  assert_near(m->cg, 0.21, 1e-15);
+  assert_near(m->initial.psi, TS_PI / 2, 1e-15);
+  assert_near(m->initial.r, TT_DEG, 1e-15);
+  assert_near(m->ctl.throttle_left.v[0], 0.182, 1e-15);
+  assert_near(m->ctl.throttle_right.v[0], 0.182, 1e-15);
+  assert_int_equal(m->ctl.steering.n, 4);
+  assert_near(m->ctl.steering.v[2], 10 * TT_DEG, 1e-15);
+  assert_near(m->env.isa_deviation, 5.9, 0);
+  assert_near(m->lxm, 2.52 - 0.21 * 4.1935, 1e-12);
+  assert_rel(m->izz, 3.74e6, 3e-3);
+}
+
+static void separate_engines_and_izz_override(void **st)
+{
+  (void)st;
+  tsc_error err;
+  const char *p = variant("thrust", "thrust_left = 0:10, 5:20\nthrust_right = 15");
+  if (tsc_scenario_load(p, NULL, &sc, &err) != 0)
+    fail_msg("%s", err.msg);
+  assert_int_equal(sc.model.ctl.throttle_left.n, 2);
+  assert_near(sc.model.ctl.throttle_right.v[0], 0.15, 1e-15);
+  p = variant("flaps", "flaps = 1+F\nizz = 4e6");
+  if (tsc_scenario_load(p, NULL, &sc, &err) != 0)
+    fail_msg("%s", err.msg);
+  assert_near(sc.model.izz, 4e6, 0);
+  assert_int_equal(sc.model.flaps, TS_FLAPS_CONF1F);
+  assert_near(sc.model.cl, 0.58, 0);
+}
+
+static void unreadable_empty_binary(void **st)
+{
+  (void)st;
+  EXPECT("/no/such/dir/x.ini", "/no/such/dir/x.ini: cannot open: No such file or directory");
+  EXPECT(tt_write("empty.ini", ""), "empty.ini: the file is empty");
+  const char *p = tt_write("bin.ini", "");
+  FILE *f = fopen(p, "wb");
+  for (int i = 0; i < 512; i++)
+    fputc((i * 7919) & 0xff, f);
+  fclose(f);
+  EXPECT(p, "bin.ini:", "binary");
+  EXPECT(tt_tmpdir(), "cannot read");
+}
+
+static void unknown_section_and_key(void **st)
+{
+  (void)st;
+  EXPECT(variant("elevation", "[wind]\nspeed = 3"), "bad.ini:18: unknown section [wind]", "[scenario]", "[environment]");
+  EXPECT(variant("mass", "mas = 62400"), "bad.ini:7: [aircraft] mas: unknown key", "mass, cg");
+  EXPECT(variant("cg", "cg = 21\ncg = 22"), "bad.ini:9: [aircraft] cg: given twice (first at line 8)");
+}
+
+static void non_numeric_values(void **st)
+{
+  (void)st;
+  EXPECT(variant("mass", "mass = heavy"), "bad.ini:7: [aircraft] mass = heavy: 'heavy' is not a number", "35400 to 75500 kg");
+  EXPECT(variant("mass", "mass = nan"), "bad.ini:7: [aircraft] mass = nan:", "not a number");
+  EXPECT(variant("vx", "vx = inf"), "bad.ini:11: [initial] vx = inf:", "not a number");
+  EXPECT(variant("duration", "duration = 1e999"), "bad.ini:3: [scenario] duration = 1e999:", "out of the range");
+  EXPECT(variant("steering", "steering = 0:0, 2:ten"), "bad.ini:16: [controls] steering = 0:0, 2:ten: point 2", "not a number");
+}
+
+static void mass_limits(void **st)
+{
+  (void)st;
+  EXPECT(variant("mass", "mass = 0"), "bad.ini:7: [aircraft] mass = 0:", "out of range; allowed 35400 to 75500 kg");
+  EXPECT(variant("mass", "mass = -62400"), "bad.ini:7: [aircraft] mass = -62400:", "35400 to 75500 kg");
+  EXPECT(variant("mass", "mass = 35399"), "bad.ini:7:", "35400 to 75500 kg");
+  EXPECT(variant("mass", "mass = 75501"), "bad.ini:7:", "35400 to 75500 kg");
+}
+
+static void cg_limits(void **st)
+{
+  (void)st;
+  EXPECT(variant("cg", "cg = 14.9"), "bad.ini:8: [aircraft] cg = 14.9:", "allowed 15 to 41 % MAC");
+  EXPECT(variant("cg", "cg = 42"), "bad.ini:8: [aircraft] cg = 42:", "allowed 15 to 41 % MAC");
+}
+
+static void steering_limit(void **st)
+{
+  (void)st;
+  EXPECT(variant("steering", "steering = 0:0, 2:76"), "bad.ini:16: [controls] steering = 0:0, 2:76: point 2: 76 deg",
+         "steering limit (-75 to 75 deg)");
+  EXPECT(variant("steering", "steering = -80"), "bad.ini:16:", "-80 deg is outside", "-75 to 75 deg");
+}
+
+static void thrust_limits(void **st)
+{
+  (void)st;
+  EXPECT(variant("thrust", "thrust = 101"), "bad.ini:15: [controls] thrust = 101: 101 % is outside", "0 to 100 %");
+  EXPECT(variant("thrust", "thrust = 0:10, 5:-1"), "bad.ini:15:", "point 2: -1 %", "0 to 100 %");
+  EXPECT(variant("thrust", "thrust_left = 10"), "[controls] thrust_right: required key missing");
+  EXPECT(variant("thrust", "thrust = 10\nthrust_left = 10\nthrust_right = 10"), "bad.ini:16: [controls] thrust_left = 10:",
+         "not both");
+}
+
+static void duration_and_rate(void **st)
+{
+  (void)st;
+  EXPECT(variant("duration", "duration = 0"), "bad.ini:3: [scenario] duration = 0:", "more than 0 and at most 3600 s");
+  EXPECT(variant("duration", "duration = 3600.5"), "bad.ini:3:", "more than 0 and at most 3600 s");
+  EXPECT(variant("sample_rate", "sample_rate = 0"), "bad.ini:4: [scenario] sample_rate = 0:", "more than 0 and at most 1000 Hz");
+  EXPECT(variant("sample_rate", "sample_rate = 1001"), "bad.ini:4:", "at most 1000 Hz");
+}
+
+static void schedule_times(void **st)
+{
+  (void)st;
+  EXPECT(variant("steering", "steering = 0:0, 4:10, 3:0"), "bad.ini:16: [controls] steering = 0:0, 4:10, 3:0: point 3: time 3 s",
+         "strictly increase");
+  EXPECT(variant("steering", "steering = 0:0, 4:10, 4:0"), "bad.ini:16:", "strictly increase");
+}
+
+static void aircraft_type(void **st)
+{
+  (void)st;
+  EXPECT(variant("type", "type = a320"), "bad.ini:6: [aircraft] type = a320: unknown aircraft type 'a320'", "a320.ini");
+  EXPECT(variant("type", "type = ../a319"), "bad.ini:6:", "not a valid name");
+}
+
+static void missing_required(void **st)
+{
+  (void)st;
+  EXPECT(variant("mass", ""), "bad.ini:5: [aircraft] mass: required key missing", "35400 to 75500 kg");
+  EXPECT(variant("duration", ""), "bad.ini:1: [scenario] duration: required key missing");
+  EXPECT(variant("name", ""), "[scenario] name: required key missing");
+  EXPECT(variant("thrust", ""), "bad.ini:14: [controls] thrust: required key missing");
+  EXPECT(variant("type", ""), "[aircraft] type: required key missing");
+  EXPECT(variant("cg", ""), "[aircraft] cg: required key missing", "15 to 41 % MAC");
+}
+
+static void other_values(void **st)
+{
+  (void)st;
+  EXPECT(variant("flaps", "flaps = 2"), "bad.ini:9: [aircraft] flaps = 2: unknown flap configuration; allowed: clean | 1+F");
+  EXPECT(variant("name", "name = ../etc"), "bad.ini:2: [scenario] name = ../etc:", "letters, digits");
+  EXPECT(variant("rolling_resistance", "rolling_resistance = 0.9"), "bad.ini:20:", "0 to 0.5");
+}
+
+int main(void)
+{
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(valid_file_resolves_to_si),
+    cmocka_unit_test(separate_engines_and_izz_override),
+    cmocka_unit_test(unreadable_empty_binary),
+    cmocka_unit_test(unknown_section_and_key),
+    cmocka_unit_test(non_numeric_values),
+    cmocka_unit_test(mass_limits),
+    cmocka_unit_test(cg_limits),
+    cmocka_unit_test(steering_limit),
+    cmocka_unit_test(thrust_limits),
+    cmocka_unit_test(duration_and_rate),
+    cmocka_unit_test(schedule_times),
+    cmocka_unit_test(aircraft_type),
+    cmocka_unit_test(missing_required),
+    cmocka_unit_test(other_values),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

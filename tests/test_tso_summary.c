@@ -1,0 +1,67 @@
+#include "tt.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <cjson/cJSON.h>
+
+#include "ts_sim.h"
+#include "tso_summary.h"
+
+static double num(const cJSON *o, const char *path)
+{
+  char buf[128];
+  strcpy(buf, path);
+  const cJSON *c = o;
+  for (char *k = strtok(buf, "."); k; k = strtok(NULL, "."))
+    c = cJSON_GetObjectItemCaseSensitive(c, k);
+  if (!cJSON_IsNumber(c))
+    fail_msg("%s is not a number", path);
+  return c->valuedouble;
+}
+
+static void summary_reports_peaks_and_resolved_model(void **st)
+{
+  (void)st;
+  static tsc_scenario sc;
+  tsc_error err;
+  if (tsc_scenario_load(tt_source("scenarios/lane_change_light_fwd.ini"), NULL, &sc, &err) != 0)
+    fail_msg("%s", err.msg);
+  ts_sim sim;
+  ts_sim_init(&sim, &sc.model);
+  ts_stats stats;
+  ts_stats_init(&stats);
+  ts_sample smp;
+  double peak_r = 0;
+  while (ts_sim_next(&sim, &smp) == TS_SIM_SAMPLE) {
+    ts_stats_add(&stats, &smp);
+    peak_r = fmax(peak_r, fabs(smp.s.r));
+  }
+  ts_sim_free(&sim);
+  char *txt = tso_summary_json(&sc, &stats);
+  cJSON *j = cJSON_Parse(txt);
+  assert_non_null(j);
+  assert_string_equal(cJSON_GetObjectItem(j, "scenario")->valuestring, "lane_change_light_fwd");
+  assert_near(num(j, "samples"), 1501, 0);
+  assert_near(num(j, "peaks.abs_yaw_rate_degps"), peak_r * 180 / TS_PI, 1e-9);
+  assert_near(num(j, "model.mass_kg"), 49920, 0);
+  assert_near(num(j, "model.cg_pct_mac"), 21, 1e-12);
+  assert_near(num(j, "model.lxm_m"), 2.52 - 0.21 * 4.1935, 1e-12);
+  assert_near(num(j, "model.lym_m"), 3.795, 0);
+  assert_rel(num(j, "model.izz_kgm2"), 2.99e6, 3e-3);
+  /* physics-notes 1.1: 49.92 t at 21 % gives C_N 3.23e5 (gear), C_M 2.23e6 (both mains) */
+  assert_rel(num(j, "model.cornering_stiffness_Nprad.nose"), 3.23e5, 5e-3);
+  assert_rel(2 * num(j, "model.cornering_stiffness_Nprad.left"), 2.23e6, 5e-3);
+  assert_near(num(j, "model.max_thrust_per_engine_N"), 97890, 0);
+  assert_near(num(j, "final.t_s"), 30, 1e-12);
+  assert_true(cJSON_IsNull(cJSON_GetObjectItem(j, "stopped_at_s")));
+  cJSON_Delete(j);
+  free(txt);
+}
+
+int main(void)
+{
+  const struct CMUnitTest tests[] = { cmocka_unit_test(summary_reports_peaks_and_resolved_model) };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
