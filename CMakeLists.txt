@@ -16,6 +16,14 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
+pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
+find_package(Threads REQUIRED)
+# GL, OSMesa and EGL are loaded at run time (src/render); only their headers are needed here.
+find_path(GL_CORE_INCLUDE GL/glcorearb.h REQUIRED)
+find_path(OSMESA_INCLUDE GL/osmesa.h REQUIRED)
+find_path(EGL_INCLUDE EGL/egl.h REQUIRED)
 
 set(TAXISIM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes)
 if(TAXISIM_WERROR)
@@ -39,7 +47,9 @@ add_library(ts_core STATIC
   src/core/ts_model.c
   src/core/ts_dynamics.c
   src/core/ts_sim.c
-  src/core/ts_stats.c)
+  src/core/ts_stats.c
+  src/core/ts_trajectory.c
+  src/core/ts_outline.c)
 target_include_directories(ts_core PUBLIC src/core)
 target_link_libraries(ts_core PUBLIC PkgConfig::GSL m)
 taxisim_target_defaults(ts_core)
@@ -51,6 +61,7 @@ add_library(tsc_scenario STATIC
   src/scenario/tsc_value.c
   src/scenario/tsc_assets.c
   src/scenario/tsc_aircraft.c
+  src/scenario/tsc_outline.c
   src/scenario/tsc_scenario.c)
 target_include_directories(tsc_scenario PUBLIC src/scenario)
 target_link_libraries(tsc_scenario PUBLIC ts_core PkgConfig::INIH)
@@ -59,22 +70,58 @@ target_compile_definitions(tsc_scenario PRIVATE
   TAXISIM_SOURCE_ASSETS="${CMAKE_CURRENT_SOURCE_DIR}/assets")
 taxisim_target_defaults(tsc_scenario)
 
-# --- output: CSV, JSON summary, atomic files ---------------------------------------------------------
+# --- scene: abstract frames (triangles and text in world metres and pixels) ----------------------------
+add_library(tsv_scene STATIC
+  src/scene/tsv_scene.c
+  src/scene/tsv_camera.c
+  src/scene/tsv_ground.c
+  src/scene/tsv_aircraft.c
+  src/scene/tsv_hud.c
+  src/scene/tsv_frame.c)
+target_include_directories(tsv_scene PUBLIC src/scene)
+target_link_libraries(tsv_scene PUBLIC ts_core)
+taxisim_target_defaults(tsv_scene)
+
+# --- render: GL context backends, shaders, glyph atlas, framebuffer, readback --------------------------
+file(GLOB TAXISIM_SHADERS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/*)
+set(TAXISIM_SHADER_C ${CMAKE_CURRENT_BINARY_DIR}/generated/tsr_shaders.c)
+add_custom_command(OUTPUT ${TAXISIM_SHADER_C}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${TAXISIM_SHADER_C} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/shaders
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed.cmake
+  DEPENDS ${TAXISIM_SHADERS} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed.cmake
+  COMMENT "Embedding GLSL shaders"
+  VERBATIM)
+add_library(tsr_render STATIC
+  src/render/tsr_gl.c
+  src/render/tsr_context.c
+  src/render/tsr_ctx_osmesa.c
+  src/render/tsr_ctx_egl.c
+  src/render/tsr_font.c
+  src/render/tsr_renderer.c
+  ${TAXISIM_SHADER_C})
+target_include_directories(tsr_render PUBLIC src/render ${GL_CORE_INCLUDE} ${OSMESA_INCLUDE} ${EGL_INCLUDE})
+target_link_libraries(tsr_render PUBLIC tsv_scene PkgConfig::FREETYPE PkgConfig::FONTCONFIG ${CMAKE_DL_LIBS})
+taxisim_target_defaults(tsr_render)
+
+# --- output: CSV, JSON summary, PNG, frame pipeline, atomic files ---------------------------------------
 add_library(tso_output STATIC
   src/output/tso_file.c
   src/output/tso_csv.c
-  src/output/tso_summary.c)
+  src/output/tso_summary.c
+  src/output/tso_png.c
+  src/output/tso_frames.c)
 target_include_directories(tso_output PUBLIC src/output)
-target_link_libraries(tso_output PUBLIC ts_core tsc_scenario PkgConfig::CJSON)
+target_link_libraries(tso_output PUBLIC ts_core tsc_scenario PkgConfig::CJSON PkgConfig::PNG Threads::Threads)
 taxisim_target_defaults(tso_output)
 
 # --- command line -----------------------------------------------------------------------------------
 add_executable(taxisim
   src/cli/main.c
-  src/cli/cli_simulate.c)
+  src/cli/cli_simulate.c
+  src/cli/cli_run.c)
 target_include_directories(taxisim PRIVATE src/cli)
 target_compile_definitions(taxisim PRIVATE TAXISIM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(taxisim PRIVATE ts_core tsc_scenario tso_output)
+target_link_libraries(taxisim PRIVATE ts_core tsc_scenario tsv_scene tsr_render tso_output)
 taxisim_target_defaults(taxisim)
 
 install(TARGETS taxisim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

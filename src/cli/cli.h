@@ -7,6 +7,8 @@ enum { CLI_OK = 0, CLI_RUNTIME = 1, CLI_USAGE = 2 };
 
 int cli_simulate(int argc, char **argv);
 void cli_simulate_help(void);
+int cli_run(int argc, char **argv);
+void cli_run_help(void);
 
 /* Set by SIGINT/SIGTERM; long loops poll it and clean up. */
 int cli_interrupted(void);

@@ -35,6 +35,7 @@ static void usage(FILE *f)
           "Simulates an airliner on the ground (3-DOF model of Georgieva & Serbezov, ICMT 2017).\n"
           "\n"
           "commands:\n"
+          "  run SCENARIO... [-o DIR] [--width W --height H --fps F]  simulate and render to PNG frames\n"
           "  simulate SCENARIO [-o FILE.csv] [--summary FILE.json]   trajectory as CSV\n"
           "  help [COMMAND]                                          this text, or a command's\n"
           "\n"
@@ -54,7 +55,11 @@ static int help(int argc, char **argv)
     cli_simulate_help();
     return CLI_OK;
   }
-  fprintf(stderr, "taxisim help: unknown command '%s'; commands: simulate, help\n", argv[1]);
+  if (strcmp(argv[1], "run") == 0) {
+    cli_run_help();
+    return CLI_OK;
+  }
+  fprintf(stderr, "taxisim help: unknown command '%s'; commands: run, simulate, help\n", argv[1]);
   return CLI_USAGE;
 }
 
@@ -74,6 +79,8 @@ int main(int argc, char **argv)
     return help(argc - 1, argv + 1);
   if (strcmp(cmd, "simulate") == 0)
     return cli_simulate(argc - 1, argv + 1);
+  if (strcmp(cmd, "run") == 0)
+    return cli_run(argc - 1, argv + 1);
   fprintf(stderr, "taxisim: unknown command '%s'; try 'taxisim help'\n", cmd);
   return CLI_USAGE;
 }

@@ -9,6 +9,58 @@
 
 #define DEG (TS_PI / 180.0)
 
+const char *const tsc_camera_names[] = { "follow", "follow_north", "overview", NULL };
+
+int tsc_camera_from_name(const char *name)
+{
+  for (int i = 0; tsc_camera_names[i]; i++)
+    if (strcmp(name, tsc_camera_names[i]) == 0)
+      return i;
+  return -1;
+}
+
+static int read_render(tsc_ini *ini, tsc_scenario *sc, tsc_error *err)
+{
+  static const char *const surround[] = { "grass", "apron", NULL };
+  tsc_render *r = &sc->render;
+  r->width = 1280;
+  r->height = 720;
+  r->fps = 30;
+  r->camera = TSC_CAMERA_FOLLOW;
+  r->view_width = 120;
+  r->surroundings = TSC_SURROUND_GRASS;
+  r->runway_length = 3000;
+  r->runway_heading = sc->model.initial.psi;
+  r->threshold_behind = 100;
+  const tsc_range size = { TSC_RENDER_MIN_SIZE, TSC_RENDER_MAX_SIZE, 0, "px", "frame size" };
+  double w = r->width, h = r->height, heading = r->runway_heading / DEG;
+  int cam = (int)r->camera, sur = (int)r->surroundings;
+  if (tsc_ini_number(ini, "render", "width", 0, size, &w, err) < 0
+      || tsc_ini_number(ini, "render", "height", 0, size, &h, err) < 0
+      || tsc_ini_number(ini, "render", "fps", 0, (tsc_range){ TSC_RENDER_MIN_FPS, TSC_RENDER_MAX_FPS, 0, "frames/s", "frame rate" },
+                        &r->fps, err) < 0
+      || tsc_ini_choice(ini, "render", "camera", 0, tsc_camera_names, "camera", &cam, err) < 0
+      || tsc_ini_number(ini, "render", "view_width", 0, (tsc_range){ 10, 5000, 0, "m", "view width" }, &r->view_width, err) < 0
+      || tsc_ini_choice(ini, "render", "surroundings", 0, surround, "surroundings", &sur, err) < 0
+      || tsc_ini_number(ini, "render", "runway_length", 0, (tsc_range){ 500, 6000, 0, "m", "runway length" },
+                        &r->runway_length, err) < 0
+      || tsc_ini_number(ini, "render", "runway_heading", 0, (tsc_range){ -360, 360, 0, "deg", "runway heading" }, &heading, err) < 0
+      || tsc_ini_number(ini, "render", "threshold_behind", 0, (tsc_range){ 0, 5000, 0, "m", "threshold distance" },
+                        &r->threshold_behind, err) < 0)
+    return -1;
+  tsc_entry *e;
+  if ((e = tsc_ini_find(ini, "render", "width")) && w != (int)w)
+    return tsc_ini_fail(ini, e, err, "frame width must be a whole number of pixels");
+  if ((e = tsc_ini_find(ini, "render", "height")) && h != (int)h)
+    return tsc_ini_fail(ini, e, err, "frame height must be a whole number of pixels");
+  r->width = (int)w;
+  r->height = (int)h;
+  r->camera = (tsc_camera)cam;
+  r->surroundings = (tsc_surroundings)sur;
+  r->runway_heading = heading * DEG;
+  return 0;
+}
+
 static int read_name(tsc_ini *ini, tsc_scenario *sc, tsc_error *err)
 {
   tsc_entry *e = tsc_ini_find(ini, "scenario", "name");
@@ -152,8 +204,11 @@ int tsc_scenario_load(const char *path, const char *assets_dir, tsc_scenario *sc
   static const char *const k_initial[] = { "vx", "vy", "yaw_rate", "x", "y", "heading", NULL };
   static const char *const k_controls[] = { "thrust", "thrust_left", "thrust_right", "steering", NULL };
   static const char *const k_environment[] = { "elevation", "isa_deviation", "rolling_resistance", NULL };
+  static const char *const k_render[] = { "width", "height", "fps", "camera", "view_width", "surroundings",
+                                          "runway_length", "runway_heading", "threshold_behind", NULL };
   static const tsc_schema schema[] = { { "scenario", k_scenario }, { "aircraft", k_aircraft }, { "initial", k_initial },
-                                       { "controls", k_controls }, { "environment", k_environment } };
+                                       { "controls", k_controls }, { "environment", k_environment },
+                                       { "render", k_render } };
   memset(sc, 0, sizeof *sc);
   ts_model *m = &sc->model;
   ts_model_defaults(m);
@@ -178,6 +233,8 @@ int tsc_scenario_load(const char *path, const char *assets_dir, tsc_scenario *sc
     rc = read_controls(&ini, m, err);
   if (rc == 0)
     rc = read_environment(&ini, m, err);
+  if (rc == 0)
+    rc = read_render(&ini, sc, err);
   if (rc == 0 && ts_model_derive(m) != 0)
     rc = tsc_fail(err, "%s: the CG at %.1f %% MAC lies outside the gear base of %s", path, m->cg * 100,
                   sc->aircraft_path);

@@ -1,0 +1,476 @@
+/* taxisim run: scenario -> trajectory (CSV, summary) -> scenes -> GL frames -> PNG files. */
+#include <dirent.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "ts_sim.h"
+#include "ts_stats.h"
+#include "ts_trajectory.h"
+#include "tsc_assets.h"
+#include "tsc_outline.h"
+#include "tsc_scenario.h"
+#include "tso_csv.h"
+#include "tso_file.h"
+#include "tso_frames.h"
+#include "tso_summary.h"
+#include "tsr_renderer.h"
+#include "tsv_frame.h"
+
+#define MAX_SCENARIOS 64
+
+void cli_run_help(void)
+{
+  printf("usage: taxisim run SCENARIO... [options]\n"
+         "\n"
+         "Simulates each scenario and renders it to PNG frames:\n"
+         "  DIR/NAME/trajectory.csv, DIR/NAME/summary.json, DIR/NAME/frames/frame_000000.png ...\n"
+         "\n"
+         "  -o DIR            output folder (default out)\n"
+         "  --width W         frame width in pixels, 16-7680 ([render] width, default 1280)\n"
+         "  --height H        frame height in pixels, 16-7680 (default 720)\n"
+         "  --fps F           frames per second, 1-240 (default 30)\n"
+         "  --camera NAME     follow (heading up), follow_north or overview (default follow)\n"
+         "  --view-width M    metres across the frame for the follow cameras (default 120)\n"
+         "  --start T         first frame at T seconds (default 0)\n"
+         "  --end T           last frame at or before T seconds (default: the duration)\n"
+         "  --png-level N     zlib level 0-9: 0-2 fastest, 9 smallest (default 1)\n"
+         "  --msaa N          multisampling, 0 or up to the GL limit (default 0: shader anti-aliasing)\n"
+         "  --backend NAME    osmesa or egl (default osmesa, or $TAXISIM_GL_BACKEND)\n"
+         "  --threads N       PNG encoder threads (default: the number of CPUs)\n"
+         "  --assets DIR      look for aircraft files in DIR/aircraft/ first\n"
+         "  --quiet           no progress line\n"
+         "  --verbose         report the GL renderer and version\n"
+         "\n"
+         "Frames: (end - start) x fps + 1, the first at the start time. Command-line values\n"
+         "override the scenario's [render] section. Settings are checked before anything is\n"
+         "written. Exit status: 0 ok, 1 runtime failure, 2 bad usage or bad input.\n");
+}
+
+typedef struct run_args {
+  const char *scenario[MAX_SCENARIOS];
+  int nscenarios;
+  const char *out, *assets, *camera, *backend;
+  double width, height, fps, view_width, start, end, png_level, msaa, threads;
+  int quiet, verbose;
+} run_args;
+
+static int parse_number(const char *opt, const char *s, double *out)
+{
+  char *end = NULL;
+  errno = 0;
+  double v = strtod(s, &end);
+  if (end == s || *end != '\0' || errno == ERANGE || !isfinite(v)) {
+    fprintf(stderr, "taxisim run: %s %s: not a number\n", opt, s);
+    return -1;
+  }
+  *out = v;
+  return 0;
+}
+
+static int parse_args(int argc, char **argv, run_args *a)
+{
+  memset(a, 0, sizeof *a);
+  a->out = "out";
+  a->width = a->height = a->fps = a->view_width = a->start = a->end = a->png_level = a->msaa = a->threads = NAN;
+  for (int i = 1; i < argc; i++) {
+    const char *o = argv[i];
+    const char **str = NULL;
+    double *num = NULL;
+    if (strcmp(o, "-o") == 0 || strcmp(o, "--output") == 0) str = &a->out;
+    else if (strcmp(o, "--assets") == 0) str = &a->assets;
+    else if (strcmp(o, "--camera") == 0) str = &a->camera;
+    else if (strcmp(o, "--backend") == 0) str = &a->backend;
+    else if (strcmp(o, "--width") == 0) num = &a->width;
+    else if (strcmp(o, "--height") == 0) num = &a->height;
+    else if (strcmp(o, "--fps") == 0) num = &a->fps;
+    else if (strcmp(o, "--view-width") == 0) num = &a->view_width;
+    else if (strcmp(o, "--start") == 0) num = &a->start;
+    else if (strcmp(o, "--end") == 0) num = &a->end;
+    else if (strcmp(o, "--png-level") == 0) num = &a->png_level;
+    else if (strcmp(o, "--msaa") == 0) num = &a->msaa;
+    else if (strcmp(o, "--threads") == 0) num = &a->threads;
+    else if (strcmp(o, "--quiet") == 0 || strcmp(o, "-q") == 0) { a->quiet = 1; continue; }
+    else if (strcmp(o, "--verbose") == 0 || strcmp(o, "-v") == 0) { a->verbose = 1; continue; }
+    else if (strcmp(o, "-h") == 0 || strcmp(o, "--help") == 0) { cli_run_help(); exit(CLI_OK); }
+    else if (o[0] == '-' && o[1] != '\0') {
+      fprintf(stderr, "taxisim run: unknown option '%s'; see 'taxisim help run'\n", o);
+      return -1;
+    } else {
+      if (a->nscenarios == MAX_SCENARIOS) {
+        fprintf(stderr, "taxisim run: at most %d scenarios at a time\n", MAX_SCENARIOS);
+        return -1;
+      }
+      a->scenario[a->nscenarios++] = o;
+      continue;
+    }
+    if (i + 1 >= argc) {
+      fprintf(stderr, "taxisim run: option '%s' needs a value\n", o);
+      return -1;
+    }
+    const char *v = argv[++i];
+    if (str)
+      *str = v;
+    else if (parse_number(o, v, num) != 0)
+      return -1;
+  }
+  if (a->nscenarios == 0) {
+    fprintf(stderr, "usage: taxisim run SCENARIO... [-o DIR] [--width W --height H --fps F] [--camera NAME]\n");
+    return -1;
+  }
+  return 0;
+}
+
+/* Applies command-line overrides and checks them with the same limits as the scenario file. */
+static int check_int(const char *opt, double v, double lo, double hi, const char *what)
+{
+  if (isnan(v))
+    return 0;
+  if (v != floor(v) || v < lo || v > hi) {
+    fprintf(stderr, "taxisim run: %s %g: %s must be a whole number from %g to %g\n", opt, v, what, lo, hi);
+    return -1;
+  }
+  return 0;
+}
+
+static int apply_overrides(const run_args *a, tsc_scenario *sc)
+{
+  tsc_render *r = &sc->render;
+  if (check_int("--width", a->width, TSC_RENDER_MIN_SIZE, TSC_RENDER_MAX_SIZE, "the frame width in pixels") != 0
+      || check_int("--height", a->height, TSC_RENDER_MIN_SIZE, TSC_RENDER_MAX_SIZE, "the frame height in pixels") != 0
+      || check_int("--png-level", a->png_level, 0, 9, "the PNG level") != 0
+      || check_int("--msaa", a->msaa, 0, 16, "the sample count") != 0
+      || check_int("--threads", a->threads, 1, 64, "the encoder thread count") != 0)
+    return -1;
+  if (!isnan(a->width)) r->width = (int)a->width;
+  if (!isnan(a->height)) r->height = (int)a->height;
+  if (!isnan(a->fps)) {
+    if (a->fps < TSC_RENDER_MIN_FPS || a->fps > TSC_RENDER_MAX_FPS) {
+      fprintf(stderr, "taxisim run: --fps %g: frames per second must be from 1 to 240\n", a->fps);
+      return -1;
+    }
+    r->fps = a->fps;
+  }
+  if (!isnan(a->view_width)) {
+    if (a->view_width < 10 || a->view_width > 5000) {
+      fprintf(stderr, "taxisim run: --view-width %g: the view width must be from 10 to 5000 m\n", a->view_width);
+      return -1;
+    }
+    r->view_width = a->view_width;
+  }
+  if (a->camera) {
+    int c = tsc_camera_from_name(a->camera);
+    if (c < 0) {
+      fprintf(stderr, "taxisim run: --camera %s: unknown camera; use follow, follow_north or overview\n", a->camera);
+      return -1;
+    }
+    r->camera = (tsc_camera)c;
+  }
+  const double dur = sc->model.duration;
+  const double start = isnan(a->start) ? 0.0 : a->start, end = isnan(a->end) ? dur : a->end;
+  if (start < 0 || start > dur || end < start || end > dur) {
+    fprintf(stderr, "taxisim run: %s: --start %g --end %g: need 0 <= start <= end <= %g s (the duration)\n",
+            sc->name, start, end, dur);
+    return -1;
+  }
+  return 0;
+}
+
+/* mkdir -p for one or two levels under an existing root */
+static int make_dir(const char *path, char *err, size_t cap)
+{
+  char buf[4096];
+  snprintf(buf, sizeof buf, "%s", path);
+  for (char *p = buf + 1; *p; p++)
+    if (*p == '/') {
+      *p = '\0';
+      if (mkdir(buf, 0777) != 0 && errno != EEXIST) {
+        snprintf(err, cap, "%s: cannot create the folder: %s", buf, strerror(errno));
+        return -1;
+      }
+      *p = '/';
+    }
+  if (mkdir(buf, 0777) != 0 && errno != EEXIST) {
+    snprintf(err, cap, "%s: cannot create the folder: %s", buf, strerror(errno));
+    return -1;
+  }
+  return 0;
+}
+
+/* Frames of an earlier run would mix with this one's: remove frame_*.png first. */
+static void remove_old_frames(const char *dir)
+{
+  DIR *d = opendir(dir);
+  if (!d)
+    return;
+  struct dirent *e;
+  char path[4608];
+  while ((e = readdir(d)))
+    if (strncmp(e->d_name, "frame_", 6) == 0 && strstr(e->d_name, ".png")) {
+      snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+      unlink(path);
+    }
+  closedir(d);
+}
+
+/* dir/name into buf; -1 (with a message) when it does not fit */
+static int join_path(char *buf, size_t cap, const char *dir, const char *name, char *err, size_t ecap)
+{
+  int n = snprintf(buf, cap, "%s/%s", dir, name);
+  if (n < 0 || (size_t)n >= cap) {
+    snprintf(err, ecap, "%.200s...: path too long", dir);
+    return -1;
+  }
+  return 0;
+}
+
+static double now_s(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static int write_text_file(const char *path, const char *text, char *err, size_t cap)
+{
+  tso_file f;
+  if (tso_file_open(&f, path, err, cap) != 0)
+    return -1;
+  if (fputs(text, f.f) < 0) {
+    tso_file_abort(&f);
+    snprintf(err, cap, "%s: write failed", path);
+    return -1;
+  }
+  return tso_file_commit(&f, err, cap);
+}
+
+/* Simulates into tr, writing the CSV and summary as it goes. */
+static int simulate(const tsc_scenario *sc, const char *dir, ts_trajectory *tr, char *err, size_t cap)
+{
+  char path[4200];
+  ts_sim sim;
+  if (ts_sim_init(&sim, &sc->model) != 0) {
+    snprintf(err, cap, "cannot allocate the integrator");
+    return -1;
+  }
+  tso_file csv;
+  if (join_path(path, sizeof path, dir, "trajectory.csv", err, cap) != 0 || tso_file_open(&csv, path, err, cap) != 0) {
+    ts_sim_free(&sim);
+    return -1;
+  }
+  ts_stats st;
+  ts_stats_init(&st);
+  int io = tso_csv_header(csv.f), rc = 0;
+  ts_sample smp;
+  ts_sim_status s;
+  while ((s = ts_sim_next(&sim, &smp)) == TS_SIM_SAMPLE && io >= 0) {
+    ts_stats_add(&st, &smp);
+    io = tso_csv_row(csv.f, &smp);
+    if (ts_trajectory_push(tr, &smp) != 0) {
+      snprintf(err, cap, "out of memory holding the trajectory");
+      rc = -1;
+      break;
+    }
+  }
+  if (rc == 0 && s == TS_SIM_ERROR) {
+    snprintf(err, cap, "integration failed at t = %.3f s: %s", sim.state.t, ts_sim_error(&sim));
+    rc = -1;
+  }
+  if (rc == 0 && io < 0) {
+    snprintf(err, cap, "%s: write failed", path);
+    rc = -1;
+  }
+  ts_sim_free(&sim);
+  if (rc != 0) {
+    tso_file_abort(&csv);
+    return -1;
+  }
+  if (tso_file_commit(&csv, err, cap) != 0)
+    return -1;
+  char *json = tso_summary_json(sc, &st);
+  if (!json) {
+    snprintf(err, cap, "out of memory writing the summary");
+    return -1;
+  }
+  rc = join_path(path, sizeof path, dir, "summary.json", err, cap);
+  if (rc == 0)
+    rc = write_text_file(path, json, err, cap);
+  free(json);
+  return rc;
+}
+
+static void progress(const char *name, long done, long total, double t0, int final)
+{
+  const double dt = now_s() - t0;
+  const double fps = dt > 0 ? done / dt : 0.0;
+  const double left = fps > 0 ? (total - done) / fps : 0.0;
+  fprintf(stderr, "\r%s: frame %ld/%ld  %.1f frames/s  %.0f s left   %s", name, done, total, fps, left,
+          final ? "\n" : "");
+  fflush(stderr);
+}
+
+static int render(const run_args *a, const tsc_scenario *sc, const ts_outline *outline, const ts_trajectory *tr,
+                  const char *dir, tsr_backend backend, char *err, size_t cap)
+{
+  const tsc_render *rs = &sc->render;
+  char frames_dir[4200];
+  if (join_path(frames_dir, sizeof frames_dir, dir, "frames", err, cap) != 0 || make_dir(frames_dir, err, cap) != 0)
+    return -1;
+  remove_old_frames(frames_dir);
+
+  tsr_options ro = { rs->width, rs->height, backend, isnan(a->msaa) ? 0 : (int)a->msaa, 0 };
+  tsr_renderer *r = tsr_renderer_create(&ro, err, cap);
+  if (!r)
+    return -1;
+  if (a->verbose)
+    fprintf(stderr, "taxisim: %s: OpenGL %s\n", sc->name, tsr_renderer_info(r));
+
+  tsv_view view = { 0 };
+  view.width = rs->width;
+  view.height = rs->height;
+  view.camera = (tsv_camera_mode)rs->camera;
+  view.view_width = rs->view_width;
+  view.apron = rs->surroundings == TSC_SURROUND_APRON;
+  view.runway_length = rs->runway_length;
+  view.runway_heading = rs->runway_heading;
+  view.threshold_behind = rs->threshold_behind;
+  view.title = sc->name;
+  tsv_frames fb;
+  tsv_frames_init(&fb, &sc->model, outline, tr, &view);
+
+  tso_frames_options fo = { frames_dir, sc->name, rs->width, rs->height, isnan(a->png_level) ? 1 : (int)a->png_level,
+                            isnan(a->threads) ? 0 : (int)a->threads, 0 };
+  tso_frames *fp = tso_frames_start(&fo, err, cap);
+  if (!fp) {
+    tsr_renderer_destroy(r);
+    return -1;
+  }
+  const double start = isnan(a->start) ? 0.0 : a->start, end = isnan(a->end) ? sc->model.duration : a->end;
+  const long total = (long)floor((end - start) * rs->fps + 1e-9) + 1;
+  const int show = !a->quiet && isatty(STDERR_FILENO);
+  tsv_scene scene;
+  tsv_scene_init(&scene);
+  int rc = 0;
+  const double t0 = now_s();
+  double last_shown = 0;
+  for (long k = 0; k < total && rc == 0; k++) {
+    if (cli_interrupted()) {
+      snprintf(err, cap, "interrupted after %ld frames", k);
+      rc = -2;
+      break;
+    }
+    const double t = start + (double)k / rs->fps;
+    uint8_t *buf = tso_frames_acquire(fp);
+    if (!buf)
+      break; /* an encoder failed; finish() reports it */
+    if (tsv_frames_build(&fb, t, &scene) != 0) {
+      snprintf(err, cap, "out of memory building frame %ld", k);
+      rc = -1;
+      break;
+    }
+    if (tsr_renderer_draw(r, &scene, buf, err, cap) != 0) {
+      rc = -1;
+      break;
+    }
+    tso_frames_submit(fp, buf, k, t);
+    if (show && now_s() - last_shown > 0.25) {
+      last_shown = now_s();
+      progress(sc->name, tso_frames_done(fp), total, t0, 0);
+    }
+  }
+  char ferr[600];
+  const int frc = tso_frames_finish(fp, ferr, sizeof ferr);
+  if (frc != 0 && rc == 0) {
+    snprintf(err, cap, "%s", ferr);
+    rc = -1;
+  }
+  if (show && rc == 0)
+    progress(sc->name, total, total, t0, 1);
+  tsv_scene_free(&scene);
+  tsr_renderer_destroy(r);
+  return rc;
+}
+
+int cli_run(int argc, char **argv)
+{
+  run_args a;
+  if (parse_args(argc, argv, &a) != 0)
+    return CLI_USAGE;
+  char err[4600];
+  tsr_backend backend;
+  if (a.backend) {
+    int b = tsr_backend_from_name(a.backend);
+    if (b < 0) {
+      fprintf(stderr, "taxisim run: --backend %s: unknown backend; use osmesa or egl\n", a.backend);
+      return CLI_USAGE;
+    }
+    backend = (tsr_backend)b;
+  } else if (tsr_backend_default(&backend, err, sizeof err) != 0) {
+    fprintf(stderr, "taxisim run: %s\n", err);
+    return CLI_USAGE;
+  }
+
+  /* every scenario and every setting is checked before anything is written */
+  tsc_scenario *sc = calloc((size_t)a.nscenarios, sizeof *sc);
+  ts_outline *outline = calloc((size_t)a.nscenarios, sizeof *outline);
+  if (!sc || !outline) {
+    fprintf(stderr, "taxisim: out of memory\n");
+    free(sc);
+    free(outline);
+    return CLI_RUNTIME;
+  }
+  int rc = CLI_OK;
+  for (int i = 0; i < a.nscenarios && rc == CLI_OK; i++) {
+    tsc_error e;
+    char name[64], path[1024];
+    if (tsc_scenario_load(a.scenario[i], a.assets, &sc[i], &e) != 0) {
+      fprintf(stderr, "taxisim: %s\n", e.msg);
+      rc = CLI_USAGE;
+    } else if (apply_overrides(&a, &sc[i]) != 0) {
+      rc = CLI_USAGE;
+    } else {
+      snprintf(name, sizeof name, "%.40s_outline", sc[i].aircraft_type);
+      if (tsc_assets_aircraft(a.assets, name, path, sizeof path, &e) != 0
+          || tsc_outline_load(path, &outline[i], &e) != 0) {
+        fprintf(stderr, "taxisim: %s: the aircraft's silhouette: %s\n", a.scenario[i], e.msg);
+        rc = CLI_USAGE;
+      }
+    }
+  }
+  cli_install_signals();
+  int failures = 0;
+  for (int i = 0; i < a.nscenarios && rc == CLI_OK; i++) {
+    char dir[4200];
+    ts_trajectory tr = { 0 };
+    int r = join_path(dir, sizeof dir, a.out, sc[i].name, err, sizeof err);
+    if (r == 0)
+      r = make_dir(dir, err, sizeof err);
+    if (r == 0)
+      r = simulate(&sc[i], dir, &tr, err, sizeof err);
+    if (r == 0)
+      r = render(&a, &sc[i], &outline[i], &tr, dir, backend, err, sizeof err);
+    ts_trajectory_free(&tr);
+    if (r == -2 || cli_interrupted()) {
+      fprintf(stderr, "\ntaxisim: %s: %s; the frames written so far are complete\n", sc[i].name, err);
+      rc = 128 + (cli_interrupted() ? cli_interrupted() : 2);
+      break;
+    }
+    if (r != 0) {
+      fprintf(stderr, "taxisim: %s: %s\n", sc[i].name, err);
+      failures++;
+    } else if (!a.quiet) {
+      printf("%s: %s/ (trajectory.csv, summary.json, frames/)\n", sc[i].name, dir);
+    }
+  }
+  if (rc == CLI_OK && failures)
+    rc = CLI_RUNTIME;
+  free(sc);
+  free(outline);
+  return rc;
+}

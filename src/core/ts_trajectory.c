@@ -1,0 +1,87 @@
+#include "ts_trajectory.h"
+
+#include <stdlib.h>
+
+int ts_trajectory_push(ts_trajectory *tr, const ts_sample *smp)
+{
+  if (tr->n == tr->cap) {
+    size_t cap = tr->cap ? 2 * tr->cap : 1024;
+    ts_sample *s = realloc(tr->s, cap * sizeof *s);
+    if (!s)
+      return -1;
+    tr->s = s;
+    tr->cap = cap;
+  }
+  tr->s[tr->n++] = *smp;
+  return 0;
+}
+
+void ts_trajectory_free(ts_trajectory *tr)
+{
+  free(tr->s);
+  tr->s = NULL;
+  tr->n = tr->cap = 0;
+}
+
+size_t ts_trajectory_index(const ts_trajectory *tr, double t)
+{
+  if (tr->n == 0 || t <= tr->s[0].s.t)
+    return 0;
+  size_t lo = 0, hi = tr->n - 1;
+  if (t >= tr->s[hi].s.t)
+    return hi;
+  while (hi - lo > 1) {
+    size_t mid = lo + (hi - lo) / 2;
+    if (tr->s[mid].s.t <= t)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  return lo;
+}
+
+static double lerp(double a, double b, double w) { return a + w * (b - a); }
+
+void ts_trajectory_at(const ts_trajectory *tr, double t, ts_sample *out)
+{
+  size_t i = ts_trajectory_index(tr, t);
+  if (i + 1 >= tr->n || t <= tr->s[i].s.t) {
+    *out = tr->s[i];
+    return;
+  }
+  const ts_sample *a = &tr->s[i], *b = &tr->s[i + 1];
+  const double w = (t - a->s.t) / (b->s.t - a->s.t);
+  *out = *a;
+  out->s.t = t;
+  out->s.x = lerp(a->s.x, b->s.x, w);
+  out->s.y = lerp(a->s.y, b->s.y, w);
+  out->s.psi = lerp(a->s.psi, b->s.psi, w);
+  out->s.vx = lerp(a->s.vx, b->s.vx, w);
+  out->s.vy = lerp(a->s.vy, b->s.vy, w);
+  out->s.r = lerp(a->s.r, b->s.r, w);
+  out->delta = lerp(a->delta, b->delta, w);
+  for (int g = 0; g < TS_GEAR_COUNT; g++) {
+    out->alpha[g] = lerp(a->alpha[g], b->alpha[g], w);
+    out->fx[g] = lerp(a->fx[g], b->fx[g], w);
+    out->fy[g] = lerp(a->fy[g], b->fy[g], w);
+    out->fz[g] = lerp(a->fz[g], b->fz[g], w);
+  }
+  out->drag = lerp(a->drag, b->drag, w);
+  out->lift = lerp(a->lift, b->lift, w);
+  out->thrust_left = lerp(a->thrust_left, b->thrust_left, w);
+  out->thrust_right = lerp(a->thrust_right, b->thrust_right, w);
+  out->at_rest = a->at_rest && b->at_rest;
+}
+
+void ts_trajectory_bounds(const ts_trajectory *tr, double *xmin, double *xmax, double *ymin, double *ymax)
+{
+  *xmin = *xmax = tr->n ? tr->s[0].s.x : 0.0;
+  *ymin = *ymax = tr->n ? tr->s[0].s.y : 0.0;
+  for (size_t i = 1; i < tr->n; i++) {
+    const ts_state *s = &tr->s[i].s;
+    if (s->x < *xmin) *xmin = s->x;
+    if (s->x > *xmax) *xmax = s->x;
+    if (s->y < *ymin) *ymin = s->y;
+    if (s->y > *ymax) *ymax = s->y;
+  }
+}

@@ -1,0 +1,107 @@
+#include "tso_png.h"
+
+#include <setjmp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <png.h>
+
+#include "tso_file.h"
+
+typedef struct png_err {
+  jmp_buf jmp;
+  char msg[200];
+} png_err;
+
+static void on_error(png_structp png, png_const_charp msg)
+{
+  png_err *e = png_get_error_ptr(png);
+  snprintf(e->msg, sizeof e->msg, "%s", msg);
+  longjmp(e->jmp, 1);
+}
+
+static void on_warning(png_structp png, png_const_charp msg)
+{
+  (void)png;
+  (void)msg;
+}
+
+int tso_png_write(const char *path, const uint8_t *rgba, int w, int h, int level, const tso_png_text *text,
+                  int ntext, char *err, size_t cap)
+{
+  tso_file out;
+  if (tso_file_open(&out, path, err, cap) != 0)
+    return -1;
+  png_bytep *rows = malloc((size_t)h * sizeof *rows);
+  png_text *txt = calloc((size_t)(ntext > 0 ? ntext : 1), sizeof *txt);
+  png_err pe = { .msg = "" };
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &pe, on_error, on_warning);
+  png_infop info = png ? png_create_info_struct(png) : NULL;
+  if (!rows || !txt || !png || !info) {
+    snprintf(err, cap, "%s: out of memory", path);
+    goto fail;
+  }
+  if (setjmp(pe.jmp)) {
+    snprintf(err, cap, "%s: PNG write failed: %s", path, pe.msg);
+    goto fail;
+  }
+  png_init_io(png, out.f);
+  png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(png, level);
+  png_set_filter(png, 0, level <= 2 ? PNG_FILTER_NONE : level <= 5 ? PNG_FILTER_SUB : PNG_ALL_FILTERS);
+  for (int i = 0; i < ntext; i++) {
+    txt[i].compression = PNG_TEXT_COMPRESSION_NONE;
+    txt[i].key = (png_charp)text[i].key;
+    txt[i].text = (png_charp)text[i].value;
+  }
+  if (ntext > 0)
+    png_set_text(png, info, txt, ntext);
+  png_write_info(png, info);
+  png_set_filler(png, 0, PNG_FILLER_AFTER); /* input is RGBA: libpng drops the alpha byte */
+  for (int y = 0; y < h; y++)
+    rows[y] = (png_bytep)(rgba + (size_t)(h - 1 - y) * (size_t)w * 4);
+  png_write_image(png, rows);
+  png_write_end(png, info);
+  png_destroy_write_struct(&png, &info);
+  free(rows);
+  free(txt);
+  return tso_file_commit(&out, err, cap);
+
+fail:
+  if (png)
+    png_destroy_write_struct(&png, info ? &info : NULL);
+  free(rows);
+  free(txt);
+  tso_file_abort(&out);
+  return -1;
+}
+
+int tso_png_read(const char *path, uint8_t **rgba, int *w, int *h, char *err, size_t cap)
+{
+  *rgba = NULL;
+  png_image img;
+  memset(&img, 0, sizeof img);
+  img.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&img, path)) {
+    snprintf(err, cap, "%s: %s", path, img.message);
+    return -1;
+  }
+  img.format = PNG_FORMAT_RGBA;
+  uint8_t *buf = malloc(PNG_IMAGE_SIZE(img));
+  if (!buf) {
+    png_image_free(&img);
+    snprintf(err, cap, "%s: out of memory", path);
+    return -1;
+  }
+  if (!png_image_finish_read(&img, NULL, buf, 0, NULL)) {
+    snprintf(err, cap, "%s: %s", path, img.message);
+    free(buf);
+    return -1;
+  }
+  *w = (int)img.width;
+  *h = (int)img.height;
+  *rgba = buf;
+  return 0;
+}

@@ -1,0 +1,126 @@
+#include "tsr_font.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include <fontconfig/fontconfig.h>
+#include <ft2build.h>
+#include FT_FREETYPE_H
+
+static int find_font(const char *family, char *file, size_t cap, char *err, size_t ecap)
+{
+  if (!FcInit()) {
+    snprintf(err, ecap, "fontconfig could not be initialised");
+    return -1;
+  }
+  FcPattern *pat = FcNameParse((const FcChar8 *)family);
+  if (!pat) {
+    snprintf(err, ecap, "bad font pattern '%s'", family);
+    return -1;
+  }
+  FcConfigSubstitute(NULL, pat, FcMatchPattern);
+  FcDefaultSubstitute(pat);
+  FcResult res;
+  FcPattern *match = FcFontMatch(NULL, pat, &res);
+  FcPatternDestroy(pat);
+  FcChar8 *got_family = NULL, *got_file = NULL;
+  int ok = match && FcPatternGetString(match, FC_FAMILY, 0, &got_family) == FcResultMatch
+        && FcPatternGetString(match, FC_FILE, 0, &got_file) == FcResultMatch;
+  /* fontconfig substitutes freely; frames must not change with whatever font happens to be there */
+  if (!ok || strcasecmp((const char *)got_family, family) != 0) {
+    snprintf(err, ecap, "font '%s' not found (fontconfig offers '%s'); install fonts-dejavu-core", family,
+             got_family ? (const char *)got_family : "nothing");
+    if (match)
+      FcPatternDestroy(match);
+    return -1;
+  }
+  snprintf(file, cap, "%s", (const char *)got_file);
+  FcPatternDestroy(match);
+  return 0;
+}
+
+int tsr_font_load(tsr_font *f, const char *family, int px, char *err, size_t cap)
+{
+  memset(f, 0, sizeof *f);
+  f->px = px;
+  if (find_font(family, f->file, sizeof f->file, err, cap) != 0)
+    return -1;
+  FT_Library lib;
+  FT_Face face;
+  if (FT_Init_FreeType(&lib)) {
+    snprintf(err, cap, "FreeType could not be initialised");
+    return -1;
+  }
+  if (FT_New_Face(lib, f->file, 0, &face) || FT_Set_Pixel_Sizes(face, 0, (FT_UInt)px)) {
+    snprintf(err, cap, "%s: FreeType cannot load the font at %d px", f->file, px);
+    FT_Done_FreeType(lib);
+    return -1;
+  }
+  /* shelf packing, one pixel of padding, width fixed, height grown in powers of two */
+  f->aw = 1024;
+  f->ah = 64;
+  int x = 1, y = 1, shelf = 0;
+  f->pixels = calloc((size_t)f->aw * f->ah, 1);
+  for (int c = 32; c < 256 && f->pixels; c++) {
+    if (c >= 127 && c < 160)
+      continue;
+    if (FT_Load_Char(face, (FT_ULong)c, FT_LOAD_RENDER))
+      continue;
+    FT_GlyphSlot gs = face->glyph;
+    const int w = (int)gs->bitmap.width, h = (int)gs->bitmap.rows;
+    if (x + w + 1 > f->aw) {
+      x = 1;
+      y += shelf + 1;
+      shelf = 0;
+    }
+    while (y + h + 1 > f->ah) {
+      uint8_t *p = realloc(f->pixels, (size_t)f->aw * f->ah * 2);
+      if (!p) {
+        free(f->pixels);
+        f->pixels = NULL;
+        break;
+      }
+      memset(p + (size_t)f->aw * f->ah, 0, (size_t)f->aw * f->ah);
+      f->pixels = p;
+      f->ah *= 2;
+    }
+    if (!f->pixels)
+      break;
+    for (int r = 0; r < h; r++)
+      memcpy(f->pixels + (size_t)(y + r) * f->aw + x, gs->bitmap.buffer + (size_t)r * gs->bitmap.pitch, (size_t)w);
+    tsr_glyph *g = &f->g[c];
+    g->w = w;
+    g->h = h;
+    g->left = gs->bitmap_left;
+    g->top = gs->bitmap_top;
+    g->advance = (float)gs->advance.x / 64.0f;
+    g->u0 = (float)x;
+    g->v0 = (float)y;
+    g->u1 = (float)(x + w);
+    g->v1 = (float)(y + h);
+    x += w + 1;
+    if (h > shelf)
+      shelf = h;
+  }
+  FT_Done_Face(face);
+  FT_Done_FreeType(lib);
+  if (!f->pixels) {
+    snprintf(err, cap, "out of memory building the glyph atlas");
+    return -1;
+  }
+  for (int c = 0; c < 256; c++) { /* normalise once the atlas height is final */
+    f->g[c].u0 /= (float)f->aw;
+    f->g[c].u1 /= (float)f->aw;
+    f->g[c].v0 /= (float)f->ah;
+    f->g[c].v1 /= (float)f->ah;
+  }
+  return 0;
+}
+
+void tsr_font_free(tsr_font *f)
+{
+  free(f->pixels);
+  f->pixels = NULL;
+}

@@ -1,0 +1,355 @@
+#include "tsr_renderer.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "tsr_font.h"
+#include "tsv_hud.h"
+
+extern const char tsr_shader_scene_vert[];
+extern const char tsr_shader_scene_frag[];
+
+#define FONT_FAMILY "DejaVu Sans Mono"
+#define BIG_PX 64
+
+enum { L_GROUND, L_BIGTEXT, L_WORLD, L_SCREEN, L_TEXT, L_COUNT };
+
+struct tsr_renderer {
+  tsr_options opt;
+  tsr_context *ctx;
+  tsr_gl gl;
+  GLuint prog, vao[L_COUNT], vbo[L_COUNT], tex[2];
+  GLint u_xform, u_atlas;
+  GLuint fbo, rbo, fbo_resolve, rbo_resolve;
+  int samples;
+  tsr_font font[2];           /* screen text, big (world) text */
+  unsigned ground_version;
+  size_t ground_n;
+  tsv_layer text[2];          /* glyph quads built per frame, in pixels */
+  char info[256];
+};
+
+static int gl_check(tsr_renderer *r, const char *where, char *err, size_t cap)
+{
+  GLenum e = r->gl.GetError();
+  if (e == GL_NO_ERROR)
+    return 0;
+  snprintf(err, cap, "OpenGL error 0x%x in %s", e, where);
+  return -1;
+}
+
+static GLuint compile(tsr_renderer *r, GLenum type, const char *src, char *err, size_t cap)
+{
+  tsr_gl *gl = &r->gl;
+  GLuint s = gl->CreateShader(type);
+  gl->ShaderSource(s, 1, &src, NULL);
+  gl->CompileShader(s);
+  GLint ok = 0;
+  gl->GetShaderiv(s, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    char log[512] = "";
+    gl->GetShaderInfoLog(s, sizeof log, NULL, log);
+    snprintf(err, cap, "%s shader does not compile: %s", type == GL_VERTEX_SHADER ? "vertex" : "fragment", log);
+    gl->DeleteShader(s);
+    return 0;
+  }
+  return s;
+}
+
+static int make_program(tsr_renderer *r, char *err, size_t cap)
+{
+  tsr_gl *gl = &r->gl;
+  GLuint vs = compile(r, GL_VERTEX_SHADER, tsr_shader_scene_vert, err, cap);
+  if (!vs)
+    return -1;
+  GLuint fs = compile(r, GL_FRAGMENT_SHADER, tsr_shader_scene_frag, err, cap);
+  if (!fs) {
+    gl->DeleteShader(vs);
+    return -1;
+  }
+  r->prog = gl->CreateProgram();
+  gl->AttachShader(r->prog, vs);
+  gl->AttachShader(r->prog, fs);
+  gl->LinkProgram(r->prog);
+  gl->DeleteShader(vs);
+  gl->DeleteShader(fs);
+  GLint ok = 0;
+  gl->GetProgramiv(r->prog, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    char log[512] = "";
+    gl->GetProgramInfoLog(r->prog, sizeof log, NULL, log);
+    snprintf(err, cap, "shader program does not link: %s", log);
+    return -1;
+  }
+  r->u_xform = gl->GetUniformLocation(r->prog, "u_xform");
+  r->u_atlas = gl->GetUniformLocation(r->prog, "u_atlas");
+  return 0;
+}
+
+static void make_buffers(tsr_renderer *r)
+{
+  tsr_gl *gl = &r->gl;
+  gl->GenVertexArrays(L_COUNT, r->vao);
+  gl->GenBuffers(L_COUNT, r->vbo);
+  for (int i = 0; i < L_COUNT; i++) {
+    gl->BindVertexArray(r->vao[i]);
+    gl->BindBuffer(GL_ARRAY_BUFFER, r->vbo[i]);
+    const GLsizei st = sizeof(tsv_vertex);
+    gl->VertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, st, (void *)offsetof(tsv_vertex, x));
+    gl->VertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, st, (void *)offsetof(tsv_vertex, u));
+    gl->VertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, st, (void *)offsetof(tsv_vertex, d));
+    gl->VertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, st, (void *)offsetof(tsv_vertex, rgba));
+    for (GLuint a = 0; a < 4; a++)
+      gl->EnableVertexAttribArray(a);
+  }
+  gl->BindVertexArray(0);
+}
+
+static int make_fonts(tsr_renderer *r, char *err, size_t cap)
+{
+  tsr_gl *gl = &r->gl;
+  const int px[2] = { r->opt.text_px > 0 ? r->opt.text_px : (int)tsv_hud_text_px(r->opt.height), BIG_PX };
+  gl->GenTextures(2, r->tex);
+  for (int i = 0; i < 2; i++) {
+    if (tsr_font_load(&r->font[i], FONT_FAMILY, px[i], err, cap) != 0)
+      return -1;
+    gl->BindTexture(GL_TEXTURE_2D, r->tex[i]);
+    gl->PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl->TexImage2D(GL_TEXTURE_2D, 0, GL_R8, r->font[i].aw, r->font[i].ah, 0, GL_RED, GL_UNSIGNED_BYTE,
+                   r->font[i].pixels);
+    gl->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  }
+  return 0;
+}
+
+static int make_framebuffers(tsr_renderer *r, char *err, size_t cap)
+{
+  tsr_gl *gl = &r->gl;
+  GLint max_samples = 0;
+  gl->GetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  int want = r->opt.msaa > max_samples ? max_samples : r->opt.msaa;
+  gl->GenFramebuffers(1, &r->fbo);
+  gl->GenRenderbuffers(1, &r->rbo);
+  gl->BindRenderbuffer(GL_RENDERBUFFER, r->rbo);
+  if (want > 0)
+    gl->RenderbufferStorageMultisample(GL_RENDERBUFFER, want, GL_RGBA8, r->opt.width, r->opt.height);
+  else
+    gl->RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, r->opt.width, r->opt.height);
+  GLint got = 0;
+  gl->GetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &got);
+  r->samples = got;
+  gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo);
+  gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->rbo);
+  GLenum st = gl->CheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (st != GL_FRAMEBUFFER_COMPLETE) {
+    snprintf(err, cap, "framebuffer %dx%d with %d samples is not complete (status 0x%x)", r->opt.width,
+             r->opt.height, want, st);
+    return -1;
+  }
+  if (r->samples > 0) {
+    gl->GenFramebuffers(1, &r->fbo_resolve);
+    gl->GenRenderbuffers(1, &r->rbo_resolve);
+    gl->BindRenderbuffer(GL_RENDERBUFFER, r->rbo_resolve);
+    gl->RenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, r->opt.width, r->opt.height);
+    gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo_resolve);
+    gl->FramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, r->rbo_resolve);
+    st = gl->CheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (st != GL_FRAMEBUFFER_COMPLETE) {
+      snprintf(err, cap, "resolve framebuffer is not complete (status 0x%x)", st);
+      return -1;
+    }
+  }
+  return gl_check(r, "framebuffer setup", err, cap);
+}
+
+tsr_renderer *tsr_renderer_create(const tsr_options *opt, char *err, size_t cap)
+{
+  tsr_renderer *r = calloc(1, sizeof *r);
+  if (!r) {
+    snprintf(err, cap, "out of memory");
+    return NULL;
+  }
+  r->opt = *opt;
+  r->text[0].unit_per_px = r->text[1].unit_per_px = 1.0;
+  char why[512];
+  r->ctx = tsr_context_create(opt->backend, &r->gl, err, cap);
+  if (!r->ctx) {
+    free(r);
+    return NULL;
+  }
+  if (make_program(r, why, sizeof why) != 0 || make_fonts(r, why, sizeof why) != 0
+      || make_framebuffers(r, why, sizeof why) != 0) {
+    snprintf(err, cap, "backend %s: %s", tsr_backend_names[opt->backend], why);
+    tsr_renderer_destroy(r);
+    return NULL;
+  }
+  make_buffers(r);
+  snprintf(r->info, sizeof r->info, "%s | %s | msaa %d", (const char *)r->gl.GetString(GL_RENDERER),
+           (const char *)r->gl.GetString(GL_VERSION), r->samples);
+  return r;
+}
+
+void tsr_renderer_destroy(tsr_renderer *r)
+{
+  if (!r)
+    return;
+  if (r->ctx) {
+    tsr_gl *gl = &r->gl;
+    if (r->prog)
+      gl->DeleteProgram(r->prog);
+    if (r->vao[0]) {
+      gl->DeleteVertexArrays(L_COUNT, r->vao);
+      gl->DeleteBuffers(L_COUNT, r->vbo);
+    }
+    if (r->tex[0])
+      gl->DeleteTextures(2, r->tex);
+    if (r->fbo) {
+      gl->DeleteFramebuffers(1, &r->fbo);
+      gl->DeleteRenderbuffers(1, &r->rbo);
+    }
+    if (r->fbo_resolve) {
+      gl->DeleteFramebuffers(1, &r->fbo_resolve);
+      gl->DeleteRenderbuffers(1, &r->rbo_resolve);
+    }
+    tsr_context_destroy(r->ctx);
+  }
+  tsr_font_free(&r->font[0]);
+  tsr_font_free(&r->font[1]);
+  free(r->text[0].v);
+  free(r->text[1].v);
+  free(r);
+}
+
+const char *tsr_renderer_info(const tsr_renderer *r) { return r->info; }
+int tsr_renderer_samples(const tsr_renderer *r) { return r->samples; }
+
+/* Glyph quads of one text item, in pixels, into the text layer of its font. */
+static void layout_text(tsr_renderer *r, const tsv_scene *sc, const tsv_text *t)
+{
+  const int fi = t->big ? 1 : 0;
+  const tsr_font *f = &r->font[fi];
+  tsv_layer *l = &r->text[fi];
+  double x, y, size_px, rot = 0.0;
+  if (t->space == TSV_WORLD) {
+    tsv_camera_to_px(&sc->cam, t->y, t->x, &x, &y);
+    size_px = t->size / sc->cam.mpp;
+    rot = t->angle - sc->cam.up; /* text-up bearing on the screen */
+  } else {
+    x = t->x;
+    y = t->y;
+    size_px = t->size;
+  }
+  const double k = size_px / f->px;
+  double width = 0.0;
+  for (const unsigned char *p = (const unsigned char *)t->s; *p; p++)
+    width += f->g[*p].advance * k;
+  double pen = t->align == TSV_CENTER ? -0.5 * width : t->align == TSV_RIGHT ? -width : 0.0;
+  /* the baseline runs along the text's right-hand direction: screen (cos rot, -sin rot) */
+  const double ux = cos(rot), uy = -sin(rot), vx = sin(rot), vy = cos(rot);
+  const uint8_t rgba[4] = { (uint8_t)(t->color >> 24), (uint8_t)(t->color >> 16), (uint8_t)(t->color >> 8),
+                            (uint8_t)t->color };
+  for (const unsigned char *p = (const unsigned char *)t->s; *p; p++) {
+    const tsr_glyph *g = &f->g[*p];
+    if (g->w > 0 && g->h > 0) {
+      const double x0 = pen + g->left * k, x1 = x0 + g->w * k;
+      const double y1 = g->top * k, y0 = y1 - g->h * k;
+      const double cx[4] = { x0, x1, x1, x0 }, cy[4] = { y0, y0, y1, y1 };
+      const float cu[4] = { g->u0, g->u1, g->u1, g->u0 }, cv[4] = { g->v1, g->v1, g->v0, g->v0 };
+      static const int idx[6] = { 0, 1, 2, 0, 2, 3 };
+      if (l->n + 6 > l->cap) {
+        size_t cap = l->cap ? 2 * l->cap : 1024;
+        tsv_vertex *v = realloc(l->v, cap * sizeof *v);
+        if (!v) {
+          l->failed = 1;
+          return;
+        }
+        l->v = v;
+        l->cap = cap;
+      }
+      for (int i = 0; i < 6; i++) {
+        const int j = idx[i];
+        tsv_vertex *v = &l->v[l->n++];
+        v->x = (float)(x + cx[j] * ux + cy[j] * vx);
+        v->y = (float)(y + cx[j] * uy + cy[j] * vy);
+        v->u = cu[j];
+        v->v = cv[j];
+        v->d = 0.0f;
+        v->hw = TSV_FILL;
+        memcpy(v->rgba, rgba, 4);
+      }
+    }
+    pen += g->advance * k;
+  }
+}
+
+static void draw_layer(tsr_renderer *r, int slot, const tsv_layer *l, int upload, const float *xform, GLuint tex)
+{
+  tsr_gl *gl = &r->gl;
+  gl->BindVertexArray(r->vao[slot]);
+  gl->BindBuffer(GL_ARRAY_BUFFER, r->vbo[slot]);
+  if (upload)
+    gl->BufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(l->n * sizeof(tsv_vertex)), l->v,
+                   slot == L_GROUND ? GL_STATIC_DRAW : GL_STREAM_DRAW);
+  const size_t n = slot == L_GROUND ? r->ground_n : l->n;
+  if (n == 0)
+    return;
+  gl->UniformMatrix3fv(r->u_xform, 1, GL_FALSE, xform);
+  gl->BindTexture(GL_TEXTURE_2D, tex);
+  gl->DrawArrays(GL_TRIANGLES, 0, (GLsizei)n);
+}
+
+int tsr_renderer_draw(tsr_renderer *r, const tsv_scene *sc, uint8_t *rgba, char *err, size_t cap)
+{
+  tsr_gl *gl = &r->gl;
+  const int w = r->opt.width, h = r->opt.height;
+  r->text[0].n = r->text[1].n = 0;
+  r->text[0].failed = r->text[1].failed = 0;
+  for (size_t i = 0; i < sc->ntexts; i++)
+    layout_text(r, sc, &sc->texts[i]);
+  if (r->text[0].failed || r->text[1].failed) {
+    snprintf(err, cap, "out of memory laying out text");
+    return -1;
+  }
+  float cam[9], pix[9] = { 2.0f / w, 0, 0, 0, 2.0f / h, 0, -1.0f, -1.0f, 1.0f };
+  tsv_camera_matrix(&sc->cam, cam);
+
+  gl->BindFramebuffer(GL_FRAMEBUFFER, r->fbo);
+  gl->Viewport(0, 0, w, h);
+  gl->ClearColor((sc->clear >> 24 & 255) / 255.0f, (sc->clear >> 16 & 255) / 255.0f,
+                 (sc->clear >> 8 & 255) / 255.0f, 1.0f);
+  gl->Clear(GL_COLOR_BUFFER_BIT);
+  gl->Enable(GL_BLEND);
+  gl->BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  gl->UseProgram(r->prog);
+  gl->ActiveTexture(GL_TEXTURE0);
+  gl->Uniform1i(r->u_atlas, 0);
+
+  const int new_ground = sc->ground_version != r->ground_version;
+  if (new_ground) {
+    r->ground_version = sc->ground_version;
+    r->ground_n = sc->ground.n;
+  }
+  draw_layer(r, L_GROUND, &sc->ground, new_ground, cam, r->tex[0]);
+  draw_layer(r, L_BIGTEXT, &r->text[1], 1, pix, r->tex[1]);
+  draw_layer(r, L_WORLD, &sc->world, 1, cam, r->tex[0]);
+  draw_layer(r, L_SCREEN, &sc->screen, 1, pix, r->tex[0]);
+  draw_layer(r, L_TEXT, &r->text[0], 1, pix, r->tex[0]);
+  gl->BindVertexArray(0);
+
+  GLuint read = r->fbo;
+  if (r->samples > 0) {
+    gl->BindFramebuffer(GL_READ_FRAMEBUFFER, r->fbo);
+    gl->BindFramebuffer(GL_DRAW_FRAMEBUFFER, r->fbo_resolve);
+    gl->BlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    read = r->fbo_resolve;
+  }
+  gl->BindFramebuffer(GL_READ_FRAMEBUFFER, read);
+  gl->PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl->ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+  return gl_check(r, "drawing the frame", err, cap);
+}

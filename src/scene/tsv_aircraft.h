@@ -1,0 +1,53 @@
+/* tsv_aircraft.h: the aircraft at one sample, drawn to scale in world metres: silhouette, gears
+ * (nose wheel turned by delta), and at each gear the wheel heading, the contact point's velocity,
+ * the slip angle between them as a labelled arc, and the lateral tyre force as an arrow. */
+#ifndef TSV_AIRCRAFT_H
+#define TSV_AIRCRAFT_H
+
+#include "ts_model.h"
+#include "ts_outline.h"
+#include "ts_trajectory.h"
+#include "tsv_scene.h"
+
+typedef struct tsv_vector_scales {
+  double travel_s;     /* [s] velocity arrows show the distance travelled in this time */
+  double n_per_m;      /* [N/m] lateral-force arrows: this many newtons per metre of arrow */
+} tsv_vector_scales;
+
+/* Geometry of gear g at sample s, in earth axes. All angles are bearings (clockwise from north). */
+typedef struct tsv_gear_geom {
+  double north, east;        /* [m] contact point */
+  double wheel_bearing;      /* [rad] wheel heading */
+  double vel_bearing;        /* [rad] direction of the contact point's velocity */
+  double speed;              /* [m/s] */
+  double arc_from, arc_to;   /* [rad] slip arc: from the velocity direction to the wheel heading */
+  double force_bearing;      /* [rad] direction of the lateral force arrow */
+  double force_len;          /* [m] */
+  double vel_len;            /* [m] */
+} tsv_gear_geom;
+
+void tsv_gear_geometry(const ts_model *m, const ts_sample *s, ts_gear_id g, const tsv_vector_scales *vs,
+                       tsv_gear_geom *out);
+
+/* Body point (x forward of the CG, y right) to earth (north, east) at sample s. */
+void tsv_body_to_earth(const ts_sample *s, double xb, double yb, double *north, double *east);
+
+/* Silhouette and gears into l. */
+void tsv_aircraft_draw(tsv_layer *l, const ts_model *m, const ts_outline *o, const ts_sample *s);
+
+/* Gear vectors into l, slip labels (pixels of size label_px) into sc. */
+void tsv_gear_vectors_draw(tsv_scene *sc, tsv_layer *l, const ts_model *m, const ts_sample *s,
+                           const tsv_vector_scales *vs, double label_px);
+
+/* CG trail and main-gear tracks up to the time of `now`. */
+void tsv_trail_draw(tsv_layer *l, const ts_model *m, const ts_trajectory *tr, const ts_sample *now);
+
+/* Colours, shared with the legend. */
+#define TSV_COLOR_HEADING 0xffffffffu
+#define TSV_COLOR_VELOCITY 0x22d3ffffu
+#define TSV_COLOR_SLIP 0xffd83dffu
+#define TSV_COLOR_FORCE 0xff4fd8ffu
+#define TSV_COLOR_TRAIL 0xff9a1fffu
+#define TSV_COLOR_TRACK 0x9fe6ffb0u
+
+#endif

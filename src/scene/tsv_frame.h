@@ -1,0 +1,50 @@
+/* tsv_frame.h: composes the scene of each video frame from a trajectory: ground (built once),
+ * trail, aircraft, gear vectors, HUD. Reads the trajectory and the model's constant data only. */
+#ifndef TSV_FRAME_H
+#define TSV_FRAME_H
+
+#include "ts_model.h"
+#include "ts_outline.h"
+#include "ts_trajectory.h"
+#include "tsv_aircraft.h"
+#include "tsv_ground.h"
+#include "tsv_scene.h"
+
+typedef enum tsv_camera_mode { TSV_CAM_FOLLOW = 0, TSV_CAM_FOLLOW_NORTH = 1, TSV_CAM_OVERVIEW = 2 } tsv_camera_mode;
+
+/* What to draw and how; zero fields take the defaults shown. */
+typedef struct tsv_view {
+  int width, height;          /* [px] 1280 x 720 */
+  tsv_camera_mode camera;     /* follow (heading-up) */
+  double view_width;          /* [m] follow cameras: metres across the frame, 120 */
+  int apron;                  /* 0: grass around the runway, 1: apron */
+  double runway_length;       /* [m] 3000 */
+  double runway_heading;      /* [rad] runway bearing */
+  double threshold_behind;    /* [m] threshold distance behind the initial position */
+  const char *title;          /* scenario name for the HUD */
+} tsv_view;
+
+typedef struct tsv_frames {
+  tsv_view view;
+  const ts_model *model;
+  const ts_outline *outline;
+  const ts_trajectory *traj;
+  tsv_runway runway;
+  tsv_vector_scales scales;
+  double grid;                /* [m] */
+  tsv_camera overview;        /* the fixed camera of the overview mode */
+  double mpp;                 /* [m/px] of the camera in use */
+} tsv_frames;
+
+/* Prepares scales, runway and cameras for a trajectory (at least one sample). */
+void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, const ts_trajectory *tr,
+                     const tsv_view *view);
+
+/* The camera at sample s. */
+tsv_camera tsv_frames_camera(const tsv_frames *f, const ts_sample *s);
+
+/* Fills sc with the frame at time t (the ground only on the first call). Returns 0, or -1 when
+ * out of memory. */
+int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc);
+
+#endif

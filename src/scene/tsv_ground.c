@@ -1,0 +1,108 @@
+#include "tsv_ground.h"
+
+#include <math.h>
+
+#define ASPHALT 0x3b3d40ffu
+#define PAINT 0xefefe8ffu
+#define GRASS 0x5d7b48ffu
+#define APRON 0x9c9a93ffu
+
+tsv_rgba tsv_ground_clear(int apron) { return apron ? APRON : GRASS; }
+
+void tsv_runway_place(tsv_runway *rw, const ts_state *start, double heading, double behind, double length)
+{
+  rw->bearing = heading;
+  rw->length = length;
+  rw->n0 = start->x - behind * cos(heading);
+  rw->e0 = start->y - behind * sin(heading);
+  double deg = fmod(heading * 180.0 / TS_PI, 360.0);
+  if (deg < 0)
+    deg += 360.0;
+  int num = (int)floor(deg / 10.0 + 0.5) % 36;
+  rw->number = num == 0 ? 36 : num;
+}
+
+void tsv_runway_point(const tsv_runway *rw, double along, double right, double *north, double *east)
+{
+  const double c = cos(rw->bearing), s = sin(rw->bearing);
+  *north = rw->n0 + along * c - right * s;
+  *east = rw->e0 + along * s + right * c;
+}
+
+/* A painted rectangle on the runway: along a0..a1, across r0..r1 (metres), from the end `end`
+ * (0 = threshold, 1 = far end, mirrored). Layer x = east, y = north. */
+static void paint(tsv_layer *l, const tsv_runway *rw, int end, double a0, double a1, double r0, double r1, tsv_rgba c)
+{
+  if (end) {
+    double t0 = rw->length - a1, t1 = rw->length - a0;
+    a0 = t0; a1 = t1;
+    double q0 = -r1, q1 = -r0;
+    r0 = q0; r1 = q1;
+  }
+  double n[4], e[4];
+  tsv_runway_point(rw, a0, r0, &n[0], &e[0]);
+  tsv_runway_point(rw, a1, r0, &n[1], &e[1]);
+  tsv_runway_point(rw, a1, r1, &n[2], &e[2]);
+  tsv_runway_point(rw, a0, r1, &n[3], &e[3]);
+  tsv_convex_aa(l, e, n, 4, c);
+}
+
+static void end_markings(tsv_layer *l, const tsv_runway *rw, int end)
+{
+  /* threshold: 12 stripes of 30 x 1.8 m for a 45 m runway, starting 6 m in */
+  for (int i = 0; i < 6; i++) {
+    const double off = 2.7 + 3.6 * i;
+    paint(l, rw, end, 6, 36, off - 0.9, off + 0.9, PAINT);
+    paint(l, rw, end, 6, 36, -off - 0.9, -off + 0.9, PAINT);
+  }
+  /* touchdown zone: pairs of 22.5 x 3 m bars at 150 m intervals, inner edges 9 m off the centre line */
+  static const int bars[] = { 3, 2, 0, 2, 1, 1 }; /* at 150, 300, (450: aiming point), 600, 750, 900 m */
+  for (int k = 0; k < 6; k++)
+    for (int b = 0; b < bars[k]; b++) {
+      const double a = 150.0 * (k + 1), r = 9.0 + 4.5 * b;
+      paint(l, rw, end, a, a + 22.5, r, r + 3.0, PAINT);
+      paint(l, rw, end, a, a + 22.5, -r - 3.0, -r, PAINT);
+    }
+  /* aiming point: 60 x 10 m blocks from 400 m, inner edges 9 m off the centre line */
+  paint(l, rw, end, 400, 460, 9.0, 19.0, PAINT);
+  paint(l, rw, end, 400, 460, -19.0, -9.0, PAINT);
+}
+
+void tsv_ground_build(tsv_layer *l, const tsv_runway *rw, int apron, double grid, double n0, double n1, double e0,
+                      double e1)
+{
+  /* grid first, under the runway */
+  const tsv_rgba gc = apron ? 0x00000022u : 0xffffff1cu;
+  for (double e = floor(e0 / grid) * grid; e <= e1; e += grid)
+    tsv_stroke(l, e, n0, e, n1, 1.0, gc);
+  for (double n = floor(n0 / grid) * grid; n <= n1; n += grid)
+    tsv_stroke(l, e0, n, e1, n, 1.0, gc);
+
+  const double hw = 0.5 * TSV_RUNWAY_WIDTH;
+  paint(l, rw, 0, 0, rw->length, -hw, hw, ASPHALT);
+  /* edge lines 0.9 m wide, dashed centre line 30 m stripes with 20 m gaps, 0.9 m wide */
+  paint(l, rw, 0, 0, rw->length, hw - 0.9, hw, PAINT);
+  paint(l, rw, 0, 0, rw->length, -hw, -hw + 0.9, PAINT);
+  for (double a = 75.0; a + 30.0 <= rw->length - 75.0; a += 50.0)
+    paint(l, rw, 0, a, a + 30.0, -0.45, 0.45, PAINT);
+  end_markings(l, rw, 0);
+  end_markings(l, rw, 1);
+}
+
+void tsv_ground_texts(tsv_scene *sc, const tsv_runway *rw)
+{
+  const int other = (rw->number + 18 - 1) % 36 + 1;
+  double n, e;
+  tsv_runway_point(rw, 45.0, 0.0, &n, &e);   /* baseline 9 m after the threshold stripes */
+  tsv_text *t = tsv_text_add(sc, TSV_WORLD, e, n, 12.0, TSV_CENTER, PAINT, "%02d", rw->number);
+  if (t) {
+    t->angle = rw->bearing;
+    t->big = 1;
+  }
+  tsv_runway_point(rw, rw->length - 45.0, 0.0, &n, &e);
+  t = tsv_text_add(sc, TSV_WORLD, e, n, 12.0, TSV_CENTER, PAINT, "%02d", other);
+  if (t) {
+    t->angle = rw->bearing + TS_PI;
+    t->big = 1;
+  }
+}

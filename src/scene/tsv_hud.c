@@ -1,0 +1,127 @@
+#include "tsv_hud.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "tsv_camera.h"
+
+#define DEG (180.0 / TS_PI)
+#define PANEL 0x0d1117c0u
+#define TEXT 0xf0f3f6ffu
+#define DIM 0xaab4bfffu
+
+double tsv_hud_text_px(int h)
+{
+  double px = floor(h / 42.0 + 0.5);
+  return px < 7.0 ? 7.0 : px;
+}
+
+static void panel(tsv_scene *sc, double x0, double y0, double x1, double y1)
+{
+  tsv_rect(&sc->screen, x0, y0, x1, y1, PANEL);
+}
+
+static void telemetry(tsv_scene *sc, const tsv_hud_info *in, double fs)
+{
+  const ts_sample *s = in->sample;
+  const ts_model *m = in->model;
+  char lines[12][64];
+  int n = 0;
+  snprintf(lines[n++], 64, "t       %7.2f s", s->s.t);
+  snprintf(lines[n++], 64, "Vx      %7.2f m/s", s->s.vx);
+  snprintf(lines[n++], 64, "Vy      %7.3f m/s", s->s.vy);
+  snprintf(lines[n++], 64, "r       %7.2f deg/s", s->s.r * DEG);
+  snprintf(lines[n++], 64, "heading %7.1f deg", fmod(fmod(s->s.psi * DEG, 360.0) + 360.0, 360.0));
+  snprintf(lines[n++], 64, "delta   %7.1f deg", s->delta * DEG);
+  snprintf(lines[n++], 64, "thrust L %5.1f kN %4.1f %%", s->thrust_left / 1e3, 100.0 * in->throttle_left);
+  snprintf(lines[n++], 64, "thrust R %5.1f kN %4.1f %%", s->thrust_right / 1e3, 100.0 * in->throttle_right);
+  snprintf(lines[n++], 64, "mass %6.0f kg  CG %4.1f %% MAC", m->mass, 100.0 * m->cg);
+  const double lh = 1.3 * fs, pad = 0.6 * fs;
+  size_t wmax = strlen(in->scenario);
+  for (int i = 0; i < n; i++)
+    if (strlen(lines[i]) > wmax)
+      wmax = strlen(lines[i]);
+  const double w = tsv_text_width(wmax, fs) + 2 * pad;
+  const double top = sc->cam.h - pad, h = (n + 1) * lh + 2 * pad + 0.3 * fs;
+  panel(sc, pad, top - h, pad + w, top);
+  double y = top - pad - fs;
+  tsv_text *t = tsv_text_add(sc, TSV_SCREEN, 2 * pad, y, fs, TSV_LEFT, TEXT, "%s", in->scenario);
+  if (t)
+    t->big = 0;
+  y -= lh + 0.3 * fs;
+  for (int i = 0; i < n; i++, y -= lh)
+    tsv_text_add(sc, TSV_SCREEN, 2 * pad, y, fs, TSV_LEFT, i == 0 ? TEXT : DIM, "%s", lines[i]);
+}
+
+static void legend(tsv_scene *sc, const tsv_hud_info *in, double fs)
+{
+  char lines[6][64];
+  snprintf(lines[0], 64, "wheel heading");
+  snprintf(lines[1], 64, "gear velocity (travel in %g s)", in->scales.travel_s);
+  snprintf(lines[2], 64, "slip angle, deg");
+  if (in->scales.n_per_m >= 1000.0)
+    snprintf(lines[3], 64, "lateral tyre force (%g kN per m)", in->scales.n_per_m / 1e3);
+  else
+    snprintf(lines[3], 64, "lateral tyre force (%g N per m)", in->scales.n_per_m);
+  snprintf(lines[4], 64, "CG trail");
+  snprintf(lines[5], 64, "main-gear tracks");
+  static const tsv_rgba col[6] = { TSV_COLOR_HEADING, TSV_COLOR_VELOCITY, TSV_COLOR_SLIP, TSV_COLOR_FORCE,
+                                   TSV_COLOR_TRAIL, TSV_COLOR_TRACK };
+  const double lh = 1.3 * fs, pad = 0.6 * fs, sw = 2.2 * fs;
+  size_t wmax = 0;
+  for (int i = 0; i < 6; i++)
+    if (strlen(lines[i]) > wmax)
+      wmax = strlen(lines[i]);
+  const double w = sw + 0.6 * fs + tsv_text_width(wmax, fs) + 2 * pad, h = 6 * lh + 2 * pad;
+  panel(sc, pad, pad, pad + w, pad + h);
+  for (int i = 0; i < 6; i++) {
+    const double y = pad + h - pad - (i + 0.5) * lh;
+    const double x0 = 2 * pad, x1 = 2 * pad + sw;
+    if (i == 1 || i == 3)
+      tsv_arrow(&sc->screen, x0, y, x1, y, i == 1 ? 2.0 : 2.5, 0.6 * fs, col[i]);
+    else if (i == 2)
+      tsv_arc(&sc->screen, x0, y - 0.9 * fs, 1.4 * fs, 0.15, 0.75, 2.0, col[i]);
+    else
+      tsv_stroke(&sc->screen, x0, y, x1, y, i == 4 ? 3.0 : 1.5, col[i]);
+    tsv_text_add(sc, TSV_SCREEN, x1 + 0.6 * fs, y - 0.35 * fs, fs, TSV_LEFT, TEXT, "%s", lines[i]);
+  }
+}
+
+static void scale_bar(tsv_scene *sc, const tsv_hud_info *in, double fs)
+{
+  const tsv_camera *c = &sc->cam;
+  const double len_m = tsv_nice_floor(0.2 * c->mpp * c->w);
+  const double len_px = len_m / c->mpp, pad = 0.6 * fs;
+  const double x1 = c->w - 2 * pad, x0 = x1 - len_px, y = 2 * pad + 0.6 * fs;
+  char grid[48];
+  snprintf(grid, sizeof grid, "grid %g m", in->grid);
+  const double w = fmax(len_px, tsv_text_width(strlen(grid), fs)) + 2 * pad;
+  panel(sc, x1 + pad - w, pad, x1 + pad, pad + 3.6 * fs);
+  tsv_rect(&sc->screen, x0, y, x1, y + 0.35 * fs, TEXT);
+  tsv_rect(&sc->screen, x0, y, x0 + 2, y + 0.8 * fs, TEXT);
+  tsv_rect(&sc->screen, x1 - 2, y, x1, y + 0.8 * fs, TEXT);
+  tsv_text_add(sc, TSV_SCREEN, 0.5 * (x0 + x1), y + 1.0 * fs, fs, TSV_CENTER, TEXT, "%g m", len_m);
+  tsv_text_add(sc, TSV_SCREEN, x1, pad + 0.35 * fs, 0.85 * fs, TSV_RIGHT, DIM, "%s", grid);
+}
+
+static void north_arrow(tsv_scene *sc, double fs)
+{
+  const tsv_camera *c = &sc->cam;
+  const double r = 1.6 * fs, cx = c->w - 0.6 * fs - r - 0.4 * fs, cy = c->h - 0.6 * fs - r - 0.4 * fs;
+  tsv_disc(&sc->screen, cx, cy, r + 0.3 * fs, PANEL);
+  const double a = -c->up; /* screen bearing of north */
+  const double tx = cx + r * sin(a), ty = cy + r * cos(a);
+  tsv_arrow(&sc->screen, cx - 0.6 * r * sin(a), cy - 0.6 * r * cos(a), tx, ty, 2.0, 0.7 * fs, TEXT);
+  tsv_text_add(sc, TSV_SCREEN, cx - 1.25 * r * sin(a), cy - 1.25 * r * cos(a) - 0.35 * fs, 0.8 * fs, TSV_CENTER,
+               TEXT, "N");
+}
+
+void tsv_hud_draw(tsv_scene *sc, const tsv_hud_info *in)
+{
+  const double fs = tsv_hud_text_px(sc->cam.h);
+  telemetry(sc, in, fs);
+  legend(sc, in, fs);
+  scale_bar(sc, in, fs);
+  north_arrow(sc, fs);
+}

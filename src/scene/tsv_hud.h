@@ -1,0 +1,23 @@
+/* tsv_hud.h: screen-space overlays: telemetry panel, legend, scale bar and north arrow. */
+#ifndef TSV_HUD_H
+#define TSV_HUD_H
+
+#include "ts_model.h"
+#include "tsv_aircraft.h"
+#include "tsv_scene.h"
+
+typedef struct tsv_hud_info {
+  const char *scenario;
+  const ts_model *model;
+  const ts_sample *sample;
+  double throttle_left, throttle_right;   /* fractions 0..1, the scenario's settings at this time */
+  tsv_vector_scales scales;
+  double grid;                            /* [m] grid spacing */
+} tsv_hud_info;
+
+/* Text em size [px] for a frame of height h. */
+double tsv_hud_text_px(int h);
+
+void tsv_hud_draw(tsv_scene *sc, const tsv_hud_info *info);
+
+#endif

@@ -1,0 +1,89 @@
+/* tsv_scene.h: an abstract frame as lists of coloured triangles and text, for any renderer.
+ *
+ * Three layers: `ground` (static, world), `world` (per frame, world) and `screen` (per frame,
+ * pixels, origin bottom-left, y up). World coordinates are metres with x = east, y = north.
+ * Strokes are triangles, never GL lines; each vertex carries its distance across the stroke
+ * and the stroke's half width in pixels, so that a renderer can fade the edges (anti-aliasing
+ * without multisampling). Fills carry a half width of TSV_FILL. */
+#ifndef TSV_SCENE_H
+#define TSV_SCENE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "tsv_camera.h"
+
+#define TSV_FILL 1.0e4f           /* half width marking a fill (no edge fade) */
+#define TSV_MONO_ADVANCE 0.6021   /* advance of the monospace font, in ems (DejaVu Sans Mono) */
+
+typedef uint32_t tsv_rgba;        /* 0xRRGGBBAA */
+
+typedef struct tsv_vertex {
+  float x, y;                     /* world metres (east, north) or screen pixels */
+  float u, v;                     /* glyph atlas coordinates; u < 0 for solid colour */
+  float d, hw;                    /* distance across the stroke and its half width [px] */
+  uint8_t rgba[4];
+} tsv_vertex;
+
+typedef struct tsv_layer {
+  tsv_vertex *v;
+  size_t n, cap;
+  double unit_per_px;             /* metres per pixel (world layers) or 1 (screen) */
+  int failed;                     /* an allocation failed; the layer is incomplete */
+} tsv_layer;
+
+typedef enum tsv_align { TSV_LEFT = 0, TSV_CENTER = 1, TSV_RIGHT = 2 } tsv_align;
+typedef enum tsv_space { TSV_SCREEN = 0, TSV_WORLD = 1 } tsv_space;
+
+typedef struct tsv_text {
+  tsv_space space;
+  double x, y;                    /* anchor: baseline point, world (east, north) or pixels */
+  double size;                    /* em size: pixels (screen) or metres (world) */
+  double angle;                   /* [rad] world text: direction of the text's up, clockwise from north */
+  tsv_align align;
+  tsv_rgba color;
+  int big;                        /* use the large glyph atlas (world text, titles) */
+  char s[64];
+} tsv_text;
+
+typedef struct tsv_scene {
+  tsv_camera cam;
+  tsv_rgba clear;
+  tsv_layer ground, world, screen;
+  unsigned ground_version;        /* changes whenever `ground` is rebuilt, so renderers can cache it */
+  tsv_text *texts;
+  size_t ntexts, text_cap;
+  int text_failed;
+} tsv_scene;
+
+void tsv_scene_init(tsv_scene *sc);
+void tsv_scene_free(tsv_scene *sc);
+/* Empties the per-frame layers and texts (keeps their memory and the ground). */
+void tsv_scene_clear_frame(tsv_scene *sc);
+/* 1 if any list ran out of memory. */
+int tsv_scene_failed(const tsv_scene *sc);
+
+/* --- primitives; points are (x, y) in the layer's units, widths in pixels ---------------------- */
+void tsv_tri(tsv_layer *l, double x0, double y0, double x1, double y1, double x2, double y2, tsv_rgba c);
+void tsv_convex(tsv_layer *l, const double *xs, const double *ys, int n, tsv_rgba c);
+/* a convex polygon with a faded one-pixel rim, for smooth edges */
+void tsv_convex_aa(tsv_layer *l, const double *xs, const double *ys, int n, tsv_rgba c);
+void tsv_rect(tsv_layer *l, double x0, double y0, double x1, double y1, tsv_rgba c);
+void tsv_stroke(tsv_layer *l, double x0, double y0, double x1, double y1, double width_px, tsv_rgba c);
+void tsv_polyline(tsv_layer *l, const double *xs, const double *ys, int n, double width_px, tsv_rgba c);
+void tsv_arrow(tsv_layer *l, double x0, double y0, double x1, double y1, double width_px, double head_px, tsv_rgba c);
+/* arc of radius r about (cx, cy) from bearing a0 to a1 [rad, clockwise from +y] */
+void tsv_arc(tsv_layer *l, double cx, double cy, double r, double a0, double a1, double width_px, tsv_rgba c);
+void tsv_disc(tsv_layer *l, double cx, double cy, double r, tsv_rgba c);
+
+tsv_text *tsv_text_add(tsv_scene *sc, tsv_space space, double x, double y, double size, tsv_align align,
+                       tsv_rgba c, const char *fmt, ...)
+#if defined(__GNUC__)
+  __attribute__((format(printf, 8, 9)))
+#endif
+  ;
+
+/* Width of a monospace text of n characters at em size `size`. */
+double tsv_text_width(size_t n, double size);
+
+#endif
