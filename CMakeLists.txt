@@ -131,3 +131,10 @@ if(TAXISIM_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Benchmarks print figures; they are not tests (bench/README in the README's performance section).
+add_executable(bench_render bench/bench_render.c)
+target_link_libraries(bench_render PRIVATE ts_core tsc_scenario tsv_scene tsr_render tso_output)
+target_compile_definitions(bench_render PRIVATE BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(bench_render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+taxisim_target_defaults(bench_render)

@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "tsr_font.h"
 #include "tsv_hud.h"
@@ -29,7 +30,21 @@ struct tsr_renderer {
   size_t ground_n;
   tsv_layer text[2];          /* glyph quads built per frame, in pixels */
   char info[256];
+  double draw_s, read_s;      /* timing of the last frame */
 };
+
+static double now_s(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+void tsr_renderer_last_timing(const tsr_renderer *r, double *draw_s, double *read_s)
+{
+  *draw_s = r->draw_s;
+  *read_s = r->read_s;
+}
 
 static int gl_check(tsr_renderer *r, const char *where, char *err, size_t cap)
 {
@@ -307,6 +322,7 @@ int tsr_renderer_draw(tsr_renderer *r, const tsv_scene *sc, uint8_t *rgba, char 
 {
   tsr_gl *gl = &r->gl;
   const int w = r->opt.width, h = r->opt.height;
+  const double t0 = now_s();
   r->text[0].n = r->text[1].n = 0;
   r->text[0].failed = r->text[1].failed = 0;
   for (size_t i = 0; i < sc->ntexts; i++)
@@ -340,6 +356,8 @@ int tsr_renderer_draw(tsr_renderer *r, const tsv_scene *sc, uint8_t *rgba, char 
   draw_layer(r, L_SCREEN, &sc->screen, 1, pix, r->tex[0]);
   draw_layer(r, L_TEXT, &r->text[0], 1, pix, r->tex[0]);
   gl->BindVertexArray(0);
+  gl->Finish();
+  const double t1 = now_s();
 
   GLuint read = r->fbo;
   if (r->samples > 0) {
@@ -351,5 +369,7 @@ int tsr_renderer_draw(tsr_renderer *r, const tsv_scene *sc, uint8_t *rgba, char 
   gl->BindFramebuffer(GL_READ_FRAMEBUFFER, read);
   gl->PixelStorei(GL_PACK_ALIGNMENT, 1);
   gl->ReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+  r->draw_s = t1 - t0;
+  r->read_s = now_s() - t1;
   return gl_check(r, "drawing the frame", err, cap);
 }

@@ -30,4 +30,7 @@ int tsr_renderer_draw(tsr_renderer *r, const tsv_scene *sc, uint8_t *rgba, char 
 const char *tsr_renderer_info(const tsr_renderer *r);
 int tsr_renderer_samples(const tsr_renderer *r);
 
+/* Wall time of the last tsr_renderer_draw [s]: drawing up to a glFinish, then resolve + readback. */
+void tsr_renderer_last_timing(const tsr_renderer *r, double *draw_s, double *read_s);
+
 #endif
