@@ -10,7 +10,8 @@
 #include "tsv_hud.h"
 
 extern const char tsr_shader_scene_vert[];
-extern const char tsr_shader_scene_frag[];
+extern const char tsr_shader_solid_frag[];
+extern const char tsr_shader_text_frag[];
 
 #define FONT_FAMILY "DejaVu Sans Mono"
 #define BIG_PX 64
@@ -21,8 +22,8 @@ struct tsr_renderer {
   tsr_options opt;
   tsr_context *ctx;
   tsr_gl gl;
-  GLuint prog, vao[L_COUNT], vbo[L_COUNT], tex[2];
-  GLint u_xform, u_atlas;
+  GLuint prog[2], vao[L_COUNT], vbo[L_COUNT], tex[2];   /* programs: solid, text */
+  GLint u_xform[2], u_atlas;
   GLuint fbo, rbo, fbo_resolve, rbo_resolve;
   int samples;
   tsr_font font[2];           /* screen text, big (world) text */
@@ -73,33 +74,41 @@ static GLuint compile(tsr_renderer *r, GLenum type, const char *src, char *err, 
   return s;
 }
 
-static int make_program(tsr_renderer *r, char *err, size_t cap)
+static int link(tsr_renderer *r, int which, const char *frag_src, char *err, size_t cap)
 {
   tsr_gl *gl = &r->gl;
   GLuint vs = compile(r, GL_VERTEX_SHADER, tsr_shader_scene_vert, err, cap);
   if (!vs)
     return -1;
-  GLuint fs = compile(r, GL_FRAGMENT_SHADER, tsr_shader_scene_frag, err, cap);
+  GLuint fs = compile(r, GL_FRAGMENT_SHADER, frag_src, err, cap);
   if (!fs) {
     gl->DeleteShader(vs);
     return -1;
   }
-  r->prog = gl->CreateProgram();
-  gl->AttachShader(r->prog, vs);
-  gl->AttachShader(r->prog, fs);
-  gl->LinkProgram(r->prog);
+  GLuint p = gl->CreateProgram();
+  r->prog[which] = p;
+  gl->AttachShader(p, vs);
+  gl->AttachShader(p, fs);
+  gl->LinkProgram(p);
   gl->DeleteShader(vs);
   gl->DeleteShader(fs);
   GLint ok = 0;
-  gl->GetProgramiv(r->prog, GL_LINK_STATUS, &ok);
+  gl->GetProgramiv(p, GL_LINK_STATUS, &ok);
   if (!ok) {
     char log[512] = "";
-    gl->GetProgramInfoLog(r->prog, sizeof log, NULL, log);
+    gl->GetProgramInfoLog(p, sizeof log, NULL, log);
     snprintf(err, cap, "shader program does not link: %s", log);
     return -1;
   }
-  r->u_xform = gl->GetUniformLocation(r->prog, "u_xform");
-  r->u_atlas = gl->GetUniformLocation(r->prog, "u_atlas");
+  r->u_xform[which] = gl->GetUniformLocation(p, "u_xform");
+  return 0;
+}
+
+static int make_program(tsr_renderer *r, char *err, size_t cap)
+{
+  if (link(r, 0, tsr_shader_solid_frag, err, cap) != 0 || link(r, 1, tsr_shader_text_frag, err, cap) != 0)
+    return -1;
+  r->u_atlas = r->gl.GetUniformLocation(r->prog[1], "u_atlas");
   return 0;
 }
 
@@ -215,8 +224,9 @@ void tsr_renderer_destroy(tsr_renderer *r)
     return;
   if (r->ctx) {
     tsr_gl *gl = &r->gl;
-    if (r->prog)
-      gl->DeleteProgram(r->prog);
+    for (int i = 0; i < 2; i++)
+      if (r->prog[i])
+        gl->DeleteProgram(r->prog[i]);
     if (r->vao[0]) {
       gl->DeleteVertexArrays(L_COUNT, r->vao);
       gl->DeleteBuffers(L_COUNT, r->vbo);
@@ -305,6 +315,7 @@ static void layout_text(tsr_renderer *r, const tsv_scene *sc, const tsv_text *t)
 static void draw_layer(tsr_renderer *r, int slot, const tsv_layer *l, int upload, const float *xform, GLuint tex)
 {
   tsr_gl *gl = &r->gl;
+  const int text = slot == L_BIGTEXT || slot == L_TEXT;
   gl->BindVertexArray(r->vao[slot]);
   gl->BindBuffer(GL_ARRAY_BUFFER, r->vbo[slot]);
   if (upload)
@@ -313,8 +324,10 @@ static void draw_layer(tsr_renderer *r, int slot, const tsv_layer *l, int upload
   const size_t n = slot == L_GROUND ? r->ground_n : l->n;
   if (n == 0)
     return;
-  gl->UniformMatrix3fv(r->u_xform, 1, GL_FALSE, xform);
-  gl->BindTexture(GL_TEXTURE_2D, tex);
+  gl->UseProgram(r->prog[text]);
+  gl->UniformMatrix3fv(r->u_xform[text], 1, GL_FALSE, xform);
+  if (text)
+    gl->BindTexture(GL_TEXTURE_2D, tex);
   gl->DrawArrays(GL_TRIANGLES, 0, (GLsizei)n);
 }
 
@@ -341,7 +354,7 @@ int tsr_renderer_draw(tsr_renderer *r, const tsv_scene *sc, uint8_t *rgba, char 
   gl->Clear(GL_COLOR_BUFFER_BIT);
   gl->Enable(GL_BLEND);
   gl->BlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  gl->UseProgram(r->prog);
+  gl->UseProgram(r->prog[1]);
   gl->ActiveTexture(GL_TEXTURE0);
   gl->Uniform1i(r->u_atlas, 0);
 
