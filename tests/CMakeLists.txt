@@ -10,14 +10,19 @@ taxisim_target_defaults(tt_support)
 # One test program per module: tests/test_<module>.c
 function(taxisim_unit_test module)
   add_executable(test_${module} test_${module}.c)
-  target_link_libraries(test_${module} PRIVATE tt_support tso_output ts_core tsc_scenario)
-  target_compile_definitions(test_${module} PRIVATE TT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(test_${module} PRIVATE tt_support tso_output ts_core tsc_scenario tsv_scene tsr_render)
+  target_compile_definitions(test_${module} PRIVATE TT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                    TT_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   taxisim_target_defaults(test_${module})
   add_test(NAME ${module} COMMAND test_${module})
 endfunction()
 
-foreach(m ts_atmosphere ts_thrust ts_tyre ts_gear ts_schedule ts_dynamics ts_sim ts_stats
-          tsc_value tsc_ini tsc_assets tsc_aircraft tsc_scenario tso_file tso_csv tso_summary paper_cases)
+foreach(m ts_atmosphere ts_thrust ts_tyre ts_gear ts_schedule ts_dynamics ts_sim ts_stats ts_trajectory
+          tsc_value tsc_ini tsc_assets tsc_aircraft tsc_scenario tsc_outline
+          tsv_scene tsv_camera tsv_ground tsv_aircraft tsv_hud tsv_frame
+          tsr_context tsr_font tsr_renderer
+          tso_file tso_csv tso_summary tso_png tso_frames
+          paper_cases render_golden)
   taxisim_unit_test(${m})
 endforeach()
 

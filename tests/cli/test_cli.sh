@@ -84,5 +84,58 @@ fi
 # assets: an explicit directory without the aircraft is reported with the places searched
 expect_status "assets flag" 0 "$bin" simulate "$src/scenarios/takeoff_validation.ini" --assets "$src/assets" -o "$tmp/t.csv"
 
+# ---- taxisim run -------------------------------------------------------------------------------
+lc="$src/scenarios/lane_change_heavy_fwd.ini"
+expect_status "help run" 0 "$bin" help run
+grep -q 'taxisim run SCENARIO' "$tmp/out"; check "help run text" $?
+
+# bad render settings: exit 2 before anything is written
+for bad in "--width 15" "--height 7681" "--width 12.5" "--fps 0" "--fps 241" "--camera sideways" "--png-level 10" \
+           "--start 5 --end 2" "--end 31" "--backend glx" "--view-width 3"; do
+  # shellcheck disable=SC2086
+  expect_status "run $bad" 2 "$bin" run "$lc" -o "$tmp/badrun" $bad --quiet
+  [ ! -e "$tmp/badrun" ]; check "nothing written for $bad" $?
+done
+expect_status "run unknown camera" 2 "$bin" run "$lc" -o "$tmp/badrun" --camera sideways --quiet
+expect_stderr "camera message" "unknown camera; use follow, follow_north or overview"
+expect_status "run bad width" 2 "$bin" run "$lc" -o "$tmp/badrun" --width 15 --quiet
+expect_stderr "width message" "--width 15: the frame width in pixels must be a whole number from 16 to 7680"
+printf '[scenario]\nname = r\nduration = 2\n[aircraft]\ntype = a319\nmass = 60000\ncg = 25\n[controls]\nthrust = 10\n[render]\nwidth = 8000\n' >"$tmp/badrender.ini"
+expect_status "scenario render width" 2 "$bin" run "$tmp/badrender.ini" -o "$tmp/badrun" --quiet
+expect_stderr "scenario render width message" "badrender.ini:11: [render] width = 8000: frame size out of range; allowed 16 to 7680 px"
+[ ! -e "$tmp/badrun" ]; check "nothing written for a bad [render] section" $?
+expect_status "bad backend variable" 2 env TAXISIM_GL_BACKEND=glide "$bin" run "$lc" -o "$tmp/badrun" --quiet
+expect_stderr "bad backend variable message" "TAXISIM_GL_BACKEND=glide is not a backend"
+
+# a GL context that cannot be created: exit 1, naming the backend and why
+expect_status "no GL context" 1 env GALLIUM_DRIVER=zink "$bin" run "$lc" -o "$tmp/noctx" --end 0.1 --quiet
+expect_stderr "no GL context message" "backend osmesa: GALLIUM_DRIVER=zink"
+
+# frames: (end - start) x fps + 1, valid PNGs, byte-identical across runs, thread counts and backends
+expect_status "run short" 0 "$bin" run "$lc" -o "$tmp/r1" --width 320 --height 180 --fps 10 --start 6 --end 8 --quiet
+[ "$(ls "$tmp/r1/lane_change_heavy_fwd/frames" | wc -l)" -eq 21 ]; check "21 frames for 2 s at 10 fps" $?
+[ -s "$tmp/r1/lane_change_heavy_fwd/trajectory.csv" ] && [ -s "$tmp/r1/lane_change_heavy_fwd/summary.json" ]
+check "run writes trajectory and summary" $?
+pngcheck -q "$tmp/r1/lane_change_heavy_fwd/frames/"*.png >/dev/null; check "pngcheck accepts every frame" $?
+expect_status "run again, 1 thread" 0 "$bin" run "$lc" -o "$tmp/r2" --width 320 --height 180 --fps 10 --start 6 --end 8 --threads 1 --quiet
+expect_status "run again, egl" 0 "$bin" run "$lc" -o "$tmp/r3" --width 320 --height 180 --fps 10 --start 6 --end 8 --threads 3 --backend egl --quiet
+diff -r "$tmp/r1/lane_change_heavy_fwd/frames" "$tmp/r2/lane_change_heavy_fwd/frames" >/dev/null
+check "frames byte-identical across runs and thread counts" $?
+diff -r "$tmp/r1/lane_change_heavy_fwd/frames" "$tmp/r3/lane_change_heavy_fwd/frames" >/dev/null
+check "frames byte-identical across backends" $?
+cmp -s "$tmp/r1/lane_change_heavy_fwd/trajectory.csv" "$tmp/a.csv"; check "run's CSV equals simulate's" $?
+
+# the whole maneuver: duration x fps + 1 frames; a shorter rerun leaves no stale frames behind
+expect_status "run full length" 0 "$bin" run "$lc" -o "$tmp/full" --width 64 --height 36 --quiet
+[ "$(ls "$tmp/full/lane_change_heavy_fwd/frames" | wc -l)" -eq 901 ]; check "901 frames for 30 s at 30 fps" $?
+expect_status "rerun shorter" 0 "$bin" run "$lc" -o "$tmp/full" --width 64 --height 36 --end 1 --quiet
+[ "$(ls "$tmp/full/lane_change_heavy_fwd/frames" | wc -l)" -eq 31 ]; check "no stale frames after a shorter rerun" $?
+
+# several scenarios in one command; an unwritable output folder fails with exit 1
+expect_status "two scenarios" 0 "$bin" run "$lc" "$src/scenarios/takeoff_validation.ini" -o "$tmp/two" --width 64 --height 36 --end 0.5 --quiet
+[ -d "$tmp/two/takeoff_validation/frames" ] && [ -d "$tmp/two/lane_change_heavy_fwd/frames" ]; check "one folder per scenario" $?
+expect_status "unwritable run folder" 1 "$bin" run "$lc" -o /proc/taxisim --end 0.1 --quiet
+expect_stderr "unwritable run folder message" "/proc/taxisim: cannot create the folder"
+
 echo "cli: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

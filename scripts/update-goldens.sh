@@ -1,0 +1,9 @@
+#!/bin/sh
+# Regenerates the golden frames under tests/golden/ on purpose: after a deliberate change to the
+# renderer, the scene or a paper scenario, or on a new Mesa version. Review before committing:
+#   git diff --stat tests/golden/ ; look at the changed PNGs ; then commit them with the change.
+set -eu
+cd "$(dirname "$0")/.."
+scripts/setup.sh build-test -DTAXISIM_WERROR=ON
+TAXISIM_UPDATE_GOLDENS=1 build-test/tests/test_render_golden
+git status --short tests/golden/ || true

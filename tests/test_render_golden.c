@@ -1,0 +1,247 @@
+/* Golden frames: chosen times of two paper scenarios rendered at 320x180 and compared pixel by
+ * pixel with tests/golden/<scenario>/<tag>.png (or an accepted alternate <tag>_1.png, _2.png ...).
+ *
+ * Tolerance: a pixel differs when any channel is off by more than 24 of 255; a frame passes with
+ * at most 0.05 % of its pixels differing (28 of 57 600). On the machine that made the goldens the
+ * count is 0; the margin is for the few edge pixels llvmpipe moves on a CPU with other vector
+ * features (shared/reference/machine-baselines.md section 2).
+ *
+ * On failure the actual frame and a diff image (reference in grey, differing pixels red) are left
+ * under the build tree and their paths printed. Regenerate on purpose with
+ *   scripts/update-goldens.sh        (TAXISIM_UPDATE_GOLDENS=1 build-test/tests/test_render_golden)
+ * and review the changed PNGs in the diff before committing them (README, "Golden frames"). */
+#include "tt.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <gsl/gsl_errno.h>
+
+#include "ts_sim.h"
+#include "ts_trajectory.h"
+#include "tsc_outline.h"
+#include "tsc_scenario.h"
+#include "tso_file.h"
+#include "tso_png.h"
+#include "tsr_renderer.h"
+#include "tsv_frame.h"
+
+#ifndef TT_BINARY_DIR
+#error "TT_BINARY_DIR must name the build tree"
+#endif
+
+enum { W = 320, H = 180, CHANNEL_TOL = 24 };
+#define MAX_DIFF_FRACTION 0.0005
+
+typedef struct golden_case {
+  const char *scenario;
+  tsv_camera_mode camera;
+  double t;
+  const char *tag;
+} golden_case;
+
+static const golden_case cases[] = {
+  { "lane_change_heavy_fwd", TSV_CAM_FOLLOW, 0.0, "follow_t00" },
+  { "lane_change_heavy_fwd", TSV_CAM_FOLLOW, 7.0, "follow_t07" },
+  { "lane_change_heavy_fwd", TSV_CAM_FOLLOW, 14.0, "follow_t14" },
+  { "lane_change_heavy_fwd", TSV_CAM_FOLLOW_NORTH, 7.0, "follow_north_t07" },
+  { "lane_change_heavy_fwd", TSV_CAM_OVERVIEW, 20.0, "overview_t20" },
+  { "takeoff_validation", TSV_CAM_FOLLOW, 15.0, "follow_t15" },
+  { "takeoff_validation", TSV_CAM_OVERVIEW, 30.0, "overview_t30" },
+};
+
+static int updating(void) { return getenv("TAXISIM_UPDATE_GOLDENS") && strcmp(getenv("TAXISIM_UPDATE_GOLDENS"), "1") == 0; }
+
+static void mkdirs(const char *path)
+{
+  char buf[1024];
+  snprintf(buf, sizeof buf, "%s", path);
+  for (char *p = buf + 1; *p; p++)
+    if (*p == '/') {
+      *p = '\0';
+      mkdir(buf, 0755);
+      *p = '/';
+    }
+  mkdir(buf, 0755);
+}
+
+/* Renders one case into rgba (bottom-up); returns the renderer description. */
+static const char *render_case(const golden_case *c, tsr_backend backend, uint8_t *rgba)
+{
+  static char info[256];
+  static tsc_scenario sc;
+  char rel[128], err[600];
+  snprintf(rel, sizeof rel, "scenarios/%s.ini", c->scenario);
+  tsc_error e;
+  if (tsc_scenario_load(tt_source(rel), NULL, &sc, &e) != 0)
+    fail_msg("%s", e.msg);
+  ts_outline o;
+  if (tsc_outline_load(tt_source("assets/aircraft/a319_outline.ini"), &o, &e) != 0)
+    fail_msg("%s", e.msg);
+  ts_trajectory tr = { 0 };
+  ts_sim sim;
+  ts_sim_init(&sim, &sc.model);
+  ts_sample s;
+  while (ts_sim_next(&sim, &s) == TS_SIM_SAMPLE)
+    ts_trajectory_push(&tr, &s);
+  ts_sim_free(&sim);
+  tsv_view v = { 0 };
+  v.width = W;
+  v.height = H;
+  v.camera = c->camera;
+  v.view_width = sc.render.view_width;
+  v.runway_length = sc.render.runway_length;
+  v.runway_heading = sc.render.runway_heading;
+  v.threshold_behind = sc.render.threshold_behind;
+  v.apron = sc.render.surroundings == TSC_SURROUND_APRON;
+  v.title = sc.name;
+  tsv_frames f;
+  tsv_frames_init(&f, &sc.model, &o, &tr, &v);
+  tsv_scene scene;
+  tsv_scene_init(&scene);
+  assert_int_equal(tsv_frames_build(&f, c->t, &scene), 0);
+  tsr_options ro = { W, H, backend, 0, 0 };
+  tsr_renderer *r = tsr_renderer_create(&ro, err, sizeof err);
+  if (!r)
+    fail_msg("%s", err);
+  if (tsr_renderer_draw(r, &scene, rgba, err, sizeof err) != 0)
+    fail_msg("%s", err);
+  snprintf(info, sizeof info, "%s", tsr_renderer_info(r));
+  tsr_renderer_destroy(r);
+  tsv_scene_free(&scene);
+  ts_trajectory_free(&tr);
+  return info;
+}
+
+/* Differing pixels between a bottom-up frame and a top-down reference. */
+static long count_diff(const uint8_t *frame, const uint8_t *ref, uint8_t *diff_img)
+{
+  long n = 0;
+  for (int y = 0; y < H; y++)
+    for (int x = 0; x < W; x++) {
+      const uint8_t *a = frame + ((size_t)(H - 1 - y) * W + x) * 4, *b = ref + ((size_t)y * W + x) * 4;
+      int d = 0;
+      for (int k = 0; k < 3; k++)
+        d = abs(a[k] - b[k]) > d ? abs(a[k] - b[k]) : d;
+      uint8_t *o = diff_img + ((size_t)(H - 1 - y) * W + x) * 4; /* diff image, bottom-up like frames */
+      const uint8_t grey = (uint8_t)(160 + (b[0] + b[1] + b[2]) / 12);
+      if (d > CHANNEL_TOL) {
+        n++;
+        o[0] = 230; o[1] = 20; o[2] = 20;
+      } else {
+        o[0] = o[1] = o[2] = grey;
+      }
+      o[3] = 255;
+    }
+  return n;
+}
+
+static void golden_frames(void **st)
+{
+  (void)st;
+  static uint8_t frame[W * H * 4], diff_img[W * H * 4];
+  const char *info = NULL;
+  int failures = 0;
+  char err[600];
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+    const golden_case *c = &cases[i];
+    info = render_case(c, TSR_BACKEND_OSMESA, frame);
+    char dir[1024], path[1200];
+    snprintf(dir, sizeof dir, "%s/tests/golden/%s", TT_SOURCE_DIR, c->scenario);
+    if (updating()) {
+      mkdirs(dir);
+      snprintf(path, sizeof path, "%s/%s.png", dir, c->tag);
+      if (tso_png_write(path, frame, W, H, 9, NULL, 0, err, sizeof err) != 0)
+        fail_msg("%s", err);
+      printf("  wrote %s\n", path);
+      continue;
+    }
+    long best = -1;
+    char used[1200] = "";
+    for (int alt = 0; alt < 10; alt++) {
+      if (alt == 0)
+        snprintf(path, sizeof path, "%s/%s.png", dir, c->tag);
+      else
+        snprintf(path, sizeof path, "%s/%s_%d.png", dir, c->tag, alt);
+      if (access(path, R_OK) != 0) {
+        if (alt == 0)
+          fail_msg("no golden %s; create it with scripts/update-goldens.sh", path);
+        break;
+      }
+      uint8_t *ref;
+      int w, h;
+      if (tso_png_read(path, &ref, &w, &h, err, sizeof err) != 0)
+        fail_msg("%s", err);
+      if (w != W || h != H)
+        fail_msg("%s is %dx%d, not %dx%d", path, w, h, W, H);
+      const long n = count_diff(frame, ref, diff_img);
+      free(ref);
+      if (best < 0 || n < best) {
+        best = n;
+        snprintf(used, sizeof used, "%s", path);
+      }
+      if (n == 0)
+        break;
+    }
+    const long allowed = (long)(MAX_DIFF_FRACTION * W * H);
+    printf("  %-22s %-17s %4ld differing pixels (allowed %ld) against %s\n", c->scenario, c->tag, best, allowed,
+           strrchr(used, '/') + 1);
+    if (best > allowed) {
+      char out[1024], a[1200], d[1200];
+      snprintf(out, sizeof out, "%s/golden-actual/%s", TT_BINARY_DIR, c->scenario);
+      mkdirs(out);
+      snprintf(a, sizeof a, "%s/%s.png", out, c->tag);
+      snprintf(d, sizeof d, "%s/%s-diff.png", out, c->tag);
+      tso_png_write(a, frame, W, H, 6, NULL, 0, err, sizeof err);
+      uint8_t *ref;
+      int w, h;
+      tso_png_read(used, &ref, &w, &h, err, sizeof err);
+      count_diff(frame, ref, diff_img);
+      free(ref);
+      tso_png_write(d, diff_img, W, H, 6, NULL, 0, err, sizeof err);
+      printf("  FAILED: actual %s\n          diff   %s\n", a, d);
+      failures++;
+    }
+  }
+  if (updating()) {
+    char path[1024];
+    snprintf(path, sizeof path, "%s/tests/golden/metadata.json", TT_SOURCE_DIR);
+    tso_file f;
+    if (tso_file_open(&f, path, err, sizeof err) != 0)
+      fail_msg("%s", err);
+    fprintf(f.f, "{\n  \"renderer\": \"%s\",\n  \"backend\": \"osmesa\",\n  \"size\": \"%dx%d\",\n"
+                 "  \"msaa\": 0,\n  \"font\": \"DejaVu Sans Mono (fonts-dejavu-core)\",\n"
+                 "  \"png_level\": 9,\n  \"tolerance\": \"channel > %d counts; at most %.2f %% of pixels\"\n}\n",
+            info, W, H, CHANNEL_TOL, 100 * MAX_DIFF_FRACTION);
+    if (tso_file_commit(&f, err, sizeof err) != 0)
+      fail_msg("%s", err);
+    printf("  wrote %s\n", path);
+  }
+  assert_int_equal(failures, 0);
+}
+
+static void egl_renders_the_same_frame(void **st)
+{
+  (void)st;
+  static uint8_t a[W * H * 4], b[W * H * 4];
+  render_case(&cases[1], TSR_BACKEND_OSMESA, a);
+  render_case(&cases[1], TSR_BACKEND_EGL, b);
+  assert_memory_equal(a, b, sizeof a);
+  render_case(&cases[1], TSR_BACKEND_OSMESA, b);   /* and the same again */
+  assert_memory_equal(a, b, sizeof a);
+}
+
+int main(void)
+{
+  gsl_set_error_handler_off();
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(golden_frames),
+    cmocka_unit_test(egl_renders_the_same_frame),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,137 @@
+/* The aircraft scene against the model's geometry: gear positions in world space, the slip arc
+ * equal to the sample's alpha, vectors to their stated scales, silhouette to scale. */
+#include "tt.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+#include "tsc_outline.h"
+#include "tsv_aircraft.h"
+
+static ts_model m;
+static ts_sample s;
+
+static void known_state(void)
+{
+  tt_a319(&m, 62400, 21);
+  s = (ts_sample){ 0 };
+  s.s = (ts_state){ 3.0, 100.0, 20.0, 30 * TT_DEG, 10.0, -0.3, 0.15 };
+  s.delta = 10 * TT_DEG;
+  s.alpha[TS_GEAR_NOSE] = 3.7 * TT_DEG;
+  s.alpha[TS_GEAR_LEFT] = 2.4 * TT_DEG;
+  s.alpha[TS_GEAR_RIGHT] = 2.6 * TT_DEG;
+  s.fy[TS_GEAR_NOSE] = 20e3;
+  s.fy[TS_GEAR_LEFT] = -50e3;
+  s.fy[TS_GEAR_RIGHT] = 60e3;
+}
+
+static void gears_sit_at_their_body_positions(void **st)
+{
+  (void)st;
+  known_state();
+  const tsv_vector_scales vs = { 0.5, 10e3 };
+  const double c = cos(s.s.psi), sn = sin(s.s.psi);
+  const double body[3][2] = { { m.lxn, 0 }, { -m.lxm, -m.lym }, { -m.lxm, m.lym } };
+  for (int g = 0; g < 3; g++) {
+    tsv_gear_geom q;
+    tsv_gear_geometry(&m, &s, (ts_gear_id)g, &vs, &q);
+    assert_near(q.north, 100.0 + body[g][0] * c - body[g][1] * sn, 1e-12);
+    assert_near(q.east, 20.0 + body[g][0] * sn + body[g][1] * c, 1e-12);
+  }
+  /* nose gear ahead of the CG by lxN along the heading; mains lyM either side */
+  tsv_gear_geom n, l, r;
+  tsv_gear_geometry(&m, &s, TS_GEAR_NOSE, &vs, &n);
+  tsv_gear_geometry(&m, &s, TS_GEAR_LEFT, &vs, &l);
+  tsv_gear_geometry(&m, &s, TS_GEAR_RIGHT, &vs, &r);
+  assert_near(hypot(l.north - r.north, l.east - r.east), 7.59, 1e-12);
+  assert_near(hypot(n.north - 0.5 * (l.north + r.north), n.east - 0.5 * (l.east + r.east)), 11.04, 1e-12);
+}
+
+static void vectors_follow_the_sample(void **st)
+{
+  (void)st;
+  known_state();
+  const tsv_vector_scales vs = { 0.5, 10e3 };
+  for (int g = 0; g < 3; g++) {
+    tsv_gear_geom q;
+    tsv_gear_geometry(&m, &s, (ts_gear_id)g, &vs, &q);
+    /* the slip arc spans exactly the sample's alpha, ending on the wheel heading */
+    assert_near(q.arc_to - q.arc_from, s.alpha[g], 1e-12);
+    assert_near(q.arc_to, s.s.psi + (g == 0 ? s.delta : 0.0), 1e-12);
+    /* the velocity arrow: contact-point speed times the travel time */
+    const double px = g == 0 ? m.lxn : -m.lxm, py = g == 0 ? 0 : g == 1 ? -m.lym : m.lym;
+    const double u = s.s.vx - s.s.r * py, v = s.s.vy + s.s.r * px;
+    assert_near(q.speed, hypot(u, v), 1e-12);
+    assert_near(q.vel_len, 0.5 * hypot(u, v), 1e-12);
+    assert_near(q.vel_bearing, s.s.psi + atan2(v, u), 1e-12);
+    /* the force arrow: |Fy| / (N per m), perpendicular to the wheel, to its right for Fy > 0 */
+    assert_near(q.force_len, fabs(s.fy[g]) / 10e3, 1e-12);
+    assert_near(q.force_bearing - q.arc_to, s.fy[g] > 0 ? TS_PI / 2 : -TS_PI / 2, 1e-12);
+  }
+}
+
+static void silhouette_is_to_scale(void **st)
+{
+  (void)st;
+  ts_outline o;
+  tsc_error err;
+  if (tsc_outline_load(tt_source("assets/aircraft/a319_outline.ini"), &o, &err) != 0)
+    fail_msg("%s", err.msg);
+  double length, span;
+  ts_outline_extent(&o, &length, &span);
+  assert_near(length, 33.84, 1e-9);   /* paper Table I */
+  assert_near(span, 34.10, 1e-9);
+  /* drawn: the extent of the silhouette's vertices in body axes equals the same numbers */
+  known_state();
+  s.s.psi = 0.0;
+  tsv_layer l = { 0 };
+  l.unit_per_px = 0.05;
+  tsv_aircraft_draw(&l, &m, &o, &s);
+  double n0 = 1e9, n1 = -1e9, e0 = 1e9, e1 = -1e9;
+  for (size_t i = 0; i < l.n; i++)
+    if (l.v[i].hw >= TSV_FILL) {   /* the fills, not the 1 px outline strokes */
+      n0 = fmin(n0, l.v[i].y); n1 = fmax(n1, l.v[i].y);
+      e0 = fmin(e0, l.v[i].x); e1 = fmax(e1, l.v[i].x);
+    }
+  assert_near(n1 - n0, 33.84, 1e-4);
+  assert_near(e1 - e0, 34.10, 1e-4);
+  /* the main gear is drawn where the model puts it: 2.52 m aft of the LEMAC */
+  assert_near(o.lemac_from_nose + m.ac.mlg_aft_lemac - (o.lemac_from_nose + m.cg * m.ac.mac), m.lxm, 1e-12);
+  free(l.v);
+}
+
+static void trail_ends_at_the_aircraft(void **st)
+{
+  (void)st;
+  tt_a319(&m, 62400, 21);
+  ts_trajectory tr = { 0 };
+  for (int i = 0; i <= 100; i++) {
+    ts_sample p = { 0 };
+    p.s.t = i * 0.1;
+    p.s.x = i * 1.0;
+    ts_trajectory_push(&tr, &p);
+  }
+  ts_sample now;
+  ts_trajectory_at(&tr, 5.05, &now);
+  tsv_layer l = { 0 };
+  l.unit_per_px = 0.1;
+  tsv_trail_draw(&l, &m, &tr, &now);
+  double nmax = -1e9;
+  for (size_t i = 0; i < l.n; i++)
+    if (l.v[i].rgba[0] == 0xff && l.v[i].rgba[1] == 0x9a) /* trail colour */
+      nmax = fmax(nmax, l.v[i].y);
+  assert_near(nmax, 50.5, 1e-4);
+  free(l.v);
+  ts_trajectory_free(&tr);
+}
+
+int main(void)
+{
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(gears_sit_at_their_body_positions),
+    cmocka_unit_test(vectors_follow_the_sample),
+    cmocka_unit_test(silhouette_is_to_scale),
+    cmocka_unit_test(trail_ends_at_the_aircraft),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,106 @@
+/* Frame composition: cameras and completeness of a frame's scene. */
+#include "tt.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "tsc_outline.h"
+#include "tsv_frame.h"
+
+static ts_model m;
+static ts_outline o;
+static ts_trajectory tr;
+
+static int setup(void **st)
+{
+  (void)st;
+  tt_a319(&m, 62400, 21);
+  tsc_error err;
+  if (tsc_outline_load(tt_source("assets/aircraft/a319_outline.ini"), &o, &err) != 0)
+    return -1;
+  tr = (ts_trajectory){ 0 };
+  for (int i = 0; i <= 300; i++) {   /* a quarter circle of radius 100 m at 10 m/s */
+    const double a = i * 0.005;
+    ts_sample p = { 0 };
+    p.s = (ts_state){ i * 0.05, 100 * sin(a), 100 * (1 - cos(a)), a, 10.0, 0.0, 0.1 };
+    ts_trajectory_push(&tr, &p);
+  }
+  return 0;
+}
+
+static int teardown(void **st)
+{
+  (void)st;
+  ts_trajectory_free(&tr);
+  return 0;
+}
+
+static void follow_centres_on_the_cg(void **st)
+{
+  (void)st;
+  tsv_view v = { 0 };
+  v.view_width = 120;
+  tsv_frames f;
+  tsv_frames_init(&f, &m, &o, &tr, &v);
+  ts_sample s;
+  ts_trajectory_at(&tr, 7.5, &s);
+  tsv_camera c = tsv_frames_camera(&f, &s);
+  assert_near(c.cx, s.s.x, 1e-12);
+  assert_near(c.cy, s.s.y, 1e-12);
+  assert_near(c.up, s.s.psi, 1e-12);        /* heading up */
+  assert_near(c.mpp * c.w, 120.0, 1e-9);    /* metres across the frame */
+  v.camera = TSV_CAM_FOLLOW_NORTH;
+  tsv_frames_init(&f, &m, &o, &tr, &v);
+  c = tsv_frames_camera(&f, &s);
+  assert_near(c.up, 0.0, 0.0);
+}
+
+static void overview_frames_the_whole_path(void **st)
+{
+  (void)st;
+  tsv_view v = { 0 };
+  v.camera = TSV_CAM_OVERVIEW;
+  v.width = 640;
+  v.height = 360;
+  tsv_frames f;
+  tsv_frames_init(&f, &m, &o, &tr, &v);
+  for (size_t i = 0; i < tr.n; i++) {
+    tsv_camera c = tsv_frames_camera(&f, &tr.s[i]);
+    double px, py;
+    tsv_camera_to_px(&c, tr.s[i].s.x, tr.s[i].s.y, &px, &py);
+    assert_true(px > 0 && px < 640 && py > 0 && py < 360);
+  }
+}
+
+static void a_frame_has_every_layer(void **st)
+{
+  (void)st;
+  tsv_view v = { 0 };
+  v.width = 640;
+  v.height = 360;
+  v.title = "test";
+  tsv_frames f;
+  tsv_frames_init(&f, &m, &o, &tr, &v);
+  tsv_scene sc;
+  tsv_scene_init(&sc);
+  assert_int_equal(tsv_frames_build(&f, 5.0, &sc), 0);
+  const unsigned version = sc.ground_version;
+  assert_true(sc.ground.n > 0 && sc.world.n > 0 && sc.screen.n > 0 && sc.ntexts > 10);
+  assert_int_equal(tsv_frames_build(&f, 6.0, &sc), 0);
+  assert_int_equal(sc.ground_version, version);  /* the ground is built once */
+  int found_title = 0;
+  for (size_t i = 0; i < sc.ntexts; i++)
+    found_title |= strcmp(sc.texts[i].s, "test") == 0;
+  assert_true(found_title);
+  tsv_scene_free(&sc);
+}
+
+int main(void)
+{
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(follow_centres_on_the_cg),
+    cmocka_unit_test(overview_frames_the_whole_path),
+    cmocka_unit_test(a_frame_has_every_layer),
+  };
+  return cmocka_run_group_tests(tests, setup, teardown);
+}

@@ -1,0 +1,44 @@
+#include "tt.h"
+
+#include <string.h>
+
+#include "tsv_hud.h"
+
+static int has_text(const tsv_scene *sc, const char *needle)
+{
+  for (size_t i = 0; i < sc->ntexts; i++)
+    if (strstr(sc->texts[i].s, needle))
+      return 1;
+  return 0;
+}
+
+static void hud_shows_values_with_units(void **st)
+{
+  (void)st;
+  ts_model m;
+  tt_a319(&m, 62400, 21);
+  ts_sample s = { 0 };
+  s.s = (ts_state){ 12.5, 0, 0, 28.4 * TT_DEG, 12.12, -0.249, 9.66 * TT_DEG };
+  s.delta = 10 * TT_DEG;
+  s.thrust_left = s.thrust_right = 17100;
+  tsv_scene sc;
+  tsv_scene_init(&sc);
+  sc.cam = (tsv_camera){ 0, 0, 0, 0.1, 1280, 720 };
+  tsv_hud_info in = { "lane_change", &m, &s, 0.182, 0.182, { 0.5, 10e3 }, 10.0 };
+  tsv_hud_draw(&sc, &in);
+  const char *want[] = { "lane_change", "12.50 s", "12.12 m/s", "-0.249 m/s", "9.66 deg/s", "28.4 deg",
+                         "10.0 deg", "17.1 kN 18.2 %", "62400 kg", "21.0 % MAC", "travel in 0.5 s",
+                         "10 kN per m", "20 m", "grid 10 m", "N" };
+  for (size_t i = 0; i < sizeof want / sizeof want[0]; i++)
+    if (!has_text(&sc, want[i]))
+      fail_msg("no HUD text '%s'", want[i]);
+  assert_near(tsv_hud_text_px(720), 17.0, 0.0);
+  assert_near(tsv_hud_text_px(180), 7.0, 0.0);
+  tsv_scene_free(&sc);
+}
+
+int main(void)
+{
+  const struct CMUnitTest tests[] = { cmocka_unit_test(hud_shows_values_with_units) };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}

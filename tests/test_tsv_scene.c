@@ -1,0 +1,84 @@
+#include "tt.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "tsv_scene.h"
+
+static void stroke_is_two_triangles_with_a_faded_rim(void **st)
+{
+  (void)st;
+  tsv_layer l = { 0 };
+  l.unit_per_px = 0.5;                    /* metres per pixel */
+  tsv_stroke(&l, 0, 0, 10, 0, 4.0, 0x11223344u);
+  assert_int_equal(l.n, 6);
+  /* half width 2 px plus 1 px of fade = 3 px = 1.5 m either side; square caps of 1 m */
+  double ymax = 0, xmin = 0;
+  for (size_t i = 0; i < l.n; i++) {
+    ymax = fmax(ymax, fabs(l.v[i].y));
+    xmin = fmin(xmin, l.v[i].x);
+    assert_near(fabs(l.v[i].d), 3.0, 1e-6);
+    assert_near(l.v[i].hw, 2.0, 1e-6);
+    assert_true(l.v[i].u < 0);
+    assert_int_equal(l.v[i].rgba[0], 0x11);
+    assert_int_equal(l.v[i].rgba[3], 0x44);
+  }
+  assert_near(ymax, 1.5, 1e-6);
+  assert_near(xmin, -1.0, 1e-6);
+  free(l.v);
+}
+
+static void convex_fill_is_a_fan(void **st)
+{
+  (void)st;
+  tsv_layer l = { 0 };
+  l.unit_per_px = 1;
+  const double xs[5] = { 0, 2, 3, 2, 0 }, ys[5] = { 0, 0, 1, 2, 2 };
+  tsv_convex(&l, xs, ys, 5, 0xffffffffu);
+  assert_int_equal(l.n, 9);
+  for (size_t i = 0; i < l.n; i++)
+    assert_true(l.v[i].hw >= TSV_FILL);
+  free(l.v);
+}
+
+static void arc_runs_between_its_bearings(void **st)
+{
+  (void)st;
+  tsv_layer l = { 0 };
+  l.unit_per_px = 0.01;
+  tsv_arc(&l, 0, 0, 10, 0.0, TS_PI / 2, 2.0, 0xffffffffu);  /* north to east, radius 10 */
+  assert_true(l.n >= 6);
+  for (size_t i = 0; i < l.n; i++) {
+    const double r = hypot(l.v[i].x, l.v[i].y);
+    assert_true(r > 10 - 0.03 && r < 10 + 0.03);  /* within the stroke's 3 px */
+    assert_true(l.v[i].x > -0.04 && l.v[i].y > -0.04);
+  }
+  free(l.v);
+}
+
+static void text_items(void **st)
+{
+  (void)st;
+  tsv_scene sc;
+  tsv_scene_init(&sc);
+  tsv_text *t = tsv_text_add(&sc, TSV_SCREEN, 10, 20, 16, TSV_RIGHT, 0xff0000ffu, "V %5.2f m/s", 12.3456);
+  assert_non_null(t);
+  assert_string_equal(t->s, "V 12.35 m/s");
+  assert_int_equal(sc.ntexts, 1);
+  assert_near(tsv_text_width(10, 16), 10 * 0.6021 * 16, 1e-9);
+  tsv_scene_clear_frame(&sc);
+  assert_int_equal(sc.ntexts, 0);
+  tsv_scene_free(&sc);
+}
+
+int main(void)
+{
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(stroke_is_two_triangles_with_a_faded_rim),
+    cmocka_unit_test(convex_fill_is_a_fan),
+    cmocka_unit_test(arc_runs_between_its_bearings),
+    cmocka_unit_test(text_items),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
