@@ -110,7 +110,7 @@ static void bench_size(const tsc_scenario *sc, const ts_outline *o, const ts_tra
   }
 
   /* 2. the encoder pool alone on those frames */
-  tso_frames_options fo = { dir, sc->name, w, h, 1, 0, 0 };
+  tso_frames_options fo = { dir, sc->name, w, h, 1, 0, 0, NULL };
   clean(dir);
   double t0 = now_s();
   tso_frames *fp = tso_frames_start(&fo, err, sizeof err);

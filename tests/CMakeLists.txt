@@ -21,10 +21,18 @@ foreach(m ts_atmosphere ts_thrust ts_tyre ts_gear ts_schedule ts_dynamics ts_sim
           tsc_value tsc_ini tsc_assets tsc_aircraft tsc_scenario tsc_outline
           tsv_scene tsv_camera tsv_ground tsv_aircraft tsv_hud tsv_frame
           tsr_context tsr_font tsr_renderer
-          tso_file tso_csv tso_summary tso_png tso_frames
+          tso_file tso_csv tso_summary tso_png tso_frames tso_video
           paper_cases render_golden)
   taxisim_unit_test(${m})
 endforeach()
+
+# Video: decoded frames against the PNG frames, then the CLI's video behaviour end to end.
+add_executable(test_video_frames test_video_frames.c)
+target_link_libraries(test_video_frames PRIVATE tt_support tso_output)
+target_compile_definitions(test_video_frames PRIVATE TT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+taxisim_target_defaults(test_video_frames)
+add_test(NAME video_frames COMMAND test_video_frames $<TARGET_FILE:taxisim>)
+add_test(NAME video COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_video.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 
 # The command line, end to end: exit codes, messages, no partial outputs, determinism.
 add_test(NAME cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})

@@ -17,7 +17,7 @@ static void run(int threads, const char *sub)
   char dir[600], err[600];
   snprintf(dir, sizeof dir, "%s/%s", tt_tmpdir(), sub);
   mkdir(dir, 0755);
-  tso_frames_options o = { dir, "test", W, H, 1, threads, 0 };
+  tso_frames_options o = { dir, "test", W, H, 1, threads, 0, NULL };
   tso_frames *fp = tso_frames_start(&o, err, sizeof err);
   assert_non_null(fp);
   for (long k = 0; k < N; k++) {
@@ -54,7 +54,7 @@ static void encoder_failure_is_reported(void **st)
 {
   (void)st;
   char err[600];
-  tso_frames_options o = { "/nonexistent-dir", "test", W, H, 1, 2, 0 };
+  tso_frames_options o = { "/nonexistent-dir", "test", W, H, 1, 2, 0, NULL };
   tso_frames *fp = tso_frames_start(&o, err, sizeof err);
   assert_non_null(fp);
   int acquired = 0;

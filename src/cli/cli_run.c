@@ -2,10 +2,12 @@
 #include <dirent.h>
 #include <errno.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -20,6 +22,7 @@
 #include "tso_file.h"
 #include "tso_frames.h"
 #include "tso_summary.h"
+#include "tso_video.h"
 #include "tsr_renderer.h"
 #include "tsv_frame.h"
 
@@ -29,8 +32,9 @@ void cli_run_help(void)
 {
   printf("usage: taxisim run SCENARIO... [options]\n"
          "\n"
-         "Simulates each scenario and renders it to PNG frames:\n"
-         "  DIR/NAME/trajectory.csv, DIR/NAME/summary.json, DIR/NAME/frames/frame_000000.png ...\n"
+         "Simulates each scenario, renders it to PNG frames and assembles them into a video:\n"
+         "  DIR/NAME/trajectory.csv, DIR/NAME/summary.json, DIR/NAME/frames/frame_000000.png ...,\n"
+         "  DIR/NAME/NAME.mp4 (H.264, yuv420p, BT.709, +faststart; made by the ffmpeg tool)\n"
          "\n"
          "  -o DIR            output folder (default out)\n"
          "  --width W         frame width in pixels, 16-7680 ([render] width, default 1280)\n"
@@ -44,21 +48,31 @@ void cli_run_help(void)
          "  --msaa N          multisampling, 0 or up to the GL limit (default 0: shader anti-aliasing)\n"
          "  --backend NAME    osmesa or egl (default osmesa, or $TAXISIM_GL_BACKEND)\n"
          "  --threads N       PNG encoder threads (default: the number of CPUs)\n"
+         "  --no-video        no video\n"
+         "  --no-frames       no PNG files: frames go straight to ffmpeg (the fast path)\n"
+         "  --codec NAME      h264 (MP4, default) or vp9 (WebM)\n"
+         "  --crf N           quality, lower is better: h264 0-51 (default 20), vp9 0-63 (default 32)\n"
+         "  --preset NAME     x264 preset, ultrafast ... veryslow (default veryfast)\n"
+         "  -j N              render N scenarios in parallel (default 1)\n"
          "  --assets DIR      look for aircraft files in DIR/aircraft/ first\n"
          "  --quiet           no progress line\n"
          "  --verbose         report the GL renderer and version\n"
          "\n"
          "Frames: (end - start) x fps + 1, the first at the start time. Command-line values\n"
-         "override the scenario's [render] section. Settings are checked before anything is\n"
-         "written. Exit status: 0 ok, 1 runtime failure, 2 bad usage or bad input.\n");
+         "override the scenario's [render] section. Settings are checked, and ffmpeg looked for\n"
+         "($TAXISIM_FFMPEG, then PATH), before anything is written. Video needs even sizes.\n"
+         "Exit status: 0 ok, 1 runtime failure (one scenario or more), 2 bad usage or bad\n"
+         "input, 130/143 interrupted (the PNG frames written so far are kept, the video removed).\n");
 }
 
 typedef struct run_args {
   const char *scenario[MAX_SCENARIOS];
   int nscenarios;
-  const char *out, *assets, *camera, *backend;
-  double width, height, fps, view_width, start, end, png_level, msaa, threads;
-  int quiet, verbose;
+  const char *out, *assets, *camera, *backend, *codec, *preset;
+  double width, height, fps, view_width, start, end, png_level, msaa, threads, crf, jobs;
+  int quiet, verbose, no_video, no_frames;
+  tso_codec video_codec;
+  char ffmpeg[4096];
 } run_args;
 
 static int parse_number(const char *opt, const char *s, double *out)
@@ -79,6 +93,7 @@ static int parse_args(int argc, char **argv, run_args *a)
   memset(a, 0, sizeof *a);
   a->out = "out";
   a->width = a->height = a->fps = a->view_width = a->start = a->end = a->png_level = a->msaa = a->threads = NAN;
+  a->crf = a->jobs = NAN;
   for (int i = 1; i < argc; i++) {
     const char *o = argv[i];
     const char **str = NULL;
@@ -87,6 +102,12 @@ static int parse_args(int argc, char **argv, run_args *a)
     else if (strcmp(o, "--assets") == 0) str = &a->assets;
     else if (strcmp(o, "--camera") == 0) str = &a->camera;
     else if (strcmp(o, "--backend") == 0) str = &a->backend;
+    else if (strcmp(o, "--codec") == 0) str = &a->codec;
+    else if (strcmp(o, "--preset") == 0) str = &a->preset;
+    else if (strcmp(o, "--crf") == 0) num = &a->crf;
+    else if (strcmp(o, "-j") == 0 || strcmp(o, "--jobs") == 0) num = &a->jobs;
+    else if (strcmp(o, "--no-video") == 0) { a->no_video = 1; continue; }
+    else if (strcmp(o, "--no-frames") == 0) { a->no_frames = 1; continue; }
     else if (strcmp(o, "--width") == 0) num = &a->width;
     else if (strcmp(o, "--height") == 0) num = &a->height;
     else if (strcmp(o, "--fps") == 0) num = &a->fps;
@@ -122,6 +143,37 @@ static int parse_args(int argc, char **argv, run_args *a)
   }
   if (a->nscenarios == 0) {
     fprintf(stderr, "usage: taxisim run SCENARIO... [-o DIR] [--width W --height H --fps F] [--camera NAME]\n");
+    return -1;
+  }
+  a->video_codec = TSO_CODEC_H264;
+  if (a->codec) {
+    if (strcmp(a->codec, "vp9") == 0)
+      a->video_codec = TSO_CODEC_VP9;
+    else if (strcmp(a->codec, "h264") != 0) {
+      fprintf(stderr, "taxisim run: --codec %s: unknown codec; use h264 or vp9\n", a->codec);
+      return -1;
+    }
+  }
+  static const char *const presets[] = { "ultrafast", "superfast", "veryfast", "faster", "fast", "medium",
+                                          "slow", "slower", "veryslow", NULL };
+  if (a->preset) {
+    int known = 0;
+    for (int i = 0; presets[i]; i++)
+      known |= strcmp(a->preset, presets[i]) == 0;
+    if (!known) {
+      fprintf(stderr, "taxisim run: --preset %s: unknown preset; use ultrafast, superfast, veryfast, faster, fast, "
+                      "medium, slow, slower or veryslow\n", a->preset);
+      return -1;
+    }
+  }
+  const int crf_max = a->video_codec == TSO_CODEC_VP9 ? 63 : 51;
+  if (!isnan(a->crf) && (a->crf != floor(a->crf) || a->crf < 0 || a->crf > crf_max)) {
+    fprintf(stderr, "taxisim run: --crf %g: the %s quality must be a whole number from 0 to %d\n", a->crf,
+            a->video_codec == TSO_CODEC_VP9 ? "vp9" : "h264", crf_max);
+    return -1;
+  }
+  if (!isnan(a->jobs) && (a->jobs != floor(a->jobs) || a->jobs < 1 || a->jobs > 16)) {
+    fprintf(stderr, "taxisim run: -j %g: the number of parallel scenarios must be from 1 to 16\n", a->jobs);
     return -1;
   }
   return 0;
@@ -171,6 +223,11 @@ static int apply_overrides(const run_args *a, tsc_scenario *sc)
       return -1;
     }
     r->camera = (tsc_camera)c;
+  }
+  if (!a->no_video && (r->width % 2 || r->height % 2)) {
+    fprintf(stderr, "taxisim run: %s: %dx%d: the video needs an even width and height (yuv420p); choose an even "
+                    "size or use --no-video\n", sc->name, r->width, r->height);
+    return -1;
   }
   const double dur = sc->model.duration;
   const double start = isnan(a->start) ? 0.0 : a->start, end = isnan(a->end) ? dur : a->end;
@@ -305,12 +362,20 @@ static int simulate(const tsc_scenario *sc, const char *dir, ts_trajectory *tr, 
   return rc;
 }
 
-static void progress(const char *name, long done, long total, double t0, int final)
+/* rendered / total, then what each output has written; the slowest output sets the pace */
+static void progress(const char *name, long rendered, long png, long video, long total, int with_png, int with_video,
+                     double t0, int final)
 {
+  const long done = with_png && with_video ? (png < video ? png : video) : with_png ? png : with_video ? video : rendered;
   const double dt = now_s() - t0;
   const double fps = dt > 0 ? done / dt : 0.0;
   const double left = fps > 0 ? (total - done) / fps : 0.0;
-  fprintf(stderr, "\r%s: frame %ld/%ld  %.1f frames/s  %.0f s left   %s", name, done, total, fps, left,
+  char outs[64] = "";
+  if (with_png)
+    snprintf(outs, sizeof outs, ", %ld PNG", png);
+  if (with_video)
+    snprintf(outs + strlen(outs), sizeof outs - strlen(outs), ", %ld video", video);
+  fprintf(stderr, "\r%s: rendered %ld/%ld%s  %.1f frames/s  %.0f s left   %s", name, rendered, total, outs, fps, left,
           final ? "\n" : "");
   fflush(stderr);
 }
@@ -320,9 +385,14 @@ static int render(const run_args *a, const tsc_scenario *sc, const ts_outline *o
 {
   const tsc_render *rs = &sc->render;
   char frames_dir[4200];
-  if (join_path(frames_dir, sizeof frames_dir, dir, "frames", err, cap) != 0 || make_dir(frames_dir, err, cap) != 0)
+  const int with_png = !a->no_frames, with_video = !a->no_video;
+  if (join_path(frames_dir, sizeof frames_dir, dir, "frames", err, cap) != 0)
     return -1;
-  remove_old_frames(frames_dir);
+  if (with_png) {
+    if (make_dir(frames_dir, err, cap) != 0)
+      return -1;
+    remove_old_frames(frames_dir);
+  }
 
   tsr_options ro = { rs->width, rs->height, backend, isnan(a->msaa) ? 0 : (int)a->msaa, 0 };
   tsr_renderer *r = tsr_renderer_create(&ro, err, cap);
@@ -344,13 +414,36 @@ static int render(const run_args *a, const tsc_scenario *sc, const ts_outline *o
   tsv_frames fb;
   tsv_frames_init(&fb, &sc->model, outline, tr, &view);
 
-  tso_frames_options fo = { frames_dir, sc->name, rs->width, rs->height, isnan(a->png_level) ? 1 : (int)a->png_level,
-                            isnan(a->threads) ? 0 : (int)a->threads, 0 };
+  tso_video *video = NULL;
+  if (with_video) {
+    char vpath[4400], vname[128], lpath[4400];
+    snprintf(vname, sizeof vname, "%s.%s", sc->name, a->video_codec == TSO_CODEC_VP9 ? "webm" : "mp4");
+    if (join_path(vpath, sizeof vpath, dir, vname, err, cap) != 0 || join_path(lpath, sizeof lpath, dir, "ffmpeg.log", err, cap) != 0) {
+      tsr_renderer_destroy(r);
+      return -1;
+    }
+    tso_video_options vo = { a->ffmpeg, vpath, lpath, rs->width, rs->height, rs->fps, a->video_codec,
+                             isnan(a->crf) ? -1 : (int)a->crf, a->preset, 0 };
+    video = tso_video_start(&vo, err, cap);
+    if (!video) {
+      tsr_renderer_destroy(r);
+      return -1;
+    }
+  }
+  tso_frames_options fo = { with_png ? frames_dir : NULL, sc->name, rs->width, rs->height,
+                            isnan(a->png_level) ? 1 : (int)a->png_level, isnan(a->threads) ? 0 : (int)a->threads, 0,
+                            video };
   tso_frames *fp = tso_frames_start(&fo, err, cap);
   if (!fp) {
+    if (video) {
+      tso_video_kill(video);
+      char verr[1200];
+      tso_video_finish(video, verr, sizeof verr);
+    }
     tsr_renderer_destroy(r);
     return -1;
   }
+  err[0] = '\0';
   const double start = isnan(a->start) ? 0.0 : a->start, end = isnan(a->end) ? sc->model.duration : a->end;
   const long total = (long)floor((end - start) * rs->fps + 1e-9) + 1;
   const int show = !a->quiet && isatty(STDERR_FILENO);
@@ -367,8 +460,10 @@ static int render(const run_args *a, const tsc_scenario *sc, const ts_outline *o
     }
     const double t = start + (double)k / rs->fps;
     uint8_t *buf = tso_frames_acquire(fp);
-    if (!buf)
-      break; /* an encoder failed; finish() reports it */
+    if (!buf) {
+      rc = -1; /* a consumer failed; its message comes below */
+      break;
+    }
     if (tsv_frames_build(&fb, t, &scene) != 0) {
       snprintf(err, cap, "out of memory building frame %ld", k);
       rc = -1;
@@ -380,21 +475,118 @@ static int render(const run_args *a, const tsc_scenario *sc, const ts_outline *o
     }
     tso_frames_submit(fp, buf, k, t);
     if (show && now_s() - last_shown > 0.25) {
+      long png, vid;
       last_shown = now_s();
-      progress(sc->name, tso_frames_done(fp), total, t0, 0);
+      tso_frames_progress(fp, &png, &vid);
+      progress(sc->name, k + 1, png, vid, total, with_png, with_video, t0, 0);
     }
   }
-  char ferr[600];
+  /* the writers always drain (ffmpeg reads until it exits), so join them first */
+  char ferr[600] = "";
   const int frc = tso_frames_finish(fp, ferr, sizeof ferr);
-  if (frc != 0 && rc == 0) {
-    snprintf(err, cap, "%s", ferr);
+  if (frc != 0 && rc == 0)
     rc = -1;
+  if (frc != 0 && !err[0])
+    snprintf(err, cap, "%s", ferr);
+  if (video) {
+    if (rc != 0)
+      tso_video_kill(video); /* a partial video is never kept */
+    char verr[1200];
+    const int vrc = tso_video_finish(video, verr, sizeof verr);
+    if (vrc == -1 && rc != -2) { /* ffmpeg failed by itself: its own words beat ours */
+      snprintf(err, cap, "%s", verr);
+      rc = -1;
+    }
   }
   if (show && rc == 0)
-    progress(sc->name, total, total, t0, 1);
+    progress(sc->name, total, total, total, total, with_png, with_video, t0, 1);
   tsv_scene_free(&scene);
   tsr_renderer_destroy(r);
   return rc;
+}
+
+/* One scenario: simulate, render, encode. 0 ok, -1 failed (message printed), -2 interrupted. */
+static int run_one(const run_args *a, const tsc_scenario *sc, const ts_outline *outline, tsr_backend backend)
+{
+  char dir[4200], err[4600] = "";
+  ts_trajectory tr = { 0 };
+  int r = join_path(dir, sizeof dir, a->out, sc->name, err, sizeof err);
+  if (r == 0)
+    r = make_dir(dir, err, sizeof err);
+  if (r == 0)
+    r = simulate(sc, dir, &tr, err, sizeof err);
+  if (r == 0)
+    r = render(a, sc, outline, &tr, dir, backend, err, sizeof err);
+  ts_trajectory_free(&tr);
+  if (r == -2 || cli_interrupted()) {
+    fprintf(stderr, "\ntaxisim: %s: %s; the PNG frames written so far are complete, the video was removed\n",
+            sc->name, err[0] ? err : "interrupted");
+    return -2;
+  }
+  if (r != 0) {
+    fprintf(stderr, "taxisim: %s: %s\n", sc->name, err);
+    return -1;
+  }
+  if (!a->quiet) {
+    printf("%s: %s/ (trajectory.csv, summary.json%s", sc->name, dir, a->no_frames ? "" : ", frames/");
+    if (!a->no_video)
+      printf(", %s.%s", sc->name, a->video_codec == TSO_CODEC_VP9 ? "webm" : "mp4");
+    printf(")\n");
+    fflush(stdout);
+  }
+  return 0;
+}
+
+/* Scenarios in up to `jobs` child processes at once (each with its own GL context). */
+static int run_parallel(const run_args *a, const tsc_scenario *sc, const ts_outline *outline, tsr_backend backend,
+                        int jobs, int *failures)
+{
+  pid_t pid[MAX_SCENARIOS];
+  int next = 0, running = 0, interrupted = 0;
+  run_args child_args = *a;
+  child_args.quiet = 1; /* one progress line per child would garble the terminal */
+  fflush(stdout);
+  fflush(stderr);
+  while (next < a->nscenarios || running > 0) {
+    while (!interrupted && running < jobs && next < a->nscenarios) {
+      const pid_t p = fork();
+      if (p == 0) {
+        const int r = run_one(&child_args, &sc[next], &outline[next], backend);
+        if (r == 0 && !a->quiet)
+          printf("%s: done\n", sc[next].name);
+        fflush(stdout);
+        _exit(r == 0 ? 0 : r == -2 ? 128 + (cli_interrupted() ? cli_interrupted() : 2) : 1);
+      }
+      if (p < 0) {
+        fprintf(stderr, "taxisim: %s: cannot start a process: %s\n", sc[next].name, strerror(errno));
+        (*failures)++;
+      } else {
+        pid[next] = p;
+        running++;
+      }
+      next++;
+    }
+    if (cli_interrupted() && !interrupted) {
+      interrupted = cli_interrupted();
+      for (int i = 0; i < next; i++)
+        if (pid[i] > 0)
+          kill(pid[i], SIGTERM);
+    }
+    int status;
+    const pid_t done = waitpid(-1, &status, WNOHANG);
+    if (done > 0) {
+      running--;
+      for (int i = 0; i < next; i++)
+        if (pid[i] == done)
+          pid[i] = 0;
+      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        (*failures)++;
+    } else {
+      const struct timespec pause = { 0, 20 * 1000 * 1000 };
+      nanosleep(&pause, NULL);
+    }
+  }
+  return interrupted ? 128 + interrupted : CLI_OK;
 }
 
 int cli_run(int argc, char **argv)
@@ -443,30 +635,24 @@ int cli_run(int argc, char **argv)
       }
     }
   }
+  if (rc == CLI_OK && !a.no_video && tso_video_find_ffmpeg(a.ffmpeg, sizeof a.ffmpeg, err, sizeof err) != 0) {
+    fprintf(stderr, "taxisim: %s\n", err);
+    rc = CLI_RUNTIME;
+  }
   cli_install_signals();
   int failures = 0;
-  for (int i = 0; i < a.nscenarios && rc == CLI_OK; i++) {
-    char dir[4200];
-    ts_trajectory tr = { 0 };
-    int r = join_path(dir, sizeof dir, a.out, sc[i].name, err, sizeof err);
-    if (r == 0)
-      r = make_dir(dir, err, sizeof err);
-    if (r == 0)
-      r = simulate(&sc[i], dir, &tr, err, sizeof err);
-    if (r == 0)
-      r = render(&a, &sc[i], &outline[i], &tr, dir, backend, err, sizeof err);
-    ts_trajectory_free(&tr);
-    if (r == -2 || cli_interrupted()) {
-      fprintf(stderr, "\ntaxisim: %s: %s; the frames written so far are complete\n", sc[i].name, err);
-      rc = 128 + (cli_interrupted() ? cli_interrupted() : 2);
-      break;
+  const int jobs = isnan(a.jobs) ? 1 : (int)a.jobs;
+  if (rc == CLI_OK && jobs <= 1) {
+    for (int i = 0; i < a.nscenarios; i++) {
+      const int r = run_one(&a, &sc[i], &outline[i], backend);
+      if (r == -2 || cli_interrupted()) {
+        rc = 128 + (cli_interrupted() ? cli_interrupted() : 2);
+        break;
+      }
+      failures += r != 0;
     }
-    if (r != 0) {
-      fprintf(stderr, "taxisim: %s: %s\n", sc[i].name, err);
-      failures++;
-    } else if (!a.quiet) {
-      printf("%s: %s/ (trajectory.csv, summary.json, frames/)\n", sc[i].name, dir);
-    }
+  } else if (rc == CLI_OK) {
+    rc = run_parallel(&a, sc, outline, backend, jobs, &failures);
   }
   if (rc == CLI_OK && failures)
     rc = CLI_RUNTIME;

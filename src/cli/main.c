@@ -26,6 +26,7 @@ void cli_install_signals(void)
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, NULL);
   sigaction(SIGTERM, &sa, NULL);
+  signal(SIGPIPE, SIG_IGN); /* a dead ffmpeg shows as EPIPE on write, not as our death */
 }
 
 static void usage(FILE *f)

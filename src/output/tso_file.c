@@ -1,6 +1,7 @@
 #include "tso_file.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -22,7 +23,7 @@ int tso_file_open(tso_file *o, const char *path, char *err, size_t cap)
   const char *slash = strrchr(path, '/');
   size_t dir = slash ? (size_t)(slash - path) + 1 : 0;
   snprintf(o->tmp, sizeof o->tmp, "%.*s.%s.tmp.XXXXXX", (int)dir, path, path + dir);
-  int fd = mkstemp(o->tmp);
+  int fd = mkostemp(o->tmp, O_CLOEXEC); /* never inherited by a child process (ffmpeg) */
   if (fd < 0) {
     snprintf(err, cap, "%s: cannot create: %s", path, strerror(errno));
     o->tmp[0] = '\0';

@@ -1,0 +1,261 @@
+#include "tso_video.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char **environ;
+
+struct tso_video {
+  tso_video_options opt;
+  pid_t pid;
+  int fd;                    /* write end of ffmpeg's stdin */
+  int broken;                /* ffmpeg went away (seen by the writer) */
+  int killed;                /* tso_video_kill was called (by the controlling thread) */
+  size_t frame_bytes;
+  char tmp[4096];
+  char path[4096];
+  char log[4096];
+};
+
+int tso_video_find_ffmpeg(char *out, size_t cap, char *err, size_t ecap)
+{
+  const char *env = getenv("TAXISIM_FFMPEG");
+  if (env && env[0]) {
+    if (access(env, X_OK) == 0) {
+      snprintf(out, cap, "%s", env);
+      return 0;
+    }
+    snprintf(err, ecap, "TAXISIM_FFMPEG=%s is not an executable file (%s); point it at ffmpeg, unset it, or use --no-video",
+             env, strerror(errno));
+    return -1;
+  }
+  const char *path = getenv("PATH");
+  if (!path || !path[0])
+    path = "/usr/bin:/bin";
+  for (const char *p = path; *p;) {
+    const char *colon = strchr(p, ':');
+    const size_t n = colon ? (size_t)(colon - p) : strlen(p);
+    if (n > 0 && (size_t)snprintf(out, cap, "%.*s/ffmpeg", (int)n, p) < cap && access(out, X_OK) == 0)
+      return 0;
+    p += n + (colon ? 1 : 0);
+  }
+  snprintf(err, ecap, "ffmpeg is not installed (not on PATH); install it with 'apt-get install ffmpeg', set "
+                      "TAXISIM_FFMPEG to its path, or use --no-video");
+  return -1;
+}
+
+int tso_video_args(const tso_video_options *o, const char *output, char *buf, size_t cap, char **argv)
+{
+  int n = 0;
+  size_t used = 0;
+#define ARG(...)                                                                                  \
+  do {                                                                                            \
+    int w_ = snprintf(buf + used, cap - used, __VA_ARGS__);                                        \
+    if (w_ < 0 || (size_t)w_ >= cap - used || n >= 63)                                             \
+      return -1;                                                                                  \
+    argv[n++] = buf + used;                                                                       \
+    used += (size_t)w_ + 1;                                                                       \
+  } while (0)
+  const int threads = o->threads > 0 ? o->threads : 2;
+  ARG("%s", o->ffmpeg);
+  ARG("-hide_banner"); ARG("-nostats"); ARG("-loglevel"); ARG("error"); ARG("-y");
+  ARG("-f"); ARG("rawvideo"); ARG("-pix_fmt"); ARG("rgba");
+  ARG("-s"); ARG("%dx%d", o->width, o->height);
+  ARG("-framerate"); ARG("%.17g", o->fps);
+  ARG("-i"); ARG("-");
+  /* GL rows are bottom-up: flip; convert to BT.709 limited range with exact (SIMD-independent)
+   * arithmetic, so that the decoded frames do not depend on the CPU */
+  ARG("-vf"); ARG("vflip,scale=out_color_matrix=bt709:out_range=tv:flags=bitexact+accurate_rnd,format=yuv420p");
+  if (o->codec == TSO_CODEC_VP9) {
+    ARG("-c:v"); ARG("libvpx-vp9");
+    ARG("-crf"); ARG("%d", o->crf >= 0 ? o->crf : 32);
+    ARG("-b:v"); ARG("0");
+    ARG("-deadline"); ARG("good"); ARG("-cpu-used"); ARG("4"); ARG("-row-mt"); ARG("1");
+  } else {
+    ARG("-c:v"); ARG("libx264");
+    ARG("-preset"); ARG("%s", o->preset ? o->preset : "veryfast");
+    ARG("-crf"); ARG("%d", o->crf >= 0 ? o->crf : 20);
+  }
+  ARG("-threads"); ARG("%d", threads);
+  ARG("-colorspace"); ARG("bt709"); ARG("-color_primaries"); ARG("bt709");
+  ARG("-color_trc"); ARG("bt709"); ARG("-color_range"); ARG("tv");
+  ARG("-fflags"); ARG("+bitexact"); ARG("-flags:v"); ARG("+bitexact");
+  if (o->codec == TSO_CODEC_VP9) {
+    ARG("-f"); ARG("webm");
+  } else {
+    ARG("-movflags"); ARG("+faststart");
+    ARG("-f"); ARG("mp4");
+  }
+  ARG("%s", output);
+#undef ARG
+  argv[n] = NULL;
+  return n;
+}
+
+tso_video *tso_video_start(const tso_video_options *o, char *err, size_t cap)
+{
+  tso_video *v = calloc(1, sizeof *v);
+  if (!v) {
+    snprintf(err, cap, "out of memory");
+    return NULL;
+  }
+  v->opt = *o;
+  v->fd = -1;
+  v->pid = -1;
+  v->frame_bytes = (size_t)o->width * (size_t)o->height * 4;
+  snprintf(v->path, sizeof v->path, "%s", o->path);
+  snprintf(v->log, sizeof v->log, "%s", o->log_path);
+  const char *slash = strrchr(o->path, '/');
+  const size_t dir = slash ? (size_t)(slash - o->path) + 1 : 0;
+  /* keep the extension last: ffmpeg's +faststart reopens the file by name */
+  snprintf(v->tmp, sizeof v->tmp, "%.*s.%s.partial", (int)dir, o->path, o->path + dir);
+
+  int pipefd[2] = { -1, -1 };
+  int logfd = open(v->log, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+  if (logfd < 0) {
+    snprintf(err, cap, "%s: cannot create: %s", v->log, strerror(errno));
+    free(v);
+    return NULL;
+  }
+  if (pipe(pipefd) != 0 || fcntl(pipefd[1], F_SETFD, FD_CLOEXEC) != 0 || fcntl(pipefd[0], F_SETFD, FD_CLOEXEC) != 0) {
+    snprintf(err, cap, "cannot create a pipe to ffmpeg: %s", strerror(errno));
+    close(logfd);
+    free(v);
+    return NULL;
+  }
+  char buf[8192];
+  char *argv[64];
+  if (tso_video_args(o, v->tmp, buf, sizeof buf, argv) < 0) {
+    snprintf(err, cap, "ffmpeg arguments too long");
+    close(logfd);
+    close(pipefd[0]);
+    close(pipefd[1]);
+    free(v);
+    return NULL;
+  }
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_adddup2(&fa, pipefd[0], 0);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_adddup2(&fa, logfd, 2);
+  posix_spawn_file_actions_addclosefrom_np(&fa, 3); /* nothing else leaks into ffmpeg */
+  /* ffmpeg gets default signal handling, whatever this process ignores or blocks */
+  posix_spawnattr_t at;
+  posix_spawnattr_init(&at);
+  sigset_t none, all;
+  sigemptyset(&none);
+  sigfillset(&all);
+  posix_spawnattr_setsigmask(&at, &none);
+  posix_spawnattr_setsigdefault(&at, &all);
+  posix_spawnattr_setflags(&at, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+  const int rc = posix_spawn(&v->pid, o->ffmpeg, &fa, &at, argv, environ);
+  posix_spawn_file_actions_destroy(&fa);
+  posix_spawnattr_destroy(&at);
+  close(pipefd[0]);
+  close(logfd);
+  if (rc != 0) {
+    snprintf(err, cap, "cannot start %s: %s", o->ffmpeg, strerror(rc));
+    close(pipefd[1]);
+    unlink(v->log);
+    free(v);
+    return NULL;
+  }
+  v->fd = pipefd[1];
+  return v;
+}
+
+int tso_video_write(tso_video *v, const uint8_t *rgba)
+{
+  if (v->broken)
+    return -1;
+  size_t off = 0;
+  while (off < v->frame_bytes) {
+    const ssize_t w = write(v->fd, rgba + off, v->frame_bytes - off);
+    if (w < 0) {
+      if (errno == EINTR)
+        continue;
+      v->broken = 1; /* EPIPE: ffmpeg has exited (SIGPIPE is ignored by the program) */
+      return -1;
+    }
+    off += (size_t)w;
+  }
+  return 0;
+}
+
+void tso_video_kill(tso_video *v)
+{
+  if (v->broken)
+    return; /* ffmpeg failed first: finish() reports its own words */
+  v->killed = 1;
+  if (v->pid > 0)
+    kill(v->pid, SIGTERM);
+}
+
+/* The last `lines` lines of the log, joined by " | ". */
+static void log_tail(const char *path, char *out, size_t cap, int lines)
+{
+  out[0] = '\0';
+  FILE *f = fopen(path, "r");
+  if (!f)
+    return;
+  char ring[8][256];
+  int n = 0;
+  char line[256];
+  while (fgets(line, sizeof line, f)) {
+    line[strcspn(line, "\r\n")] = '\0';
+    if (line[0])
+      snprintf(ring[n++ % 8], sizeof ring[0], "%s", line);
+  }
+  fclose(f);
+  const int first = n > lines ? n - lines : 0;
+  for (int i = first; i < n; i++) {
+    const size_t k = strlen(out);
+    snprintf(out + k, cap - k, "%s%s", k ? " | " : "", ring[i % 8]);
+  }
+}
+
+int tso_video_finish(tso_video *v, char *err, size_t cap)
+{
+  if (v->fd >= 0)
+    close(v->fd);
+  int status = 0;
+  while (waitpid(v->pid, &status, 0) < 0 && errno == EINTR)
+    ;
+  const int ok = !v->broken && !v->killed && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  int rc = 0;
+  if (ok) {
+    if (rename(v->tmp, v->path) != 0) {
+      snprintf(err, cap, "%s: rename failed: %s", v->path, strerror(errno));
+      unlink(v->tmp);
+      rc = -1;
+    }
+    struct stat st;
+    if (rc == 0 && stat(v->log, &st) == 0 && st.st_size == 0)
+      unlink(v->log);
+  } else {
+    unlink(v->tmp);
+    char tail[1024];
+    log_tail(v->log, tail, sizeof tail, 3);
+    char how[64];
+    if (v->killed)
+      snprintf(how, sizeof how, "was stopped");
+    else if (WIFSIGNALED(status))
+      snprintf(how, sizeof how, "was killed by signal %d", WTERMSIG(status));
+    else if (WIFEXITED(status) && WEXITSTATUS(status) != 0)
+      snprintf(how, sizeof how, "exited with status %d", WEXITSTATUS(status));
+    else
+      snprintf(how, sizeof how, "stopped reading frames");
+    snprintf(err, cap, "ffmpeg %s; no video written%s%s (full log: %s)", how, tail[0] ? ": " : "", tail, v->log);
+    rc = v->killed ? -2 : -1;
+  }
+  free(v);
+  return rc;
+}
