@@ -169,6 +169,10 @@ tso_video *tso_video_start(const tso_video_options *o, char *err, size_t cap)
     return NULL;
   }
   v->fd = pipefd[1];
+#ifdef F_SETPIPE_SZ
+  /* a frame is megabytes: a larger pipe means fewer wake-ups of writer and ffmpeg (Linux; best effort) */
+  fcntl(v->fd, F_SETPIPE_SZ, 1 << 20);
+#endif
   return v;
 }
 
