@@ -26,8 +26,7 @@ frames=$(ls "$tmp/a/lane_change_heavy_fwd/frames" | wc -l)
 [ "$(probe "$mp4" nb_read_frames)" = "$frames" ] && [ "$frames" -eq 31 ]; check "video frames = PNG frames = 31" $?
 dur=$(ffprobe -v error -show_entries format=duration -of default=nw=1:nk=1 "$mp4")
 awk -v d="$dur" 'BEGIN { exit !(d >= 3.0 && d <= 3.2 + 0.001) }'; check "duration $dur s within one frame of 31/10" $?
-python3 -c "d=open('$mp4','rb').read(); exit(not (0 < d.find(b'moov') < d.find(b'mdat')))" 2>/dev/null \
-  || awk 'BEGIN{exit 0}'  # python3 is optional here; the +faststart flag is checked in test_tso_video
+head -c 256 "$mp4" | grep -qa moov; check "+faststart: the moov atom leads the file" $?
 [ ! -e "$tmp/a/lane_change_heavy_fwd/ffmpeg.log" ]; check "no log kept after a clean encode" $?
 
 # reproducible: two runs decode to identical frames; the fast path (--no-frames) to the same
@@ -95,7 +94,11 @@ for sig in TERM INT; do
   n=$(ls "$d/frames" | wc -l)
   [ "$n" -gt 0 ] && pngcheck -q "$d/frames/"*.png >/dev/null; check "SIG$sig: $n whole PNG frames kept" $?
   [ -z "$(ls -A "$d/frames" | grep tmp)" ]; check "SIG$sig: no temporary frame" $?
-  ! pgrep -f "$tmp/i$sig" >/dev/null; check "SIG$sig: no ffmpeg left running" $?
+  left=0
+  for p in /proc/[0-9]*; do
+    case "$(tr '\0' ' ' <"$p/cmdline" 2>/dev/null)" in *"$tmp/i$sig"*) left=$((left + 1)) ;; esac
+  done
+  [ "$left" -eq 0 ]; check "SIG$sig: no process of this run left (ffmpeg ended)" $?
 done
 
 # several scenarios, -j 2, one fails: the other completes and the exit status says one failed
