@@ -241,12 +241,8 @@ int main(int argc, char **argv)
   if (tsc_outline_load(BENCH_SOURCE_DIR "/assets/aircraft/a319_outline.ini", &o, &e) != 0)
     die("outline", e.msg);
   ts_trajectory tr = { 0 };
-  ts_sim sim;
-  ts_sim_init(&sim, &sc->model);
-  ts_sample s;
-  while (ts_sim_next(&sim, &s) == TS_SIM_SAMPLE)
-    ts_trajectory_push(&tr, &s);
-  ts_sim_free(&sim);
+  if (ts_trajectory_simulate(&sc->model, &tr) != 0)
+    die("simulation", "failed");
   const char *dir = scratch_dir();
   printf("bench_render: frames written to %s (%s)\n", dir, strncmp(dir, "/dev/shm", 8) == 0 ? "tmpfs" : "disk");
   bench_size(sc, &o, &tr, 1280, 720, n, dir);

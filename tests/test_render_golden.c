@@ -84,12 +84,7 @@ static const char *render_case(const golden_case *c, tsr_backend backend, uint8_
   if (tsc_outline_load(tt_source("assets/aircraft/a319_outline.ini"), &o, &e) != 0)
     fail_msg("%s", e.msg);
   ts_trajectory tr = { 0 };
-  ts_sim sim;
-  ts_sim_init(&sim, &sc.model);
-  ts_sample s;
-  while (ts_sim_next(&sim, &s) == TS_SIM_SAMPLE)
-    ts_trajectory_push(&tr, &s);
-  ts_sim_free(&sim);
+  assert_int_equal(ts_trajectory_simulate(&sc.model, &tr), 0);
   tsv_view v = { 0 };
   v.width = W;
   v.height = H;

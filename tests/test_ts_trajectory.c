@@ -34,8 +34,27 @@ static void interpolates_between_samples(void **st)
   ts_trajectory_free(&tr);
 }
 
+static void simulate_fills_every_sample(void **st)
+{
+  (void)st;
+  ts_model m;
+  tt_a319(&m, 60000, 25);
+  tt_throttle(&m, 0.2);
+  m.duration = 3.0;
+  m.sample_rate = 20;
+  ts_trajectory tr = { 0 };
+  assert_int_equal(ts_trajectory_simulate(&m, &tr), 0);
+  assert_int_equal(tr.n, 61);
+  assert_near(tr.s[60].s.t, 3.0, 1e-12);
+  assert_true(tr.s[60].s.vx > 0.0);
+  ts_trajectory_free(&tr);
+}
+
 int main(void)
 {
-  const struct CMUnitTest tests[] = { cmocka_unit_test(interpolates_between_samples) };
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(interpolates_between_samples),
+    cmocka_unit_test(simulate_fills_every_sample),
+  };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -2,6 +2,28 @@
 
 #include <stdlib.h>
 
+#include "ts_sim.h"
+
+int ts_trajectory_simulate(const ts_model *m, ts_trajectory *tr)
+{
+  tr->n = 0;
+  ts_sim sim;
+  if (ts_sim_init(&sim, m) != 0)
+    return -1;
+  ts_sample s;
+  ts_sim_status st;
+  int rc = 0;
+  while ((st = ts_sim_next(&sim, &s)) == TS_SIM_SAMPLE)
+    if (ts_trajectory_push(tr, &s) != 0) {
+      rc = -1;
+      break;
+    }
+  if (rc == 0 && st == TS_SIM_ERROR)
+    rc = -2;
+  ts_sim_free(&sim);
+  return rc;
+}
+
 int ts_trajectory_push(ts_trajectory *tr, const ts_sample *smp)
 {
   if (tr->n == tr->cap) {

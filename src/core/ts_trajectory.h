@@ -12,6 +12,10 @@ typedef struct ts_trajectory {
   size_t n, cap;
 } ts_trajectory;
 
+/* Runs model m to its end into tr (emptied first). Returns 0, -1 when out of memory, or -2 when
+ * the integrator fails. */
+int ts_trajectory_simulate(const ts_model *m, ts_trajectory *tr);
+
 /* Appends a sample; returns 0, or -1 when out of memory (the trajectory is unchanged). */
 int ts_trajectory_push(ts_trajectory *tr, const ts_sample *smp);
 void ts_trajectory_free(ts_trajectory *tr);
