@@ -103,6 +103,12 @@ target_include_directories(tsr_render PUBLIC src/render ${GL_CORE_INCLUDE} ${OSM
 target_link_libraries(tsr_render PUBLIC tsv_scene PkgConfig::FREETYPE PkgConfig::FONTCONFIG ${CMAKE_DL_LIBS})
 taxisim_target_defaults(tsr_render)
 
+# --- imgdiff: perceptual image comparison (pixelmatch's algorithm) ------------------------------------
+add_library(tsd_imgdiff STATIC src/imgdiff/tsd_diff.c)
+target_include_directories(tsd_imgdiff PUBLIC src/imgdiff)
+target_link_libraries(tsd_imgdiff PUBLIC m)
+taxisim_target_defaults(tsd_imgdiff)
+
 # --- output: CSV, JSON summary, PNG, frame pipeline, atomic files ---------------------------------------
 add_library(tso_output STATIC
   src/output/tso_file.c
@@ -110,10 +116,12 @@ add_library(tso_output STATIC
   src/output/tso_summary.c
   src/output/tso_png.c
   src/output/tso_frames.c
-  src/output/tso_video.c)
+  src/output/tso_spawn.c
+  src/output/tso_video.c
+  src/output/tso_decode.c)
 # posix_spawn_file_actions_addclosefrom_np and mkostemp: GNU extensions, used to keep every
 # descriptor out of the ffmpeg child
-set_source_files_properties(src/output/tso_video.c src/output/tso_file.c PROPERTIES COMPILE_DEFINITIONS _GNU_SOURCE)
+set_source_files_properties(src/output/tso_spawn.c src/output/tso_file.c PROPERTIES COMPILE_DEFINITIONS _GNU_SOURCE)
 target_include_directories(tso_output PUBLIC src/output)
 target_link_libraries(tso_output PUBLIC ts_core tsc_scenario PkgConfig::CJSON PkgConfig::PNG Threads::Threads)
 taxisim_target_defaults(tso_output)
@@ -122,10 +130,11 @@ taxisim_target_defaults(tso_output)
 add_executable(taxisim
   src/cli/main.c
   src/cli/cli_simulate.c
-  src/cli/cli_run.c)
+  src/cli/cli_run.c
+  src/cli/cli_diff.c)
 target_include_directories(taxisim PRIVATE src/cli)
 target_compile_definitions(taxisim PRIVATE TAXISIM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(taxisim PRIVATE ts_core tsc_scenario tsv_scene tsr_render tso_output)
+target_link_libraries(taxisim PRIVATE ts_core tsc_scenario tsv_scene tsr_render tso_output tsd_imgdiff)
 taxisim_target_defaults(taxisim)
 
 install(TARGETS taxisim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

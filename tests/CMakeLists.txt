@@ -10,7 +10,7 @@ taxisim_target_defaults(tt_support)
 # One test program per module: tests/test_<module>.c
 function(taxisim_unit_test module)
   add_executable(test_${module} test_${module}.c)
-  target_link_libraries(test_${module} PRIVATE tt_support tso_output ts_core tsc_scenario tsv_scene tsr_render)
+  target_link_libraries(test_${module} PRIVATE tt_support tso_output ts_core tsc_scenario tsv_scene tsr_render tsd_imgdiff)
   target_compile_definitions(test_${module} PRIVATE TT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                     TT_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   taxisim_target_defaults(test_${module})
@@ -22,6 +22,7 @@ foreach(m ts_atmosphere ts_thrust ts_tyre ts_gear ts_schedule ts_dynamics ts_sim
           tsv_scene tsv_camera tsv_ground tsv_aircraft tsv_hud tsv_frame
           tsr_context tsr_font tsr_renderer
           tso_file tso_csv tso_summary tso_png tso_frames tso_video
+          tsd_diff
           paper_cases render_golden)
   taxisim_unit_test(${m})
 endforeach()
@@ -33,6 +34,8 @@ target_compile_definitions(test_video_frames PRIVATE TT_SOURCE_DIR="${PROJECT_SO
 taxisim_target_defaults(test_video_frames)
 add_test(NAME video_frames COMMAND test_video_frames $<TARGET_FILE:taxisim>)
 add_test(NAME video COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_video.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
+
+add_test(NAME diff COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_diff.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 
 # The command line, end to end: exit codes, messages, no partial outputs, determinism.
 add_test(NAME cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})

@@ -1,8 +1,9 @@
-/* Golden frames: chosen times of two paper scenarios rendered at 320x180 and compared pixel by
- * pixel with tests/golden/<scenario>/<tag>.png (or an accepted alternate <tag>_1.png, _2.png ...).
+/* Golden frames: chosen times of two paper scenarios rendered at 320x180 and compared with
+ * tests/golden/<scenario>/<tag>.png (or an accepted alternate <tag>_1.png, _2.png ...) by the
+ * comparison of `taxisim diff` (tsd_compare: YIQ distance, threshold 0.1).
  *
- * Tolerance: a pixel differs when any channel is off by more than 24 of 255; a frame passes with
- * at most 0.05 % of its pixels differing (28 of 57 600). On the machine that made the goldens the
+ * Tolerance: a frame passes with at most 0.05 % of its pixels differing (28 of 57 600), i.e.
+ * `taxisim diff GOLDEN ACTUAL --max-diff-ratio 0.0005`. On the machine that made the goldens the
  * count is 0; the margin is for the few edge pixels llvmpipe moves on a CPU with other vector
  * features (shared/reference/machine-baselines.md section 2).
  *
@@ -27,6 +28,7 @@
 #include "tsc_outline.h"
 #include "tsc_scenario.h"
 #include "tso_file.h"
+#include "tsd_diff.h"
 #include "tso_png.h"
 #include "tsr_renderer.h"
 #include "tsv_frame.h"
@@ -35,7 +37,7 @@
 #error "TT_BINARY_DIR must name the build tree"
 #endif
 
-enum { W = 320, H = 180, CHANNEL_TOL = 24 };
+enum { W = 320, H = 180 };
 #define MAX_DIFF_FRACTION 0.0005
 
 typedef struct golden_case {
@@ -70,16 +72,25 @@ static void mkdirs(const char *path)
   mkdir(buf, 0755);
 }
 
-/* Renders one case into rgba (bottom-up); returns the renderer description. */
-static const char *render_case(const golden_case *c, tsr_backend backend, uint8_t *rgba)
+typedef void (*mutator)(tsc_scenario *sc);
+static tsc_scenario sc;   /* the scenario of the last render_case */
+static tsv_camera last_cam;
+static ts_sample last_sample;
+
+/* Renders one case into rgba (bottom-up), after `mutate` (may be NULL) changed the scenario;
+ * returns the renderer description. */
+static const char *render_case_with(const golden_case *c, tsr_backend backend, uint8_t *rgba, mutator mutate)
 {
   static char info[256];
-  static tsc_scenario sc;
   char rel[128], err[600];
   snprintf(rel, sizeof rel, "scenarios/%s.ini", c->scenario);
   tsc_error e;
   if (tsc_scenario_load(tt_source(rel), NULL, &sc, &e) != 0)
     fail_msg("%s", e.msg);
+  if (mutate) {
+    mutate(&sc);
+    ts_model_derive(&sc.model);
+  }
   ts_outline o;
   if (tsc_outline_load(tt_source("assets/aircraft/a319_outline.ini"), &o, &e) != 0)
     fail_msg("%s", e.msg);
@@ -100,6 +111,8 @@ static const char *render_case(const golden_case *c, tsr_backend backend, uint8_
   tsv_scene scene;
   tsv_scene_init(&scene);
   assert_int_equal(tsv_frames_build(&f, c->t, &scene), 0);
+  last_cam = scene.cam;
+  ts_trajectory_at(&tr, c->t, &last_sample);
   tsr_options ro = { W, H, backend, 0, 0 };
   tsr_renderer *r = tsr_renderer_create(&ro, err, sizeof err);
   if (!r)
@@ -113,27 +126,33 @@ static const char *render_case(const golden_case *c, tsr_backend backend, uint8_
   return info;
 }
 
-/* Differing pixels between a bottom-up frame and a top-down reference. */
-static long count_diff(const uint8_t *frame, const uint8_t *ref, uint8_t *diff_img)
+static const char *render_case(const golden_case *c, tsr_backend backend, uint8_t *rgba)
 {
-  long n = 0;
+  return render_case_with(c, backend, rgba, NULL);
+}
+
+/* Compares a bottom-up frame with a top-down reference as `taxisim diff` does; fills diff_img
+ * (top-down) and returns the differing pixel count. */
+static long compare(const uint8_t *frame, const uint8_t *ref, uint8_t *diff_img, tsd_result *r)
+{
+  static uint8_t top[W * H * 4];
   for (int y = 0; y < H; y++)
-    for (int x = 0; x < W; x++) {
-      const uint8_t *a = frame + ((size_t)(H - 1 - y) * W + x) * 4, *b = ref + ((size_t)y * W + x) * 4;
-      int d = 0;
-      for (int k = 0; k < 3; k++)
-        d = abs(a[k] - b[k]) > d ? abs(a[k] - b[k]) : d;
-      uint8_t *o = diff_img + ((size_t)(H - 1 - y) * W + x) * 4; /* diff image, bottom-up like frames */
-      const uint8_t grey = (uint8_t)(160 + (b[0] + b[1] + b[2]) / 12);
-      if (d > CHANNEL_TOL) {
-        n++;
-        o[0] = 230; o[1] = 20; o[2] = 20;
-      } else {
-        o[0] = o[1] = o[2] = grey;
-      }
-      o[3] = 255;
-    }
-  return n;
+    memcpy(top + (size_t)y * W * 4, frame + (size_t)(H - 1 - y) * W * 4, (size_t)W * 4);
+  const tsd_options o = { 0 };
+  tsd_compare(ref, top, W, H, &o, r, diff_img);
+  return r->diff_pixels;
+}
+
+/* The golden tag.png of a case, read top-down. */
+static uint8_t *golden(const golden_case *c)
+{
+  char path[1200], err[600];
+  snprintf(path, sizeof path, "%s/tests/golden/%s/%s.png", TT_SOURCE_DIR, c->scenario, c->tag);
+  uint8_t *ref;
+  int w, h;
+  if (tso_png_read(path, &ref, &w, &h, err, sizeof err) != 0)
+    fail_msg("%s", err);
+  return ref;
 }
 
 static void golden_frames(void **st)
@@ -174,7 +193,8 @@ static void golden_frames(void **st)
         fail_msg("%s", err);
       if (w != W || h != H)
         fail_msg("%s is %dx%d, not %dx%d", path, w, h, W, H);
-      const long n = count_diff(frame, ref, diff_img);
+      tsd_result res;
+      const long n = compare(frame, ref, diff_img, &res);
       free(ref);
       if (best < 0 || n < best) {
         best = n;
@@ -196,9 +216,10 @@ static void golden_frames(void **st)
       uint8_t *ref;
       int w, h;
       tso_png_read(used, &ref, &w, &h, err, sizeof err);
-      count_diff(frame, ref, diff_img);
+      tsd_result res;
+      compare(frame, ref, diff_img, &res);
       free(ref);
-      tso_png_write(d, diff_img, W, H, 6, NULL, 0, err, sizeof err);
+      tso_png_write_topdown(d, diff_img, W, H, 6, err, sizeof err);
       printf("  FAILED: actual %s\n          diff   %s\n", a, d);
       failures++;
     }
@@ -211,14 +232,44 @@ static void golden_frames(void **st)
       fail_msg("%s", err);
     fprintf(f.f, "{\n  \"renderer\": \"%s\",\n  \"backend\": \"osmesa\",\n  \"size\": \"%dx%d\",\n"
                  "  \"msaa\": 0,\n  \"font\": \"DejaVu Sans Mono (fonts-dejavu-core)\",\n"
-                 "  \"png_level\": 9,\n  \"tolerance\": \"channel > %d counts; at most %.2f %% of pixels\"\n}\n",
-            info, W, H, CHANNEL_TOL, 100 * MAX_DIFF_FRACTION);
+                 "  \"png_level\": 9,\n  \"tolerance\": \"taxisim diff --threshold 0.1 --max-diff-ratio %g\"\n}\n",
+            info, W, H, MAX_DIFF_FRACTION);
     if (tso_file_commit(&f, err, sizeof err) != 0)
       fail_msg("%s", err);
     printf("  wrote %s\n", path);
   }
   assert_int_equal(failures, 0);
 }
+
+static void steer_half_a_degree_more(tsc_scenario *s)
+{
+  for (int i = 0; i < s->model.ctl.steering.n; i++)
+    s->model.ctl.steering.v[i] += 0.5 * TT_DEG;
+}
+
+static void move_the_cg(tsc_scenario *s) { s->model.cg += 0.04; } /* 21 % -> 25 % MAC */
+
+/* A real change must fail against the goldens, with the difference box over the aircraft. */
+static void regression_caught(mutator m, const char *what)
+{
+  static uint8_t frame[W * H * 4], diff_img[W * H * 4];
+  const golden_case *c = &cases[4];   /* lane change, overview at 20 s */
+  render_case_with(c, TSR_BACKEND_OSMESA, frame, m);
+  uint8_t *ref = golden(c);
+  tsd_result r;
+  const long n = compare(frame, ref, diff_img, &r);
+  free(ref);
+  double px, py;   /* the aircraft in the changed frame, top-down pixel rows */
+  tsv_camera_to_px(&last_cam, last_sample.s.x, last_sample.s.y, &px, &py);
+  py = H - py;
+  printf("  %s: %ld differing pixels, box x %d-%d y %d-%d, aircraft at (%.0f, %.0f)\n", what, n, r.x0, r.x1, r.y0, r.y1,
+         px, py);
+  assert_true(n > (long)(MAX_DIFF_FRACTION * W * H));
+  assert_true(px >= r.x0 && px <= r.x1 && py >= r.y0 && py <= r.y1);
+}
+
+static void steering_change_is_caught(void **st) { (void)st; regression_caught(steer_half_a_degree_more, "steering +0.5 deg"); }
+static void cg_change_is_caught(void **st) { (void)st; regression_caught(move_the_cg, "CG 21 -> 25 % MAC"); }
 
 static void egl_renders_the_same_frame(void **st)
 {
@@ -236,6 +287,8 @@ int main(void)
   gsl_set_error_handler_off();
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(golden_frames),
+    cmocka_unit_test(steering_change_is_caught),
+    cmocka_unit_test(cg_change_is_caught),
     cmocka_unit_test(egl_renders_the_same_frame),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

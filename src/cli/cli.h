@@ -9,6 +9,8 @@ int cli_simulate(int argc, char **argv);
 void cli_simulate_help(void);
 int cli_run(int argc, char **argv);
 void cli_run_help(void);
+int cli_diff(int argc, char **argv);
+void cli_diff_help(void);
 
 /* Set by SIGINT/SIGTERM; long loops poll it and clean up. */
 int cli_interrupted(void);

@@ -39,12 +39,13 @@ static void usage(FILE *f)
           "commands:\n"
           "  run SCENARIO... [-o DIR] [--width W --height H --fps F]  simulate and render to PNG frames\n"
           "  simulate SCENARIO [-o FILE.csv] [--summary FILE.json]   trajectory as CSV\n"
+          "  diff A B [--threshold T] [--max-diff-pixels N]          compare images, frame folders, videos\n"
           "  help [COMMAND]                                          this text, or a command's\n"
           "\n"
           "options:\n"
           "  --version    print the version\n"
           "\n"
-          "Exit status: 0 success, 1 runtime failure, 2 bad usage or bad input.\n");
+          "Exit status: 0 success, 1 runtime failure (diff: different), 2 bad usage or bad input.\n");
 }
 
 static int help(int argc, char **argv)
@@ -61,7 +62,11 @@ static int help(int argc, char **argv)
     cli_run_help();
     return CLI_OK;
   }
-  fprintf(stderr, "taxisim help: unknown command '%s'; commands: run, simulate, help\n", argv[1]);
+  if (strcmp(argv[1], "diff") == 0) {
+    cli_diff_help();
+    return CLI_OK;
+  }
+  fprintf(stderr, "taxisim help: unknown command '%s'; commands: run, simulate, diff, help\n", argv[1]);
   return CLI_USAGE;
 }
 
@@ -83,6 +88,8 @@ int main(int argc, char **argv)
     return cli_simulate(argc - 1, argv + 1);
   if (strcmp(cmd, "run") == 0)
     return cli_run(argc - 1, argv + 1);
+  if (strcmp(cmd, "diff") == 0)
+    return cli_diff(argc - 1, argv + 1);
   fprintf(stderr, "taxisim: unknown command '%s'; try 'taxisim help'\n", cmd);
   return CLI_USAGE;
 }

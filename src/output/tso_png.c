@@ -27,8 +27,8 @@ static void on_warning(png_structp png, png_const_charp msg)
   (void)msg;
 }
 
-int tso_png_write(const char *path, const uint8_t *rgba, int w, int h, int level, const tso_png_text *text,
-                  int ntext, char *err, size_t cap)
+static int write_png(const char *path, const uint8_t *rgba, int w, int h, int level, const tso_png_text *text,
+                     int ntext, int top_down, char *err, size_t cap)
 {
   tso_file out;
   if (tso_file_open(&out, path, err, cap) != 0)
@@ -61,7 +61,7 @@ int tso_png_write(const char *path, const uint8_t *rgba, int w, int h, int level
   png_write_info(png, info);
   png_set_filler(png, 0, PNG_FILLER_AFTER); /* input is RGBA: libpng drops the alpha byte */
   for (int y = 0; y < h; y++)
-    rows[y] = (png_bytep)(rgba + (size_t)(h - 1 - y) * (size_t)w * 4);
+    rows[y] = (png_bytep)(rgba + (size_t)(top_down ? y : h - 1 - y) * (size_t)w * 4);
   png_write_image(png, rows);
   png_write_end(png, info);
   png_destroy_write_struct(&png, &info);
@@ -76,6 +76,17 @@ fail:
   free(txt);
   tso_file_abort(&out);
   return -1;
+}
+
+int tso_png_write(const char *path, const uint8_t *rgba, int w, int h, int level, const tso_png_text *text,
+                  int ntext, char *err, size_t cap)
+{
+  return write_png(path, rgba, w, h, level, text, ntext, 0, err, cap);
+}
+
+int tso_png_write_topdown(const char *path, const uint8_t *rgba, int w, int h, int level, char *err, size_t cap)
+{
+  return write_png(path, rgba, w, h, level, NULL, 0, 1, err, cap);
 }
 
 int tso_png_read(const char *path, uint8_t **rgba, int *w, int *h, char *err, size_t cap)

@@ -16,6 +16,9 @@ typedef struct tso_png_text {
 int tso_png_write(const char *path, const uint8_t *rgba_bottom_up, int w, int h, int level,
                   const tso_png_text *text, int ntext, char *err, size_t cap);
 
+/* The same for a top-down RGBA buffer (images read with tso_png_read, diff images). */
+int tso_png_write_topdown(const char *path, const uint8_t *rgba, int w, int h, int level, char *err, size_t cap);
+
 /* Reads a PNG as RGBA, rows top-down, into a malloc'd buffer. Returns 0, or -1 with err. */
 int tso_png_read(const char *path, uint8_t **rgba, int *w, int *h, char *err, size_t cap);
 

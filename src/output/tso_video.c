@@ -1,17 +1,16 @@
 #include "tso_video.h"
 
+#include "tso_spawn.h"
+
 #include <errno.h>
 #include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-extern char **environ;
 
 struct tso_video {
   tso_video_options opt;
@@ -28,27 +27,14 @@ struct tso_video {
 int tso_video_find_ffmpeg(char *out, size_t cap, char *err, size_t ecap)
 {
   const char *env = getenv("TAXISIM_FFMPEG");
-  if (env && env[0]) {
-    if (access(env, X_OK) == 0) {
-      snprintf(out, cap, "%s", env);
-      return 0;
-    }
+  if (tso_spawn_find("ffmpeg", "TAXISIM_FFMPEG", out, cap) == 0)
+    return 0;
+  if (env && env[0])
     snprintf(err, ecap, "TAXISIM_FFMPEG=%s is not an executable file (%s); point it at ffmpeg, unset it, or use --no-video",
              env, strerror(errno));
-    return -1;
-  }
-  const char *path = getenv("PATH");
-  if (!path || !path[0])
-    path = "/usr/bin:/bin";
-  for (const char *p = path; *p;) {
-    const char *colon = strchr(p, ':');
-    const size_t n = colon ? (size_t)(colon - p) : strlen(p);
-    if (n > 0 && (size_t)snprintf(out, cap, "%.*s/ffmpeg", (int)n, p) < cap && access(out, X_OK) == 0)
-      return 0;
-    p += n + (colon ? 1 : 0);
-  }
-  snprintf(err, ecap, "ffmpeg is not installed (not on PATH); install it with 'apt-get install ffmpeg', set "
-                      "TAXISIM_FFMPEG to its path, or use --no-video");
+  else
+    snprintf(err, ecap, "ffmpeg is not installed (not on PATH); install it with 'apt-get install ffmpeg', set "
+                        "TAXISIM_FFMPEG to its path, or use --no-video");
   return -1;
 }
 
@@ -141,28 +127,10 @@ tso_video *tso_video_start(const tso_video_options *o, char *err, size_t cap)
     free(v);
     return NULL;
   }
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_adddup2(&fa, pipefd[0], 0);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_adddup2(&fa, logfd, 2);
-  posix_spawn_file_actions_addclosefrom_np(&fa, 3); /* nothing else leaks into ffmpeg */
-  /* ffmpeg gets default signal handling, whatever this process ignores or blocks */
-  posix_spawnattr_t at;
-  posix_spawnattr_init(&at);
-  sigset_t none, all;
-  sigemptyset(&none);
-  sigfillset(&all);
-  posix_spawnattr_setsigmask(&at, &none);
-  posix_spawnattr_setsigdefault(&at, &all);
-  posix_spawnattr_setflags(&at, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
-  const int rc = posix_spawn(&v->pid, o->ffmpeg, &fa, &at, argv, environ);
-  posix_spawn_file_actions_destroy(&fa);
-  posix_spawnattr_destroy(&at);
+  v->pid = tso_spawn(argv, pipefd[0], -1, logfd, err, cap);
   close(pipefd[0]);
   close(logfd);
-  if (rc != 0) {
-    snprintf(err, cap, "cannot start %s: %s", o->ffmpeg, strerror(rc));
+  if (v->pid < 0) {
     close(pipefd[1]);
     unlink(v->log);
     free(v);
@@ -230,9 +198,7 @@ int tso_video_finish(tso_video *v, char *err, size_t cap)
 {
   if (v->fd >= 0)
     close(v->fd);
-  int status = 0;
-  while (waitpid(v->pid, &status, 0) < 0 && errno == EINTR)
-    ;
+  const int status = tso_spawn_wait(v->pid);
   const int ok = !v->broken && !v->killed && WIFEXITED(status) && WEXITSTATUS(status) == 0;
   int rc = 0;
   if (ok) {
