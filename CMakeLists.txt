@@ -151,3 +151,8 @@ target_link_libraries(bench_render PRIVATE ts_core tsc_scenario tsv_scene tsr_re
 target_compile_definitions(bench_render PRIVATE BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(bench_render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 taxisim_target_defaults(bench_render)
+add_executable(bench_diff bench/bench_diff.c)
+target_link_libraries(bench_diff PRIVATE ts_core tsc_scenario tsv_scene tsr_render tso_output tsd_imgdiff)
+target_compile_definitions(bench_diff PRIVATE BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(bench_diff PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+taxisim_target_defaults(bench_diff)

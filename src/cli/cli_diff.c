@@ -1,5 +1,6 @@
 /* taxisim diff: two PNG files, two folders of frames or two videos, compared by decoded pixels. */
 #include <dirent.h>
+#include <malloc.h>
 #include <errno.h>
 #include <math.h>
 #include <pthread.h>
@@ -184,18 +185,41 @@ static int is_video_name(const char *path)
   return 0;
 }
 
-static void compare_png_pair(const diff_args *d, pair *p, const char *diff_path)
+typedef struct decode_job {
+  const char *path;
+  uint8_t *rgba;
+  int w, h, rc;
+  char err[600];
+} decode_job;
+
+static void *decode(void *arg)
 {
-  uint8_t *a = NULL, *b = NULL;
-  int wa, ha, wb, hb;
+  decode_job *j = arg;
+  j->rc = tso_png_read(j->path, &j->rgba, &j->w, &j->h, j->err, sizeof j->err);
+  return NULL;
+}
+
+static void compare_png_pair(const diff_args *d, pair *p, const char *diff_path, int parallel)
+{
   if (is_png(p->a) == 0 || is_png(p->b) == 0) {
     p->status = -1;
     snprintf(p->err, sizeof p->err, "%s: not a PNG file", is_png(p->a) == 0 ? p->a : p->b);
     return;
   }
-  if (tso_png_read(p->a, &a, &wa, &ha, p->err, sizeof p->err) != 0
-      || tso_png_read(p->b, &b, &wb, &hb, p->err, sizeof p->err) != 0) {
+  /* a lone pair decodes its two images at once; folder workers already run in parallel */
+  decode_job ja = { .path = p->a }, jb = { .path = p->b };
+  pthread_t th;
+  const int threaded = parallel && pthread_create(&th, NULL, decode, &jb) == 0;
+  decode(&ja);
+  if (threaded)
+    pthread_join(th, NULL);
+  else
+    decode(&jb);
+  uint8_t *a = ja.rgba, *b = jb.rgba;
+  const int wa = ja.w, ha = ja.h, wb = jb.w, hb = jb.h;
+  if (ja.rc != 0 || jb.rc != 0) {
     p->status = -1;
+    snprintf(p->err, sizeof p->err, "%s", ja.rc != 0 ? ja.err : jb.err);
   } else if (wa != wb || ha != hb) {
     p->status = -1;
     snprintf(p->err, sizeof p->err, "different sizes: %s is %dx%d, %s is %dx%d", p->a, wa, ha, p->b, wb, hb);
@@ -228,7 +252,7 @@ static void *worker(void *arg)
     char diff_path[4500];
     if (w->d->diff_out)
       snprintf(diff_path, sizeof diff_path, "%s/%s", w->d->diff_out, p->name);
-    compare_png_pair(w->d, p, w->d->diff_out ? diff_path : NULL);
+    compare_png_pair(w->d, p, w->d->diff_out ? diff_path : NULL, 0);
   }
 }
 
@@ -490,6 +514,10 @@ int cli_diff(int argc, char **argv)
   diff_args d;
   if (parse(argc, argv, &d) != 0)
     return CLI_USAGE;
+  /* frames are megabytes: keep freed buffers in the heap for the next pair, instead of handing
+   * them back to the kernel and faulting fresh pages in again (glibc) */
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
   struct stat sa, sb;
   if (stat(d.a, &sa) != 0 || stat(d.b, &sb) != 0) {
     const char *missing = stat(d.a, &sa) != 0 ? d.a : d.b;
@@ -509,7 +537,7 @@ int cli_diff(int argc, char **argv)
   snprintf(p.name, sizeof p.name, "%s vs %s", d.a, d.b);
   snprintf(p.a, sizeof p.a, "%s", d.a);
   snprintf(p.b, sizeof p.b, "%s", d.b);
-  compare_png_pair(&d, &p, d.diff_out);
+  compare_png_pair(&d, &p, d.diff_out, 1);
   if (p.status < 0) {
     fprintf(stderr, "taxisim diff: %s\n", p.err);
     return CLI_USAGE;

@@ -1,5 +1,6 @@
 #include "tso_png.h"
 
+#include <errno.h>
 #include <setjmp.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -92,27 +93,69 @@ int tso_png_write_topdown(const char *path, const uint8_t *rgba, int w, int h, i
 int tso_png_read(const char *path, uint8_t **rgba, int *w, int *h, char *err, size_t cap)
 {
   *rgba = NULL;
-  png_image img;
-  memset(&img, 0, sizeof img);
-  img.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_file(&img, path)) {
-    snprintf(err, cap, "%s: %s", path, img.message);
+  FILE *f = fopen(path, "rb");
+  if (!f) {
+    snprintf(err, cap, "%s: %s", path, strerror(errno));
     return -1;
   }
-  img.format = PNG_FORMAT_RGBA;
-  uint8_t *buf = malloc(PNG_IMAGE_SIZE(img));
-  if (!buf) {
-    png_image_free(&img);
+  unsigned char sig[8];
+  if (fread(sig, 1, 8, f) != 8 || png_sig_cmp(sig, 0, 8) != 0) {
+    fclose(f);
+    snprintf(err, cap, "%s: not a PNG file", path);
+    return -1;
+  }
+  png_err pe = { .msg = "" };
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &pe, on_error, on_warning);
+  png_infop info = png ? png_create_info_struct(png) : NULL;
+  uint8_t *volatile buf = NULL;
+  png_bytep *volatile rows = NULL;
+  if (!png || !info) {
     snprintf(err, cap, "%s: out of memory", path);
-    return -1;
+    goto fail;
   }
-  if (!png_image_finish_read(&img, NULL, buf, 0, NULL)) {
-    snprintf(err, cap, "%s: %s", path, img.message);
-    free(buf);
-    return -1;
+  if (setjmp(pe.jmp)) {
+    snprintf(err, cap, "%s: %s", path, pe.msg);
+    goto fail;
   }
-  *w = (int)img.width;
-  *h = (int)img.height;
+  png_init_io(png, f);
+  png_set_sig_bytes(png, 8);
+  png_read_info(png, info);
+  const png_uint_32 width = png_get_image_width(png, info), height = png_get_image_height(png, info);
+  if (width == 0 || height == 0 || width > 16384 || height > 16384) {
+    snprintf(err, cap, "%s: %ux%u is not a frame size taxisim handles (1 to 16384)", path, (unsigned)width,
+             (unsigned)height);
+    goto fail;
+  }
+  /* any PNG to 8-bit RGBA: the row transforms are cheaper than the simplified API's conversion */
+  png_set_expand(png);
+  png_set_strip_16(png);
+  png_set_gray_to_rgb(png);
+  png_set_filler(png, 0xff, PNG_FILLER_AFTER);
+  png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+  buf = malloc((size_t)width * height * 4);
+  rows = malloc((size_t)height * sizeof *rows);
+  if (!buf || !rows) {
+    snprintf(err, cap, "%s: out of memory", path);
+    goto fail;
+  }
+  for (png_uint_32 y = 0; y < height; y++)
+    rows[y] = buf + (size_t)y * width * 4;
+  png_read_image(png, rows);
+  png_read_end(png, NULL);
+  png_destroy_read_struct(&png, &info, NULL);
+  fclose(f);
+  free(rows);
+  *w = (int)width;
+  *h = (int)height;
   *rgba = buf;
   return 0;
+
+fail:
+  if (png)
+    png_destroy_read_struct(&png, info ? &info : NULL, NULL);
+  fclose(f);
+  free(rows);
+  free(buf);
+  return -1;
 }
