@@ -121,7 +121,7 @@ add_library(tso_output STATIC
   src/output/tso_decode.c)
 # posix_spawn_file_actions_addclosefrom_np and mkostemp: GNU extensions, used to keep every
 # descriptor out of the ffmpeg child
-set_source_files_properties(src/output/tso_spawn.c src/output/tso_file.c PROPERTIES COMPILE_DEFINITIONS _GNU_SOURCE)
+set_source_files_properties(src/output/tso_spawn.c src/output/tso_file.c src/output/tso_png.c PROPERTIES COMPILE_DEFINITIONS _GNU_SOURCE)
 target_include_directories(tso_output PUBLIC src/output)
 target_link_libraries(tso_output PUBLIC ts_core tsc_scenario PkgConfig::CJSON PkgConfig::PNG Threads::Threads)
 taxisim_target_defaults(tso_output)

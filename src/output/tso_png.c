@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include <png.h>
+#include <sys/mman.h>
 
 #include "tso_file.h"
 
@@ -90,6 +91,22 @@ int tso_png_write_topdown(const char *path, const uint8_t *rgba, int w, int h, i
   return write_png(path, rgba, w, h, level, NULL, 0, 1, err, cap);
 }
 
+/* A decoded frame is megabytes: ask for huge pages, so that it costs a few page faults rather than
+ * thousands (Linux transparent huge pages in madvise mode; elsewhere an ordinary allocation). */
+static uint8_t *frame_alloc(size_t n)
+{
+  void *p = NULL;
+#ifdef MADV_HUGEPAGE
+  const size_t huge = (size_t)2 << 20;
+  if (n >= huge && posix_memalign(&p, huge, n) == 0) {
+    madvise(p, n, MADV_HUGEPAGE);
+    return p;
+  }
+#endif
+  p = malloc(n);
+  return p;
+}
+
 int tso_png_read(const char *path, uint8_t **rgba, int *w, int *h, char *err, size_t cap)
 {
   *rgba = NULL;
@@ -133,7 +150,7 @@ int tso_png_read(const char *path, uint8_t **rgba, int *w, int *h, char *err, si
   png_set_filler(png, 0xff, PNG_FILLER_AFTER);
   png_set_interlace_handling(png);
   png_read_update_info(png, info);
-  buf = malloc((size_t)width * height * 4);
+  buf = frame_alloc((size_t)width * height * 4);
   rows = malloc((size_t)height * sizeof *rows);
   if (!buf || !rows) {
     snprintf(err, cap, "%s: out of memory", path);
