@@ -10,6 +10,13 @@ endif()
 
 option(TAXISIM_WERROR "Treat warnings as errors (the test build turns this on)" OFF)
 option(TAXISIM_TESTS "Build the test suite" ON)
+option(TAXISIM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(TAXISIM_SANITIZE)
+  # every undefined-behaviour report is fatal, so that ctest sees it
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)

@@ -283,7 +283,8 @@ static int list_pngs(const char *dir, char ***out, char *err, size_t cap)
     names[n++] = strdup(e->d_name);
   }
   closedir(dp);
-  qsort(names, (size_t)n, sizeof *names, cmp_names);
+  if (n > 0) /* qsort(NULL, 0, ...) is undefined (found by UBSan) */
+    qsort(names, (size_t)n, sizeof *names, cmp_names);
   *out = names;
   return n;
 }
@@ -392,27 +393,38 @@ static int make_out_dir(const char *dir)
   return 0;
 }
 
+static void free_names(char **names, int n)
+{
+  for (int k = 0; k < n; k++)
+    free(names[k]);
+  free(names);
+}
+
 static int diff_folders(const diff_args *d)
 {
   char err[600];
   char **na = NULL, **nb = NULL;
-  const int ka = list_pngs(d->a, &na, err, sizeof err);
-  if (ka < 0) {
+  int ka = list_pngs(d->a, &na, err, sizeof err), kb = -1, rc = CLI_USAGE;
+  if (ka >= 0)
+    kb = list_pngs(d->b, &nb, err, sizeof err);
+  if (ka < 0 || kb < 0) {
     fprintf(stderr, "taxisim diff: %s\n", err);
-    return CLI_USAGE;
-  }
-  const int kb = list_pngs(d->b, &nb, err, sizeof err);
-  if (kb < 0) {
-    fprintf(stderr, "taxisim diff: %s\n", err);
-    return CLI_USAGE;
+    goto done;
   }
   if (ka == 0 || kb == 0) {
     fprintf(stderr, "taxisim diff: %s: no PNG files in the folder\n", ka == 0 ? d->a : d->b);
-    return CLI_USAGE;
+    goto done;
   }
-  if (d->diff_out && make_out_dir(d->diff_out) != 0)
-    return CLI_RUNTIME;
+  if (d->diff_out && make_out_dir(d->diff_out) != 0) {
+    rc = CLI_RUNTIME;
+    goto done;
+  }
   pair *pairs = calloc((size_t)(ka + kb), sizeof *pairs);
+  if (!pairs) {
+    fprintf(stderr, "taxisim diff: out of memory\n");
+    rc = CLI_RUNTIME;
+    goto done;
+  }
   int n = 0, i = 0, j = 0;
   while (i < ka || j < kb) {   /* merge the two sorted name lists */
     const int c = i >= ka ? 1 : j >= kb ? -1 : strcmp(na[i], nb[j]);
@@ -437,12 +449,13 @@ static int diff_folders(const diff_args *d)
     worker(&w);
   for (int t = 0; t < started; t++)
     pthread_join(th[t], NULL);
-  const int rc = finish(d, pairs, n, "folders");
-  for (int k = 0; k < ka; k++) free(na[k]);
-  for (int k = 0; k < kb; k++) free(nb[k]);
-  free(na);
-  free(nb);
+  rc = finish(d, pairs, n, "folders");
   free(pairs);
+done:
+  if (ka > 0 || na)
+    free_names(na, ka > 0 ? ka : 0);
+  if (kb > 0 || nb)
+    free_names(nb, kb > 0 ? kb : 0);
   return rc;
 }
 

@@ -139,7 +139,8 @@ void tsr_egl_destroy(tsr_context *base)
     c->api.MakeCurrent(c->dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     if (c->ctx != EGL_NO_CONTEXT)
       c->api.DestroyContext(c->dpy, c->ctx);
-    c->api.Terminate(c->dpy);
+    /* no eglTerminate: it unloads Mesa's driver, whose per-process state then shows as leaks of
+     * an unknown module; the display is cheap to keep, like the OSMesa library */
   }
   free(c);
 }
