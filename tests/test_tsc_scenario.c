@@ -208,6 +208,22 @@ static void missing_required(void **st)
   EXPECT(variant("cg", ""), "[aircraft] cg: required key missing", "15 to 41 % MAC");
 }
 
+static void resource_limits(void **st)
+{
+  (void)st;
+  EXPECT(variant("duration", "duration = 3600\nsample_rate = 1000"), "bad.ini:", "[scenario] sample_rate = 1000:",
+         "3600001 samples; at most 1000000");
+  EXPECT(variant("elevation", "elevation = 0\n[render]\nwidth = 7680\nheight = 7680"), "[render] width = 7680:",
+         "more than 33177600 pixels");
+  EXPECT(variant("duration", "duration = 3600\nsample_rate = 10\n[render]\nfps = 240"), "[render] fps = 240:",
+         "more than 216001 frames");
+  static char long_schedule[8000];
+  size_t n = (size_t)snprintf(long_schedule, sizeof long_schedule, "steering = 0:0");
+  for (int i = 1; i <= 300; i++)
+    n += (size_t)snprintf(long_schedule + n, sizeof long_schedule - n, "%s%d:1", i % 10 ? ", " : ",\n  ", i);
+  EXPECT(variant("steering", long_schedule), "[controls] steering = ", "more than 256 points");
+}
+
 static void other_values(void **st)
 {
   (void)st;
@@ -232,6 +248,7 @@ int main(void)
     cmocka_unit_test(schedule_times),
     cmocka_unit_test(aircraft_type),
     cmocka_unit_test(missing_required),
+    cmocka_unit_test(resource_limits),
     cmocka_unit_test(other_values),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

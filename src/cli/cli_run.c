@@ -224,6 +224,11 @@ static int apply_overrides(const run_args *a, tsc_scenario *sc)
     }
     r->camera = (tsc_camera)c;
   }
+  if ((long)r->width * r->height > TSC_RENDER_MAX_PIXELS) {
+    fprintf(stderr, "taxisim run: %s: %dx%d: a frame may have at most %ld pixels (7680x4320)\n", sc->name, r->width,
+            r->height, TSC_RENDER_MAX_PIXELS);
+    return -1;
+  }
   if (!a->no_video && (r->width % 2 || r->height % 2)) {
     fprintf(stderr, "taxisim run: %s: %dx%d: the video needs an even width and height (yuv420p); choose an even "
                     "size or use --no-video\n", sc->name, r->width, r->height);
@@ -234,6 +239,12 @@ static int apply_overrides(const run_args *a, tsc_scenario *sc)
   if (start < 0 || start > dur || end < start || end > dur) {
     fprintf(stderr, "taxisim run: %s: --start %g --end %g: need 0 <= start <= end <= %g s (the duration)\n",
             sc->name, start, end, dur);
+    return -1;
+  }
+  const double frames = floor((end - start) * r->fps + 1e-9) + 1;
+  if (frames > TSC_RENDER_MAX_FRAMES) {
+    fprintf(stderr, "taxisim run: %s: %.0f frames (%g s at %g frames/s); at most %ld: lower --fps or use --start/--end\n",
+            sc->name, frames, end - start, r->fps, TSC_RENDER_MAX_FRAMES);
     return -1;
   }
   return 0;

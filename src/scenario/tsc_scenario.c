@@ -1,5 +1,6 @@
 #include "tsc_scenario.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -53,6 +54,17 @@ static int read_render(tsc_ini *ini, tsc_scenario *sc, tsc_error *err)
     return tsc_ini_fail(ini, e, err, "frame width must be a whole number of pixels");
   if ((e = tsc_ini_find(ini, "render", "height")) && h != (int)h)
     return tsc_ini_fail(ini, e, err, "frame height must be a whole number of pixels");
+  if ((long)w * (long)h > TSC_RENDER_MAX_PIXELS) {
+    tsc_entry *we = tsc_ini_find(ini, "render", "width");
+    return tsc_ini_fail(ini, we ? we : tsc_ini_find(ini, "render", "height"), err,
+                        "a %gx%g frame has more than %ld pixels (7680x4320)", w, h, TSC_RENDER_MAX_PIXELS);
+  }
+  if (floor(sc->model.duration * r->fps + 1e-9) + 1 > TSC_RENDER_MAX_FRAMES) {
+    tsc_entry *fe = tsc_ini_find(ini, "render", "fps");
+    if (fe)
+      return tsc_ini_fail(ini, fe, err, "%g s at %g frames/s is more than %ld frames", sc->model.duration, r->fps,
+                          TSC_RENDER_MAX_FRAMES);
+  }
   r->width = (int)w;
   r->height = (int)h;
   r->camera = (tsc_camera)cam;
@@ -225,6 +237,13 @@ int tsc_scenario_load(const char *path, const char *assets_dir, tsc_scenario *sc
   if (rc == 0 && tsc_ini_number(&ini, "scenario", "sample_rate", 0, (tsc_range){ 0, 1000, 1, "Hz", "output sample rate" },
                                 &m->sample_rate, err) < 0)
     rc = -1;
+  if (rc == 0 && floor(m->duration * m->sample_rate + 1e-9) + 1 > TSC_MAX_SAMPLES) {
+    tsc_entry *e = tsc_ini_find(&ini, "scenario", "sample_rate");
+    if (!e)
+      e = tsc_ini_find(&ini, "scenario", "duration");
+    rc = tsc_ini_fail(&ini, e, err, "%g s at %g samples/s is %.0f samples; at most %ld (lower the sample rate)",
+                      m->duration, m->sample_rate, floor(m->duration * m->sample_rate + 1e-9) + 1, TSC_MAX_SAMPLES);
+  }
   if (rc == 0)
     rc = read_aircraft(&ini, assets_dir, sc, err);
   if (rc == 0)

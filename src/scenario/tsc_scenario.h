@@ -27,6 +27,9 @@ typedef struct tsc_render {
 #define TSC_RENDER_MAX_SIZE 7680
 #define TSC_RENDER_MIN_FPS 1.0
 #define TSC_RENDER_MAX_FPS 240.0
+#define TSC_RENDER_MAX_PIXELS (7680L * 4320L) /* a frame buffer is at most 133 MB (8K UHD) */
+#define TSC_RENDER_MAX_FRAMES 216001L         /* an hour at 60 frames/s */
+#define TSC_MAX_SAMPLES 1000000L              /* the trajectory of a run is held in memory: 240 MB */
 
 /* Names of the cameras, indexed by tsc_camera, and the lookup; -1 for an unknown name. */
 extern const char *const tsc_camera_names[];
