@@ -208,15 +208,25 @@ static void missing_required(void **st)
   EXPECT(variant("cg", ""), "[aircraft] cg: required key missing", "15 to 41 % MAC");
 }
 
+/* base with its "duration = 20\nsample_rate = 25" lines replaced */
+static const char *with_timing(const char *timing, const char *extra)
+{
+  static char out[4096];
+  const char *at = strstr(base, "duration = 20\nsample_rate = 25\n");
+  snprintf(out, sizeof out, "%.*s%s\n%s%s", (int)(at - base), base, timing,
+           at + strlen("duration = 20\nsample_rate = 25\n"), extra);
+  return tt_write("limits.ini", out);
+}
+
 static void resource_limits(void **st)
 {
   (void)st;
-  EXPECT(variant("duration", "duration = 3600\nsample_rate = 1000"), "bad.ini:", "[scenario] sample_rate = 1000:",
+  EXPECT(with_timing("duration = 3600\nsample_rate = 1000", ""), "limits.ini:4: [scenario] sample_rate = 1000:",
          "3600001 samples; at most 1000000");
-  EXPECT(variant("elevation", "elevation = 0\n[render]\nwidth = 7680\nheight = 7680"), "[render] width = 7680:",
-         "more than 33177600 pixels");
-  EXPECT(variant("duration", "duration = 3600\nsample_rate = 10\n[render]\nfps = 240"), "[render] fps = 240:",
+  EXPECT(with_timing("duration = 3600\nsample_rate = 10", "[render]\nfps = 240\n"), "[render] fps = 240:",
          "more than 216001 frames");
+  EXPECT(with_timing("duration = 20\nsample_rate = 25", "[render]\nwidth = 7680\nheight = 7680\n"), "[render] width = 7680:",
+         "more than 33177600 pixels");
   static char long_schedule[8000];
   size_t n = (size_t)snprintf(long_schedule, sizeof long_schedule, "steering = 0:0");
   for (int i = 1; i <= 300; i++)
