@@ -23,7 +23,7 @@ foreach(m ts_atmosphere ts_thrust ts_tyre ts_gear ts_schedule ts_dynamics ts_sim
           tsr_context tsr_font tsr_renderer
           tso_file tso_csv tso_summary tso_png tso_frames tso_video
           tsd_diff
-          paper_cases render_golden)
+          paper_cases render_golden faults_alloc)
   taxisim_unit_test(${m})
 endforeach()
 
@@ -36,6 +36,9 @@ add_test(NAME video_frames COMMAND test_video_frames $<TARGET_FILE:taxisim>)
 add_test(NAME video COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_video.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 
 add_test(NAME diff COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_diff.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
+
+add_test(NAME faults COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_faults.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
+set_tests_properties(faults PROPERTIES SKIP_RETURN_CODE 77)
 
 # The command line, end to end: exit codes, messages, no partial outputs, determinism.
 add_test(NAME cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})

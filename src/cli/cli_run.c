@@ -311,8 +311,9 @@ static int write_text_file(const char *path, const char *text, char *err, size_t
   if (tso_file_open(&f, path, err, cap) != 0)
     return -1;
   if (fputs(text, f.f) < 0) {
+    const int saved = errno;
     tso_file_abort(&f);
-    snprintf(err, cap, "%s: write failed", path);
+    snprintf(err, cap, "%s: write failed: %s", path, strerror(saved));
     return -1;
   }
   return tso_file_commit(&f, err, cap);
@@ -334,12 +335,14 @@ static int simulate(const tsc_scenario *sc, const char *dir, ts_trajectory *tr, 
   }
   ts_stats st;
   ts_stats_init(&st);
-  int io = tso_csv_header(csv.f), rc = 0;
+  int io = tso_csv_header(csv.f), rc = 0, io_errno = io < 0 ? errno : 0;
   ts_sample smp;
   ts_sim_status s;
   while ((s = ts_sim_next(&sim, &smp)) == TS_SIM_SAMPLE && io >= 0) {
     ts_stats_add(&st, &smp);
     io = tso_csv_row(csv.f, &smp);
+    if (io < 0)
+      io_errno = errno;
     if (ts_trajectory_push(tr, &smp) != 0) {
       snprintf(err, cap, "out of memory holding the trajectory");
       rc = -1;
@@ -351,7 +354,7 @@ static int simulate(const tsc_scenario *sc, const char *dir, ts_trajectory *tr, 
     rc = -1;
   }
   if (rc == 0 && io < 0) {
-    snprintf(err, cap, "%s: write failed", path);
+    snprintf(err, cap, "%s: write failed: %s", path, strerror(io_errno));
     rc = -1;
   }
   ts_sim_free(&sim);

@@ -1,4 +1,5 @@
 /* taxisim simulate: scenario -> validated model -> samples -> CSV (+ JSON summary). */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -108,9 +109,12 @@ int cli_simulate(int argc, char **argv)
   int io = tso_csv_header(csv.f);
   ts_sample smp;
   ts_sim_status s;
+  int io_errno = io < 0 ? errno : 0;
   while (io >= 0 && (s = ts_sim_next(&sim, &smp)) == TS_SIM_SAMPLE) {
     ts_stats_add(&st, &smp);
     io = tso_csv_row(csv.f, &smp);
+    if (io < 0)
+      io_errno = errno;
     if (cli_interrupted())
       break;
   }
@@ -120,7 +124,7 @@ int cli_simulate(int argc, char **argv)
     goto done;
   }
   if (io < 0) {
-    snprintf(msg, sizeof msg, "%s: write failed", csv.is_stdout ? "standard output" : csv.path);
+    snprintf(msg, sizeof msg, "%s: write failed: %s", csv.is_stdout ? "standard output" : csv.path, strerror(io_errno));
     goto done;
   }
   if (s == TS_SIM_ERROR) {
@@ -137,9 +141,10 @@ int cli_simulate(int argc, char **argv)
       goto done;
     }
     int bad = fputs(json, sum.f) < 0;
+    const int saved = errno;
     free(json);
     if (bad) {
-      snprintf(msg, sizeof msg, "%s: write failed", sum.path);
+      snprintf(msg, sizeof msg, "%s: write failed: %s", sum.path, strerror(saved));
       goto done;
     }
     if (tso_file_commit(&sum, msg, sizeof msg) != 0)

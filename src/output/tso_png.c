@@ -14,7 +14,20 @@
 typedef struct png_err {
   jmp_buf jmp;
   char msg[200];
+  FILE *out;               /* writing: the file, for our own write callback */
 } png_err;
+
+/* libpng's default writer reports "Write Error" only; say what the OS said */
+static void write_data(png_structp png, png_bytep data, size_t n)
+{
+  png_err *e = png_get_error_ptr(png);
+  if (fwrite(data, 1, n, e->out) != n) {
+    snprintf(e->msg, sizeof e->msg, "%s", strerror(errno));
+    longjmp(e->jmp, 1);
+  }
+}
+
+static void flush_data(png_structp png) { (void)png; }
 
 static void on_error(png_structp png, png_const_charp msg)
 {
@@ -48,7 +61,8 @@ static int write_png(const char *path, const uint8_t *rgba, int w, int h, int le
     snprintf(err, cap, "%s: PNG write failed: %s", path, pe.msg);
     goto fail;
   }
-  png_init_io(png, out.f);
+  pe.out = out.f;
+  png_set_write_fn(png, NULL, write_data, flush_data);
   png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_set_compression_level(png, level);
