@@ -12,6 +12,13 @@ option(TAXISIM_WERROR "Treat warnings as errors (the test build turns this on)" 
 option(TAXISIM_TESTS "Build the test suite" ON)
 option(TAXISIM_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
+option(TAXISIM_FUZZ "Build the libFuzzer harnesses (clang; scripts/fuzz.sh)" OFF)
+if(TAXISIM_FUZZ)
+  # the libraries are instrumented for coverage and checked by ASan and UBSan; the harnesses add libFuzzer
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 if(TAXISIM_SANITIZE)
   # every undefined-behaviour report is fatal, so that ctest sees it
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages="build-essential cmake pkg-config libgsl-dev libinih-dev libcjson-dev libcmocka-dev
   libpng-dev libfreetype-dev libfontconfig-dev fonts-dejavu-core
-  libgl-dev libosmesa6-dev libosmesa6 libegl-dev libegl1 libegl-mesa0 libgl1-mesa-dri pngcheck ffmpeg"
+  libgl-dev libosmesa6-dev libosmesa6 libegl-dev libegl1 libegl-mesa0 libgl1-mesa-dri pngcheck ffmpeg clang libclang-rt-14-dev valgrind"
 
 missing=""
 for p in $packages; do
@@ -29,5 +29,6 @@ fi
 
 build=${1:-build}
 [ $# -gt 0 ] && shift
+# CC (e.g. clang for the fuzz build) is honoured by cmake on the first configure of a build tree
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
 cmake --build "$build" -j "$(nproc)"

@@ -40,6 +40,13 @@ add_test(NAME diff COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_diff.sh $<TAR
 add_test(NAME faults COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_faults.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(faults PROPERTIES SKIP_RETURN_CODE 77)
 
+# valgrind cannot run a binary built with AddressSanitizer: the normal build only
+if(NOT TAXISIM_SANITIZE AND NOT TAXISIM_FUZZ)
+  add_test(NAME valgrind COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_valgrind.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
+endif()
+
+add_subdirectory(fuzz)
+
 # The command line, end to end: exit codes, messages, no partial outputs, determinism.
 add_test(NAME cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 

@@ -16,8 +16,8 @@ static const char *taxisim;
 
 static double psnr(const char *a, const char *b)
 {
-  uint8_t *pa, *pb;
-  int wa, ha, wb, hb;
+  uint8_t *pa = NULL, *pb = NULL;
+  int wa = 0, ha = 0, wb = 0, hb = 0;
   char err[600];
   if (tso_png_read(a, &pa, &wa, &ha, err, sizeof err) != 0 || tso_png_read(b, &pb, &wb, &hb, err, sizeof err) != 0)
     fail_msg("%s", err);

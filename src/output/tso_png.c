@@ -121,20 +121,23 @@ static uint8_t *frame_alloc(size_t n)
   return p;
 }
 
-int tso_png_read(const char *path, uint8_t **rgba, int *w, int *h, char *err, size_t cap)
+typedef struct mem_in {
+  const uint8_t *p;
+  size_t len, pos;
+} mem_in;
+
+static void read_mem(png_structp png, png_bytep out, size_t n)
 {
-  *rgba = NULL;
-  FILE *f = fopen(path, "rb");
-  if (!f) {
-    snprintf(err, cap, "%s: %s", path, strerror(errno));
-    return -1;
-  }
-  unsigned char sig[8];
-  if (fread(sig, 1, 8, f) != 8 || png_sig_cmp(sig, 0, 8) != 0) {
-    fclose(f);
-    snprintf(err, cap, "%s: not a PNG file", path);
-    return -1;
-  }
+  mem_in *m = png_get_io_ptr(png);
+  if (n > m->len - m->pos)
+    png_error(png, "the file ends early (truncated?)");
+  memcpy(out, m->p + m->pos, n);
+  m->pos += n;
+}
+
+/* Decodes from a FILE (f) or from memory (m), after the 8 signature bytes were checked. */
+static int decode(const char *path, FILE *f, mem_in *m, uint8_t **rgba, int *w, int *h, char *err, size_t cap)
+{
   png_err pe = { .msg = "" };
   png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &pe, on_error, on_warning);
   png_infop info = png ? png_create_info_struct(png) : NULL;
@@ -148,7 +151,10 @@ int tso_png_read(const char *path, uint8_t **rgba, int *w, int *h, char *err, si
     snprintf(err, cap, "%s: %s", path, pe.msg);
     goto fail;
   }
-  png_init_io(png, f);
+  if (f)
+    png_init_io(png, f);
+  else
+    png_set_read_fn(png, m, read_mem);
   png_set_sig_bytes(png, 8);
   png_read_info(png, info);
   const png_uint_32 width = png_get_image_width(png, info), height = png_get_image_height(png, info);
@@ -175,7 +181,6 @@ int tso_png_read(const char *path, uint8_t **rgba, int *w, int *h, char *err, si
   png_read_image(png, rows);
   png_read_end(png, NULL);
   png_destroy_read_struct(&png, &info, NULL);
-  fclose(f);
   free(rows);
   *w = (int)width;
   *h = (int)height;
@@ -185,8 +190,38 @@ int tso_png_read(const char *path, uint8_t **rgba, int *w, int *h, char *err, si
 fail:
   if (png)
     png_destroy_read_struct(&png, info ? &info : NULL, NULL);
-  fclose(f);
   free(rows);
   free(buf);
   return -1;
+}
+
+int tso_png_read(const char *path, uint8_t **rgba, int *w, int *h, char *err, size_t cap)
+{
+  *rgba = NULL;
+  FILE *f = fopen(path, "rb");
+  if (!f) {
+    snprintf(err, cap, "%s: %s", path, strerror(errno));
+    return -1;
+  }
+  unsigned char sig[8];
+  if (fread(sig, 1, 8, f) != 8 || png_sig_cmp(sig, 0, 8) != 0) {
+    fclose(f);
+    snprintf(err, cap, "%s: not a PNG file", path);
+    return -1;
+  }
+  const int rc = decode(path, f, NULL, rgba, w, h, err, cap);
+  fclose(f);
+  return rc;
+}
+
+int tso_png_read_mem(const char *name, const uint8_t *data, size_t len, uint8_t **rgba, int *w, int *h, char *err,
+                     size_t cap)
+{
+  *rgba = NULL;
+  if (len < 8 || png_sig_cmp(data, 0, 8) != 0) {
+    snprintf(err, cap, "%s: not a PNG file", name);
+    return -1;
+  }
+  mem_in m = { data, len, 8 };
+  return decode(name, NULL, &m, rgba, w, h, err, cap);
 }

@@ -168,35 +168,27 @@ static char *read_file(const char *path, size_t *len, tsc_error *err)
   return buf;
 }
 
-int tsc_ini_load(tsc_ini *ini, const char *path, tsc_error *err)
+int tsc_ini_parse(tsc_ini *ini, const char *path, const char *buf, size_t len, tsc_error *err)
 {
   memset(ini, 0, sizeof *ini);
   ini->path = path;
-  size_t len = 0;
-  char *buf = read_file(path, &len, err);
-  if (!buf)
-    return -1;
-
+  if (len > TSC_INI_MAX_BYTES)
+    return tsc_fail(err, "%s: file larger than %d bytes; is this a scenario file?", path, TSC_INI_MAX_BYTES);
   size_t blank = 0;
   while (blank < len && (buf[blank] == ' ' || buf[blank] == '\t' || buf[blank] == '\n' || buf[blank] == '\r'))
     blank++;
-  if (blank == len) {
-    free(buf);
+  if (blank == len)
     return tsc_fail(err, "%s: the file is empty; expected INI sections such as [scenario]", path);
-  }
   const char *nul = memchr(buf, '\0', len);
   if (nul) {
     int line = 1;
     for (const char *p = buf; p < nul; p++)
       line += *p == '\n';
-    free(buf);
     return tsc_fail(err, "%s:%d: NUL byte: this is a binary file, not an INI text file", path, line);
   }
-
   reader rd = { .buf = buf, .len = len, .ini = ini };
   int bad = ini_parse_stream(read_line, &rd, on_value, &rd);
   ini->last_line = rd.line;
-  free(buf);
   if (rd.alloc_failed)
     return tsc_fail(err, "%s: out of memory while parsing", path);
   if (rd.too_long)
@@ -210,6 +202,19 @@ int tsc_ini_load(tsc_ini *ini, const char *path, tsc_error *err)
     return tsc_fail(err, "%s:%d: cannot parse this line; expected '[section]', 'key = value' or a comment (; or #)",
                     path, bad);
   return 0;
+}
+
+int tsc_ini_load(tsc_ini *ini, const char *path, tsc_error *err)
+{
+  memset(ini, 0, sizeof *ini);
+  ini->path = path;
+  size_t len = 0;
+  char *buf = read_file(path, &len, err);
+  if (!buf)
+    return -1;
+  const int rc = tsc_ini_parse(ini, path, buf, len, err);
+  free(buf);
+  return rc;
 }
 
 void tsc_ini_free(tsc_ini *ini)

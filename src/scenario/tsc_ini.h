@@ -38,6 +38,9 @@ typedef struct tsc_ini {
 
 /* Reads and parses path. On failure fills err (naming the file) and returns -1; free anyway. */
 int tsc_ini_load(tsc_ini *ini, const char *path, tsc_error *err);
+
+/* Parses len bytes of text; `name` stands for the file in messages and must outlive ini. */
+int tsc_ini_parse(tsc_ini *ini, const char *name, const char *buf, size_t len, tsc_error *err);
 void tsc_ini_free(tsc_ini *ini);
 
 /* The entry for section/key, or NULL. */

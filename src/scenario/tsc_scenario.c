@@ -209,7 +209,25 @@ static int read_environment(tsc_ini *ini, ts_model *m, tsc_error *err)
   return 0;
 }
 
+static int build(tsc_ini *ini, int rc, const char *path, const char *assets_dir, tsc_scenario *sc, tsc_error *err);
+
 int tsc_scenario_load(const char *path, const char *assets_dir, tsc_scenario *sc, tsc_error *err)
+{
+  tsc_ini ini;
+  const int rc = tsc_ini_load(&ini, path, err);
+  return build(&ini, rc, path, assets_dir, sc, err);
+}
+
+int tsc_scenario_parse(const char *name, const char *text, size_t len, const char *assets_dir, tsc_scenario *sc,
+                       tsc_error *err)
+{
+  tsc_ini ini;
+  const int rc = tsc_ini_parse(&ini, name, text, len, err);
+  return build(&ini, rc, name, assets_dir, sc, err);
+}
+
+/* Validates a parsed file into sc; frees ini. rc is the parse result. */
+static int build(tsc_ini *ini_p, int rc, const char *path, const char *assets_dir, tsc_scenario *sc, tsc_error *err)
 {
   static const char *const k_scenario[] = { "name", "description", "duration", "sample_rate", NULL };
   static const char *const k_aircraft[] = { "type", "mass", "cg", "flaps", "izz", NULL };
@@ -224,9 +242,7 @@ int tsc_scenario_load(const char *path, const char *assets_dir, tsc_scenario *sc
   memset(sc, 0, sizeof *sc);
   ts_model *m = &sc->model;
   ts_model_defaults(m);
-
-  tsc_ini ini;
-  int rc = tsc_ini_load(&ini, path, err);
+  tsc_ini ini = *ini_p;
   if (rc == 0)
     rc = tsc_ini_check_schema(&ini, schema, (int)(sizeof schema / sizeof schema[0]), err);
   if (rc == 0)

@@ -4,6 +4,8 @@
 #ifndef TSC_SCENARIO_H
 #define TSC_SCENARIO_H
 
+#include <stddef.h>
+
 #include "ts_model.h"
 #include "tsc_aircraft.h"
 #include "tsc_error.h"
@@ -48,5 +50,9 @@ typedef struct tsc_scenario {
 /* Loads path; assets_dir (may be NULL) comes first in the aircraft search path. Returns 0, or -1
  * with one message naming file, line, key, value and what is allowed. */
 int tsc_scenario_load(const char *path, const char *assets_dir, tsc_scenario *sc, tsc_error *err);
+
+/* The same for a scenario held in memory (len bytes); `name` stands for the file in messages. */
+int tsc_scenario_parse(const char *name, const char *text, size_t len, const char *assets_dir, tsc_scenario *sc,
+                       tsc_error *err);
 
 #endif

@@ -1,0 +1,34 @@
+#!/bin/sh
+# The main commands under valgrind memcheck on a short scenario: no invalid access, no leak
+# "definitely lost" (third-party process state suppressed in tests/sanitizers/valgrind.supp).
+# Usage: test_valgrind.sh TAXISIM SOURCE_DIR
+set -u
+bin=$1
+src=$2
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/taxisim-valgrind-XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+lc="$src/scenarios/lane_change_heavy_fwd.ini"
+pass=0
+fail=0
+vg() {
+  name=$1
+  shift
+  valgrind -q --leak-check=full --errors-for-leak-kinds=definite --error-exitcode=99 \
+    --suppressions="$src/tests/sanitizers/valgrind.supp" "$@" >"$tmp/out" 2>"$tmp/vg"
+  rc=$?
+  if [ $rc -eq 99 ] || grep -q '^==[0-9]*== ' "$tmp/vg"; then
+    fail=$((fail + 1))
+    echo "FAIL: $name under valgrind (exit $rc)"
+    head -n 40 "$tmp/vg"
+  else
+    pass=$((pass + 1))
+  fi
+}
+vg "simulate" "$bin" simulate "$lc" -o "$tmp/s.csv" --summary "$tmp/s.json"
+vg "run with frames and video" "$bin" run "$lc" -o "$tmp/r" --width 64 --height 36 --fps 10 --end 0.5 --quiet
+f="$tmp/r/lane_change_heavy_fwd/frames"
+vg "diff of two frames" "$bin" diff "$f/frame_000000.png" "$f/frame_000005.png" --diff-out "$tmp/d.png"
+vg "diff of folders" "$bin" diff "$f" "$f" --threads 2
+vg "bad input" "$bin" simulate "$src/tests/golden/metadata.json"
+echo "valgrind: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]
