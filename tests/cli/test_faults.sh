@@ -33,6 +33,13 @@ grep -q "$tmp/full/x.csv: .*No space left on device" "$tmp/err"; check "full dis
 [ ! -e "$tmp/full/x.csv" ] && [ ! -e "$tmp/full/x.json" ] && [ "$(leftovers "$tmp/full")" -eq 0 ]
 check "full disk, CSV: nothing left behind" $?
 
+# the JSON summary onto a disk that is full to the last block (the CSV goes elsewhere)
+dd if=/dev/zero of="$tmp/full/filler" bs=4k 2>/dev/null
+"$bin" simulate "$lc" -o "$tmp/ok.csv" --summary "$tmp/full/x.json" 2>"$tmp/err"
+[ $? -eq 1 ] && grep -q "$tmp/full/x.json: .*No space left on device" "$tmp/err"; check "full disk, JSON: exit 1 with path and OS error" $?
+[ ! -e "$tmp/full/x.json" ] && [ "$(leftovers "$tmp/full")" -eq 0 ]; check "full disk, JSON: no truncated summary" $?
+rm -f "$tmp/full/filler"
+
 # run onto 1.2 MB: CSV and summary fit, the frames and the video do not
 "$bin" run "$lc" -o "$tmp/full2" --width 320 --height 180 --quiet 2>"$tmp/err"
 [ $? -eq 1 ]; check "full disk, frames and video: exit 1" $?
