@@ -1,18 +1,8 @@
 #!/bin/sh
 # End-to-end checks of the taxisim command line: exit status, messages, no partial outputs,
 # byte-identical repeated runs. Usage: test_cli.sh TAXISIM SOURCE_DIR
-set -u
-bin=$1
-src=$2
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/taxisim-cli-XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
-pass=0
-fail=0
-
-check() { # name, condition already evaluated into $?
-  if [ "$2" -eq 0 ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $1"; fi
-}
-
+SUITE=cli
+. "$(dirname "$0")/common.sh" "$@"
 expect_status() { # name expected command...
   name=$1; want=$2; shift 2
   "$@" >"$tmp/out" 2>"$tmp/err"
@@ -137,5 +127,4 @@ expect_status "two scenarios" 0 "$bin" run "$lc" "$src/scenarios/takeoff_validat
 expect_status "unwritable run folder" 1 "$bin" run "$lc" -o /proc/taxisim --end 0.1 --quiet
 expect_stderr "unwritable run folder message" "/proc/taxisim: cannot create the folder"
 
-echo "cli: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

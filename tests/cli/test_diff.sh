@@ -1,14 +1,8 @@
 #!/bin/sh
 # taxisim diff end to end: files, folders, videos, exit codes, messages, JSON, diff images.
 # Usage: test_diff.sh TAXISIM SOURCE_DIR
-set -u
-bin=$1
-src=$2
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/taxisim-diff-XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
-pass=0
-fail=0
-check() { if [ "$2" -eq 0 ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $1"; fi; }
+SUITE=diff
+. "$(dirname "$0")/common.sh" "$@"
 status() { "$@" >"$tmp/out" 2>"$tmp/err"; echo $?; }
 
 g="$src/tests/golden/lane_change_heavy_fwd"
@@ -64,5 +58,4 @@ grep -q "11 pairs compared: 0 differ" "$tmp/out"; check "video summary" $?
 check "different videos: exit 1" $?
 grep -q "frame_000011: extra in" "$tmp/out"; check "the longer video's extra frames reported" $?
 
-echo "diff: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

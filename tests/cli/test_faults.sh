@@ -3,19 +3,14 @@
 # missing. Each must end with exit 1, a message naming the path or the cause, and no truncated or
 # partial file under a final name. Needs root to mount a tmpfs: otherwise exit 77 (skipped).
 # Usage: test_faults.sh TAXISIM SOURCE_DIR
-set -u
-bin=$1
-src=$2
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/taxisim-faults-XXXXXX")
+SUITE=faults
+. "$(dirname "$0")/common.sh" "$@"
 cleanup() {
   umount "$tmp/full" 2>/dev/null; umount "$tmp/full2" 2>/dev/null; umount "$tmp/ro" 2>/dev/null
   rm -rf "$tmp"
 }
 trap cleanup EXIT
 lc="$src/scenarios/lane_change_heavy_fwd.ini"
-pass=0
-fail=0
-check() { if [ "$2" -eq 0 ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $1"; fi; }
 leftovers() { find "$1" -name '*.tmp.*' -o -name '*.partial' | wc -l; }
 
 mkdir "$tmp/full" "$tmp/full2" "$tmp/ro"
@@ -80,5 +75,4 @@ printf '<?xml version="1.0"?>\n<fontconfig></fontconfig>\n' >"$tmp/nofonts.conf"
 FONTCONFIG_FILE="$tmp/nofonts.conf" "$bin" run "$lc" -o "$tmp/nf" --end 0.1 --quiet 2>"$tmp/err"
 [ $? -eq 1 ] && grep -q "install fonts-dejavu-core" "$tmp/err"; check "fonts missing: exit 1, what to install" $?
 
-echo "faults: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

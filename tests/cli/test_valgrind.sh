@@ -2,14 +2,9 @@
 # The main commands under valgrind memcheck on a short scenario: no invalid access, no leak
 # "definitely lost" (third-party process state suppressed in tests/sanitizers/valgrind.supp).
 # Usage: test_valgrind.sh TAXISIM SOURCE_DIR
-set -u
-bin=$1
-src=$2
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/taxisim-valgrind-XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
+SUITE=valgrind
+. "$(dirname "$0")/common.sh" "$@"
 lc="$src/scenarios/lane_change_heavy_fwd.ini"
-pass=0
-fail=0
 vg() {
   name=$1
   shift
@@ -30,5 +25,4 @@ f="$tmp/r/lane_change_heavy_fwd/frames"
 vg "diff of two frames" "$bin" diff "$f/frame_000000.png" "$f/frame_000005.png" --diff-out "$tmp/d.png"
 vg "diff of folders" "$bin" diff "$f" "$f" --threads 2
 vg "bad input" "$bin" simulate "$src/tests/golden/metadata.json"
-echo "valgrind: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

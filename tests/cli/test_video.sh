@@ -2,15 +2,9 @@
 # The video of taxisim run: ffprobe checks, reproducibility (framemd5), the fast path, and every
 # failure mode: ffmpeg missing, ffmpeg failing mid-run, interrupt, one failing scenario of several.
 # Usage: test_video.sh TAXISIM SOURCE_DIR
-set -u
-bin=$1
-src=$2
-tmp=$(mktemp -d "${TMPDIR:-/tmp}/taxisim-video-XXXXXX")
-trap 'rm -rf "$tmp"' EXIT
+SUITE=video
+. "$(dirname "$0")/common.sh" "$@"
 lc="$src/scenarios/lane_change_heavy_fwd.ini"
-pass=0
-fail=0
-check() { if [ "$2" -eq 0 ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $1"; fi; }
 probe() { ffprobe -v error -select_streams v:0 -count_frames -show_entries "stream=$2" -of default=nw=1:nk=1 "$1"; }
 
 # a short scenario: 3 s at 10 fps = 31 frames
@@ -114,5 +108,4 @@ TAXISIM_FFMPEG="$tmp/picky-ffmpeg" "$bin" run "$lc" "$tmp/bad_case.ini" -j 2 -o 
 [ -s "$tmp/j/lane_change_heavy_fwd/lane_change_heavy_fwd.mp4" ]; check "-j 2: the good scenario's video exists" $?
 [ ! -e "$tmp/j/bad_case/bad_case.mp4" ] && grep -q "bad_case: ffmpeg exited with status 1" "$tmp/err"; check "-j 2: the bad one reported" $?
 
-echo "video: $pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

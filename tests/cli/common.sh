@@ -1,0 +1,17 @@
+# Sourced by the end-to-end test scripts, after setting SUITE:
+#   SUITE=name; . "$(dirname "$0")/common.sh" "$@"
+# gives $bin and $src (the script's two arguments), $tmp (a scratch folder removed at exit),
+# check NAME STATUS to count a result, and finish to print "SUITE: N passed, N failed" and
+# exit non-zero on a failure.
+set -u
+bin=$1
+src=$2
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/taxisim-$SUITE-XXXXXX")
+trap 'rm -rf "$tmp"' EXIT
+pass=0
+fail=0
+check() { if [ "$2" -eq 0 ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $1"; fi; }
+finish() {
+  echo "$SUITE: $pass passed, $fail failed"
+  [ "$fail" -eq 0 ]
+}
