@@ -132,7 +132,8 @@ add_library(tso_output STATIC
   src/output/tso_frames.c
   src/output/tso_spawn.c
   src/output/tso_video.c
-  src/output/tso_decode.c)
+  src/output/tso_decode.c
+  src/output/tso_acmi.c)
 # posix_spawn_file_actions_addclosefrom_np and mkostemp: GNU extensions, used to keep every
 # descriptor out of the ffmpeg child
 set_source_files_properties(src/output/tso_spawn.c src/output/tso_file.c src/output/tso_png.c PROPERTIES COMPILE_DEFINITIONS _GNU_SOURCE)

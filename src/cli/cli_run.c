@@ -18,6 +18,7 @@
 #include "tsc_assets.h"
 #include "tsc_outline.h"
 #include "tsc_scenario.h"
+#include "tso_acmi.h"
 #include "tso_csv.h"
 #include "tso_file.h"
 #include "tso_frames.h"
@@ -54,6 +55,8 @@ void cli_run_help(void)
          "  --crf N           quality, lower is better: h264 0-51 (default 20), vp9 0-63 (default 32)\n"
          "  --preset NAME     x264 preset, ultrafast ... veryslow (default veryfast)\n"
          "  -j N              render N scenarios in parallel (default 1)\n"
+         "  --acmi            also write DIR/NAME/NAME.acmi for Tacview, at the frame times\n"
+         "                    (needs the scenario's [location]: latitude, longitude, heading)\n"
          "  --assets DIR      look for aircraft files in DIR/aircraft/ first\n"
          "  --quiet           no progress line\n"
          "  --verbose         report the GL renderer and version\n"
@@ -70,7 +73,7 @@ typedef struct run_args {
   int nscenarios;
   const char *out, *assets, *camera, *backend, *codec, *preset;
   double width, height, fps, view_width, start, end, png_level, msaa, threads, crf, jobs;
-  int quiet, verbose, no_video, no_frames;
+  int quiet, verbose, no_video, no_frames, acmi;
   tso_codec video_codec;
   char ffmpeg[4096];
 } run_args;
@@ -108,6 +111,7 @@ static int parse_args(int argc, char **argv, run_args *a)
     else if (strcmp(o, "-j") == 0 || strcmp(o, "--jobs") == 0) num = &a->jobs;
     else if (strcmp(o, "--no-video") == 0) { a->no_video = 1; continue; }
     else if (strcmp(o, "--no-frames") == 0) { a->no_frames = 1; continue; }
+    else if (strcmp(o, "--acmi") == 0) { a->acmi = 1; continue; }
     else if (strcmp(o, "--width") == 0) num = &a->width;
     else if (strcmp(o, "--height") == 0) num = &a->height;
     else if (strcmp(o, "--fps") == 0) num = &a->fps;
@@ -239,6 +243,11 @@ static int apply_overrides(const run_args *a, tsc_scenario *sc)
   if (start < 0 || start > dur || end < start || end > dur) {
     fprintf(stderr, "taxisim run: %s: --start %g --end %g: need 0 <= start <= end <= %g s (the duration)\n",
             sc->name, start, end, dur);
+    return -1;
+  }
+  if (a->acmi && !sc->has_location) {
+    fprintf(stderr, "taxisim run: %s: --acmi needs a [location] section in the scenario (latitude, longitude, heading "
+                    "of its X axis in degrees; docs/scenarios.md)\n", sc->name);
     return -1;
   }
   const double frames = floor((end - start) * r->fps + 1e-9) + 1;
@@ -519,6 +528,29 @@ static int render(const run_args *a, const tsc_scenario *sc, const ts_outline *o
   return rc;
 }
 
+/* The Tacview file, at the frame times of the video (start + k / fps). */
+static int write_acmi(const run_args *a, const tsc_scenario *sc, const ts_trajectory *tr, const char *dir, char *err,
+                      size_t cap)
+{
+  char name[128], path[4400];
+  snprintf(name, sizeof name, "%s.acmi", sc->name);
+  if (join_path(path, sizeof path, dir, name, err, cap) != 0)
+    return -1;
+  const double start = isnan(a->start) ? 0.0 : a->start, end = isnan(a->end) ? sc->model.duration : a->end;
+  const long n = (long)floor((end - start) * sc->render.fps + 1e-9) + 1;
+  const tso_acmi_place place = { sc->latitude, sc->longitude, sc->location_heading, sc->model.env.elevation };
+  tso_file f;
+  if (tso_file_open(&f, path, err, cap) != 0)
+    return -1;
+  if (tso_acmi_write(f.f, &place, sc->name, sc->aircraft.name, tr, start, 1.0 / sc->render.fps, n) < 0) {
+    const int saved = errno;
+    tso_file_abort(&f);
+    snprintf(err, cap, "%s: write failed: %s", path, strerror(saved));
+    return -1;
+  }
+  return tso_file_commit(&f, err, cap);
+}
+
 /* One scenario: simulate, render, encode. 0 ok, -1 failed (message printed), -2 interrupted. */
 static int run_one(const run_args *a, const tsc_scenario *sc, const ts_outline *outline, tsr_backend backend)
 {
@@ -531,6 +563,8 @@ static int run_one(const run_args *a, const tsc_scenario *sc, const ts_outline *
     r = simulate(sc, dir, &tr, err, sizeof err);
   if (r == 0)
     r = render(a, sc, outline, &tr, dir, backend, err, sizeof err);
+  if (r == 0 && a->acmi)
+    r = write_acmi(a, sc, &tr, dir, err, sizeof err);
   ts_trajectory_free(&tr);
   if (r == -2 || cli_interrupted()) {
     fprintf(stderr, "\ntaxisim: %s: %s; the PNG frames written so far are complete, the video was removed\n",
@@ -545,6 +579,8 @@ static int run_one(const run_args *a, const tsc_scenario *sc, const ts_outline *
     printf("%s: %s/ (trajectory.csv, summary.json%s", sc->name, dir, a->no_frames ? "" : ", frames/");
     if (!a->no_video)
       printf(", %s.%s", sc->name, a->video_codec == TSO_CODEC_VP9 ? "webm" : "mp4");
+    if (a->acmi)
+      printf(", %s.acmi", sc->name);
     printf(")\n");
     fflush(stdout);
   }

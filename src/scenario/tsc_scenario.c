@@ -73,6 +73,23 @@ static int read_render(tsc_ini *ini, tsc_scenario *sc, tsc_error *err)
   return 0;
 }
 
+static int read_location(tsc_ini *ini, tsc_scenario *sc, tsc_error *err)
+{
+  if (!tsc_ini_section_line(ini, "location"))
+    return 0;
+  double heading = 0;
+  if (tsc_ini_number(ini, "location", "latitude", 1, (tsc_range){ -89, 89, 0, "deg", "latitude, north positive" },
+                     &sc->latitude, err) < 0
+      || tsc_ini_number(ini, "location", "longitude", 1, (tsc_range){ -180, 180, 0, "deg", "longitude, east positive" },
+                        &sc->longitude, err) < 0
+      || tsc_ini_number(ini, "location", "heading", 1, (tsc_range){ 0, 360, 0, "deg", "true heading of the X axis" },
+                        &heading, err) < 0)
+    return -1;
+  sc->location_heading = heading * DEG;
+  sc->has_location = 1;
+  return 0;
+}
+
 static int read_name(tsc_ini *ini, tsc_scenario *sc, tsc_error *err)
 {
   tsc_entry *e = tsc_ini_find(ini, "scenario", "name");
@@ -236,9 +253,10 @@ static int build(tsc_ini *ini_p, int rc, const char *path, const char *assets_di
   static const char *const k_environment[] = { "elevation", "isa_deviation", "rolling_resistance", NULL };
   static const char *const k_render[] = { "width", "height", "fps", "camera", "view_width", "surroundings",
                                           "runway_length", "runway_heading", "threshold_behind", NULL };
+  static const char *const k_location[] = { "latitude", "longitude", "heading", NULL };
   static const tsc_schema schema[] = { { "scenario", k_scenario }, { "aircraft", k_aircraft }, { "initial", k_initial },
                                        { "controls", k_controls }, { "environment", k_environment },
-                                       { "render", k_render } };
+                                       { "render", k_render }, { "location", k_location } };
   memset(sc, 0, sizeof *sc);
   ts_model *m = &sc->model;
   ts_model_defaults(m);
@@ -270,6 +288,8 @@ static int build(tsc_ini *ini_p, int rc, const char *path, const char *assets_di
     rc = read_environment(&ini, m, err);
   if (rc == 0)
     rc = read_render(&ini, sc, err);
+  if (rc == 0)
+    rc = read_location(&ini, sc, err);
   if (rc == 0 && ts_model_derive(m) != 0)
     rc = tsc_fail(err, "%s: the CG at %.1f %% MAC lies outside the gear base of %s", path, m->cg * 100,
                   sc->aircraft_path);

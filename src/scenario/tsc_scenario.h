@@ -45,6 +45,9 @@ typedef struct tsc_scenario {
   tsc_aircraft_info aircraft;
   ts_model model;             /* derived, ready for ts_sim */
   tsc_render render;
+  int has_location;           /* [location] given: where the sim's origin is on the Earth */
+  double latitude, longitude; /* [deg] of the sim's origin (X = Y = 0) */
+  double location_heading;    /* [rad] true bearing of the sim's X axis (a runway's direction) */
 } tsc_scenario;
 
 /* Loads path; assets_dir (may be NULL) comes first in the aircraft search path. Returns 0, or -1

@@ -127,4 +127,13 @@ expect_status "two scenarios" 0 "$bin" run "$lc" "$src/scenarios/takeoff_validat
 expect_status "unwritable run folder" 1 "$bin" run "$lc" -o /proc/taxisim --end 0.1 --quiet
 expect_stderr "unwritable run folder message" "/proc/taxisim: cannot create the folder"
 
+# Tacview: --acmi needs a [location]; with one, NAME.acmi at the video's frame times
+expect_status "acmi without location" 2 "$bin" run "$src/scenarios/takeoff_validation.ini" -o "$tmp/acmi0" --acmi --quiet
+expect_stderr "acmi without location message" "--acmi needs a [location] section"
+[ ! -e "$tmp/acmi0" ]; check "acmi without location: nothing written" $?
+expect_status "acmi" 0 "$bin" run "$lc" -o "$tmp/acmi" --width 64 --height 36 --fps 10 --end 2 --no-video --acmi --quiet
+a="$tmp/acmi/lane_change_heavy_fwd/lane_change_heavy_fwd.acmi"
+head -n 1 "$a" | grep -qx 'FileType=text/acmi/tacview'; check "acmi header" $?
+[ "$(grep -c '^#' "$a")" -eq 21 ]; check "acmi: one time frame per video frame (21)" $?
+
 finish

@@ -1,0 +1,139 @@
+/* Tacview ACMI export: the projection against WGS-84 figures, the file against the format's
+ * rules, and its positions round-tripped to the CSV's within 1e-6 degrees. */
+#include "tt.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ts_trajectory.h"
+#include "tsc_scenario.h"
+#include "tso_acmi.h"
+#include "tso_csv.h"
+
+static void projection(void **st)
+{
+  (void)st;
+  /* at 52 deg N one degree of latitude is 111 257 m and one of longitude 68 677 m (WGS-84) */
+  tso_acmi_place p = { 52.0, 4.7, 0.0, 0.0 };
+  double dlat, dlon;
+  tso_acmi_offsets(&p, 1000.0, 0.0, &dlat, &dlon);
+  assert_rel(dlat, 1000.0 / 111257.0, 1e-4);
+  assert_near(dlon, 0.0, 1e-15);
+  tso_acmi_offsets(&p, 0.0, 1000.0, &dlat, &dlon);   /* Y is east when X is north */
+  assert_rel(dlon, 1000.0 / 68677.0, 1e-4);
+  p.heading = TS_PI / 2;                               /* X along a runway heading east */
+  tso_acmi_offsets(&p, 1000.0, 0.0, &dlat, &dlon);
+  assert_near(dlat, 0.0, 1e-15);
+  assert_rel(dlon, 1000.0 / 68677.0, 1e-4);
+}
+
+static const char scenario[] =
+  "[scenario]\nname = acmi_test\nduration = 12\nsample_rate = 10\n"
+  "[aircraft]\ntype = a319\nmass = 60000\ncg = 25\n"
+  "[initial]\nvx = 10\n"
+  "[controls]\nthrust = 15\nsteering = 0:0, 2:10, 6:10, 8:-10, 10:0\n"
+  "[render]\nfps = 10\n"
+  "[location]\nlatitude = 52.3\nlongitude = 4.7\nheading = 183\n";
+
+static void file_follows_the_format_and_round_trips(void **st)
+{
+  (void)st;
+  static tsc_scenario sc;
+  tsc_error e;
+  if (tsc_scenario_parse("acmi.ini", scenario, strlen(scenario), NULL, &sc, &e) != 0)
+    fail_msg("%s", e.msg);
+  assert_true(sc.has_location);
+  ts_trajectory tr = { 0 };
+  assert_int_equal(ts_trajectory_simulate(&sc.model, &tr), 0);
+  const tso_acmi_place place = { sc.latitude, sc.longitude, sc.location_heading, 25.0 };
+
+  char *acmi = NULL, *csv = NULL;
+  size_t acmi_len = 0, csv_len = 0;
+  FILE *f = open_memstream(&acmi, &acmi_len);
+  const long n = 121; /* 12 s at 10 frames/s */
+  assert_true(tso_acmi_write(f, &place, "acmi_test", "Airbus A319-100", &tr, 0.0, 0.1, n) >= 0);
+  fclose(f);
+  f = open_memstream(&csv, &csv_len);
+  tso_csv_header(f);
+  for (size_t i = 0; i < tr.n; i++)
+    tso_csv_row(f, &tr.s[i]);
+  fclose(f);
+
+  /* the CSV's own x_m, y_m (printed to 10 digits) for each sample */
+  double xs[200], ys[200];
+  int rows = 0;
+  char *save = NULL;
+  strtok_r(csv, "\n", &save);   /* header */
+  for (char *line = strtok_r(NULL, "\n", &save); line && rows < 200; line = strtok_r(NULL, "\n", &save)) {
+    double t;
+    if (sscanf(line, "%lf,%lf,%lf", &t, &xs[rows], &ys[rows]) != 3)
+      fail_msg("bad CSV row %s", line);
+    rows++;
+  }
+  assert_int_equal(rows, 121);
+
+  /* the ACMI, line by line */
+  int line_no = 0, frames = 0, objects = 0, have_ref_lon = 0, have_ref_lat = 0;
+  double last_t = -1;
+  for (char *line = strtok_r(acmi, "\n", &save); line; line = strtok_r(NULL, "\n", &save)) {
+    line_no++;
+    if (line_no == 1) {
+      assert_string_equal(line, "FileType=text/acmi/tacview");
+      continue;
+    }
+    if (line_no == 2) {
+      assert_string_equal(line, "FileVersion=2.2");
+      continue;
+    }
+    if (line[0] == '#') {          /* a time frame: seconds, increasing */
+      const double t = atof(line + 1);
+      assert_true(t > last_t);
+      last_t = t;
+      frames++;
+      continue;
+    }
+    if (strncmp(line, "0,", 2) == 0) {   /* global properties */
+      double v;
+      if (sscanf(line, "0,ReferenceLongitude=%lf", &v) == 1) {
+        assert_near(v, 4.7, 1e-12);
+        have_ref_lon = 1;
+      }
+      if (sscanf(line, "0,ReferenceLatitude=%lf", &v) == 1) {
+        assert_near(v, 52.3, 1e-12);
+        have_ref_lat = 1;
+      }
+      assert_non_null(strchr(line, '='));
+      continue;
+    }
+    /* an object line: id,T=lon|lat|alt|roll|pitch|yaw[,more properties] */
+    double lon, lat, alt, roll, pitch, yaw;
+    if (sscanf(line, "101,T=%lf|%lf|%lf|%lf|%lf|%lf", &lon, &lat, &alt, &roll, &pitch, &yaw) != 6)
+      fail_msg("line %d is not an object line: %s", line_no, line);
+    assert_true(frames >= 1);
+    double dlat, dlon;
+    tso_acmi_offsets(&place, xs[objects], ys[objects], &dlat, &dlon);
+    assert_near(lat, dlat, 1e-6);
+    assert_near(lon, dlon, 1e-6);
+    assert_near(alt, 25.0, 1e-9);
+    assert_true(yaw >= 0 && yaw < 360);
+    objects++;
+  }
+  assert_true(have_ref_lon && have_ref_lat);
+  assert_int_equal(frames, n);
+  assert_int_equal(objects, n);
+  assert_near(last_t, 12.0, 1e-9);   /* the video's time base: frame k at k / fps */
+  free(acmi);
+  free(csv);
+  ts_trajectory_free(&tr);
+}
+
+int main(void)
+{
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(projection),
+    cmocka_unit_test(file_follows_the_format_and_round_trips),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
