@@ -1,4 +1,4 @@
-/* Golden frames: chosen times of two paper scenarios rendered at 320x180 and compared with
+/* Golden frames: every paper scenario, and each camera mode, rendered at 320x180 and compared with
  * tests/golden/<scenario>/<tag>.png (or an accepted alternate <tag>_1.png, _2.png ...) by the
  * comparison of `taxisim diff` (tsd_compare: YIQ distance, threshold 0.1).
  *
@@ -53,6 +53,9 @@ static const golden_case cases[] = {
   { "lane_change_heavy_fwd", TSV_CAM_FOLLOW, 14.0, "follow_t14" },
   { "lane_change_heavy_fwd", TSV_CAM_FOLLOW_NORTH, 7.0, "follow_north_t07" },
   { "lane_change_heavy_fwd", TSV_CAM_OVERVIEW, 20.0, "overview_t20" },
+  { "lane_change_light_fwd", TSV_CAM_FOLLOW, 7.0, "follow_t07" },
+  { "lane_change_light_rwd", TSV_CAM_FOLLOW, 7.0, "follow_t07" },
+  { "lane_change_heavy_rwd", TSV_CAM_FOLLOW, 7.0, "follow_t07" },
   { "takeoff_validation", TSV_CAM_FOLLOW, 15.0, "follow_t15" },
   { "takeoff_validation", TSV_CAM_OVERVIEW, 30.0, "overview_t30" },
 };
