@@ -44,6 +44,7 @@ void cli_run_help(void)
          "  --camera NAME     follow (heading up), follow_north or overview (default follow)\n"
          "  --view-width M    metres across the frame for the follow cameras (default 120)\n"
          "  --start T         first frame at T seconds (default 0)\n"
+         "  --speed S         playback speed: 0.5 = slow motion, twice the frames (default 1)\n"
          "  --end T           last frame at or before T seconds (default: the duration)\n"
          "  --png-level N     zlib level 0-9: 0-2 fastest, 9 smallest (default 1)\n"
          "  --msaa N          multisampling, 0 or up to the GL limit (default 0: shader anti-aliasing)\n"
@@ -72,7 +73,7 @@ typedef struct run_args {
   const char *scenario[MAX_SCENARIOS];
   int nscenarios;
   const char *out, *assets, *camera, *backend, *codec, *preset;
-  double width, height, fps, view_width, start, end, png_level, msaa, threads, crf, jobs;
+  double width, height, fps, view_width, start, end, png_level, msaa, threads, crf, jobs, speed;
   int quiet, verbose, no_video, no_frames, acmi;
   tso_codec video_codec;
   char ffmpeg[4096];
@@ -96,7 +97,7 @@ static int parse_args(int argc, char **argv, run_args *a)
   memset(a, 0, sizeof *a);
   a->out = "out";
   a->width = a->height = a->fps = a->view_width = a->start = a->end = a->png_level = a->msaa = a->threads = NAN;
-  a->crf = a->jobs = NAN;
+  a->crf = a->jobs = a->speed = NAN;
   for (int i = 1; i < argc; i++) {
     const char *o = argv[i];
     const char **str = NULL;
@@ -108,6 +109,7 @@ static int parse_args(int argc, char **argv, run_args *a)
     else if (strcmp(o, "--codec") == 0) str = &a->codec;
     else if (strcmp(o, "--preset") == 0) str = &a->preset;
     else if (strcmp(o, "--crf") == 0) num = &a->crf;
+    else if (strcmp(o, "--speed") == 0) num = &a->speed;
     else if (strcmp(o, "-j") == 0 || strcmp(o, "--jobs") == 0) num = &a->jobs;
     else if (strcmp(o, "--no-video") == 0) { a->no_video = 1; continue; }
     else if (strcmp(o, "--no-frames") == 0) { a->no_frames = 1; continue; }
@@ -176,11 +178,29 @@ static int parse_args(int argc, char **argv, run_args *a)
             a->video_codec == TSO_CODEC_VP9 ? "vp9" : "h264", crf_max);
     return -1;
   }
+  if (!isnan(a->speed) && (a->speed < 0.05 || a->speed > 20)) {
+    fprintf(stderr, "taxisim run: --speed %g: the playback speed must be from 0.05 (slow motion) to 20\n", a->speed);
+    return -1;
+  }
   if (!isnan(a->jobs) && (a->jobs != floor(a->jobs) || a->jobs < 1 || a->jobs > 16)) {
     fprintf(stderr, "taxisim run: -j %g: the number of parallel scenarios must be from 1 to 16\n", a->jobs);
     return -1;
   }
   return 0;
+}
+
+/* Frames of a run: from start to end of simulated time, fps video frames per second of playback,
+ * playback `speed` times the simulated time. Frame k shows t = start + k speed / fps. */
+static double run_speed(const run_args *a) { return isnan(a->speed) ? 1.0 : a->speed; }
+static double run_start(const run_args *a) { return isnan(a->start) ? 0.0 : a->start; }
+static double run_end(const run_args *a, const tsc_scenario *sc) { return isnan(a->end) ? sc->model.duration : a->end; }
+static double frame_count(const run_args *a, const tsc_scenario *sc)
+{
+  return floor((run_end(a, sc) - run_start(a)) / run_speed(a) * sc->render.fps + 1e-9) + 1;
+}
+static double frame_time(const run_args *a, const tsc_scenario *sc, long k)
+{
+  return run_start(a) + (double)k * run_speed(a) / sc->render.fps;
 }
 
 /* Applies command-line overrides and checks them with the same limits as the scenario file. */
@@ -250,10 +270,10 @@ static int apply_overrides(const run_args *a, tsc_scenario *sc)
                     "of its X axis in degrees; docs/scenarios.md)\n", sc->name);
     return -1;
   }
-  const double frames = floor((end - start) * r->fps + 1e-9) + 1;
+  const double frames = frame_count(a, sc);
   if (frames > TSC_RENDER_MAX_FRAMES) {
-    fprintf(stderr, "taxisim run: %s: %.0f frames (%g s at %g frames/s); at most %ld: lower --fps or use --start/--end\n",
-            sc->name, frames, end - start, r->fps, TSC_RENDER_MAX_FRAMES);
+    fprintf(stderr, "taxisim run: %s: %.0f frames (%g s at %g frames/s, speed %g); at most %ld: lower --fps or use "
+                    "--start/--end\n", sc->name, frames, end - start, r->fps, run_speed(a), TSC_RENDER_MAX_FRAMES);
     return -1;
   }
   return 0;
@@ -434,6 +454,7 @@ static int render(const run_args *a, const tsc_scenario *sc, const ts_outline *o
   view.runway_heading = rs->runway_heading;
   view.threshold_behind = rs->threshold_behind;
   view.title = sc->name;
+  view.speed = run_speed(a);
   tsv_frames fb;
   tsv_frames_init(&fb, &sc->model, outline, tr, &view);
 
@@ -467,8 +488,7 @@ static int render(const run_args *a, const tsc_scenario *sc, const ts_outline *o
     return -1;
   }
   err[0] = '\0';
-  const double start = isnan(a->start) ? 0.0 : a->start, end = isnan(a->end) ? sc->model.duration : a->end;
-  const long total = (long)floor((end - start) * rs->fps + 1e-9) + 1;
+  const long total = (long)frame_count(a, sc);
   const int show = !a->quiet && isatty(STDERR_FILENO);
   tsv_scene scene;
   tsv_scene_init(&scene);
@@ -481,7 +501,7 @@ static int render(const run_args *a, const tsc_scenario *sc, const ts_outline *o
       rc = -2;
       break;
     }
-    const double t = start + (double)k / rs->fps;
+    const double t = frame_time(a, sc, k);
     uint8_t *buf = tso_frames_acquire(fp);
     if (!buf) {
       rc = -1; /* a consumer failed; its message comes below */
@@ -536,13 +556,13 @@ static int write_acmi(const run_args *a, const tsc_scenario *sc, const ts_trajec
   snprintf(name, sizeof name, "%s.acmi", sc->name);
   if (join_path(path, sizeof path, dir, name, err, cap) != 0)
     return -1;
-  const double start = isnan(a->start) ? 0.0 : a->start, end = isnan(a->end) ? sc->model.duration : a->end;
-  const long n = (long)floor((end - start) * sc->render.fps + 1e-9) + 1;
+  const long n = (long)frame_count(a, sc);
   const tso_acmi_place place = { sc->latitude, sc->longitude, sc->location_heading, sc->model.env.elevation };
   tso_file f;
   if (tso_file_open(&f, path, err, cap) != 0)
     return -1;
-  if (tso_acmi_write(f.f, &place, sc->name, sc->aircraft.name, tr, start, 1.0 / sc->render.fps, n) < 0) {
+  /* one ACMI frame per video frame, stamped in simulated seconds (Tacview plays at its own speed) */
+  if (tso_acmi_write(f.f, &place, sc->name, sc->aircraft.name, tr, run_start(a), run_speed(a) / sc->render.fps, n) < 0) {
     const int saved = errno;
     tso_file_abort(&f);
     snprintf(err, cap, "%s: write failed: %s", path, strerror(saved));

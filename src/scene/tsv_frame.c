@@ -99,7 +99,7 @@ int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
 
   tsv_hud_info info = { f->view.title, f->model, &s,
                         ts_schedule_eval(&f->model->ctl.throttle_left, t),
-                        ts_schedule_eval(&f->model->ctl.throttle_right, t), f->scales, f->grid };
+                        ts_schedule_eval(&f->model->ctl.throttle_right, t), f->scales, f->grid, f->view.speed };
   tsv_hud_draw(sc, &info);
   return tsv_scene_failed(sc) ? -1 : 0;
 }

@@ -22,6 +22,7 @@ typedef struct tsv_view {
   double runway_heading;      /* [rad] runway bearing */
   double threshold_behind;    /* [m] threshold distance behind the initial position */
   const char *title;          /* scenario name for the HUD */
+  double speed;               /* playback speed shown in the HUD when not 1 (slow motion < 1); 0 = 1 */
 } tsv_view;
 
 typedef struct tsv_frames {

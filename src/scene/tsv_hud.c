@@ -38,7 +38,12 @@ static void telemetry(tsv_scene *sc, const tsv_hud_info *in, double fs)
   snprintf(lines[n++], 64, "thrust R %5.1f kN %4.1f %%", s->thrust_right / 1e3, 100.0 * in->throttle_right);
   snprintf(lines[n++], 64, "mass %6.0f kg  CG %4.1f %% MAC", m->mass, 100.0 * m->cg);
   const double lh = 1.3 * fs, pad = 0.6 * fs;
-  size_t wmax = strlen(in->scenario);
+  char title[96];
+  if (in->speed > 0 && in->speed != 1.0)
+    snprintf(title, sizeof title, "%.60s  %gx", in->scenario, in->speed);
+  else
+    snprintf(title, sizeof title, "%.60s", in->scenario);
+  size_t wmax = strlen(title);
   for (int i = 0; i < n; i++)
     if (strlen(lines[i]) > wmax)
       wmax = strlen(lines[i]);
@@ -46,7 +51,7 @@ static void telemetry(tsv_scene *sc, const tsv_hud_info *in, double fs)
   const double top = sc->cam.h - pad, h = (n + 1) * lh + 2 * pad + 0.3 * fs;
   panel(sc, pad, top - h, pad + w, top);
   double y = top - pad - fs;
-  tsv_text *t = tsv_text_add(sc, TSV_SCREEN, 2 * pad, y, fs, TSV_LEFT, TEXT, "%s", in->scenario);
+  tsv_text *t = tsv_text_add(sc, TSV_SCREEN, 2 * pad, y, fs, TSV_LEFT, TEXT, "%s", title);
   if (t)
     t->big = 0;
   y -= lh + 0.3 * fs;

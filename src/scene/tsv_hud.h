@@ -13,6 +13,7 @@ typedef struct tsv_hud_info {
   double throttle_left, throttle_right;   /* fractions 0..1, the scenario's settings at this time */
   tsv_vector_scales scales;
   double grid;                            /* [m] grid spacing */
+  double speed;                           /* playback speed; 1 (or 0) is not shown */
 } tsv_hud_info;
 
 /* Text em size [px] for a frame of height h. */

@@ -127,6 +127,11 @@ expect_status "two scenarios" 0 "$bin" run "$lc" "$src/scenarios/takeoff_validat
 expect_status "unwritable run folder" 1 "$bin" run "$lc" -o /proc/taxisim --end 0.1 --quiet
 expect_stderr "unwritable run folder message" "/proc/taxisim: cannot create the folder"
 
+# slow motion: --speed 0.5 doubles the frames of a segment
+expect_status "speed 0.5" 0 "$bin" run "$lc" -o "$tmp/slow" --width 64 --height 36 --fps 10 --end 2 --no-video --speed 0.5 --quiet
+[ "$(ls "$tmp/slow/lane_change_heavy_fwd/frames" | wc -l)" -eq 41 ]; check "speed 0.5: 41 frames for 2 s at 10 fps" $?
+expect_status "speed out of range" 2 "$bin" run "$lc" -o "$tmp/slow2" --speed 0 --quiet
+
 # Tacview: --acmi needs a [location]; with one, NAME.acmi at the video's frame times
 expect_status "acmi without location" 2 "$bin" run "$src/scenarios/takeoff_validation.ini" -o "$tmp/acmi0" --acmi --quiet
 expect_stderr "acmi without location message" "--acmi needs a [location] section"
