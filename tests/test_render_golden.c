@@ -53,6 +53,7 @@ static const golden_case cases[] = {
   { "lane_change_heavy_fwd", TSV_CAM_FOLLOW, 14.0, "follow_t14" },
   { "lane_change_heavy_fwd", TSV_CAM_FOLLOW_NORTH, 7.0, "follow_north_t07" },
   { "lane_change_heavy_fwd", TSV_CAM_OVERVIEW, 20.0, "overview_t20" },
+  { "lane_change_heavy_fwd", TSV_CAM_FOLLOW, 10.0, "caption_t10" },
   { "lane_change_light_fwd", TSV_CAM_FOLLOW, 7.0, "follow_t07" },
   { "lane_change_light_rwd", TSV_CAM_FOLLOW, 7.0, "follow_t07" },
   { "lane_change_heavy_rwd", TSV_CAM_FOLLOW, 7.0, "follow_t07" },
@@ -109,6 +110,9 @@ static const char *render_case_with(const golden_case *c, tsr_backend backend, u
   v.threshold_behind = sc.render.threshold_behind;
   v.apron = sc.render.surroundings == TSC_SURROUND_APRON;
   v.title = sc.name;
+  v.ncaptions = sc.ncaptions;
+  v.caption_t = sc.caption_t;
+  v.caption_text = (const char (*)[64])sc.caption_text; /* adding const to an array pointer needs a cast in C11 */
   tsv_frames f;
   tsv_frames_init(&f, &sc.model, &o, &tr, &v);
   tsv_scene scene;

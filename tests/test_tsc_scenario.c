@@ -234,6 +234,23 @@ static void resource_limits(void **st)
   EXPECT(variant("steering", long_schedule), "[controls] steering = ", "more than 256 points");
 }
 
+static void captions(void **st)
+{
+  (void)st;
+  tsc_error err;
+  if (tsc_scenario_load(tt_write("cap.ini", strcat(strcpy((char[4096]){ 0 }, base),
+                                                   "[captions]\n2 = ramp\n9.5 = reverse\n")), NULL, &sc, &err) != 0)
+    fail_msg("%s", err.msg);
+  assert_int_equal(sc.ncaptions, 2);
+  assert_near(sc.caption_t[1], 9.5, 0);
+  assert_string_equal(sc.caption_text[1], "reverse");
+  EXPECT(tt_write("c1.ini", strcat(strcpy((char[4096]){ 0 }, base), "[captions]\nsoon = ramp\n")),
+         "c1.ini:22: [captions] soon = ramp:", "a number of seconds from 0 to 20");
+  EXPECT(tt_write("c2.ini", strcat(strcpy((char[4096]){ 0 }, base), "[captions]\n5 = a\n4 = b\n")),
+         "c2.ini:23: [captions] 4 = b:", "must increase");
+  EXPECT(tt_write("c3.ini", strcat(strcpy((char[4096]){ 0 }, base), "[captions]\n25 = late\n")), "from 0 to 20");
+}
+
 static void other_values(void **st)
 {
   (void)st;
@@ -259,6 +276,7 @@ int main(void)
     cmocka_unit_test(aircraft_type),
     cmocka_unit_test(missing_required),
     cmocka_unit_test(resource_limits),
+    cmocka_unit_test(captions),
     cmocka_unit_test(other_values),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -95,12 +95,45 @@ static void a_frame_has_every_layer(void **st)
   tsv_scene_free(&sc);
 }
 
+static int has_text(const tsv_scene *sc, const char *s)
+{
+  for (size_t i = 0; i < sc->ntexts; i++)
+    if (strcmp(sc->texts[i].s, s) == 0)
+      return 1;
+  return 0;
+}
+
+static void captions_show_for_their_window(void **st)
+{
+  (void)st;
+  static const double ct[2] = { 2.0, 9.0 };
+  static const char cx[2][64] = { "first", "second" };
+  tsv_view v = { 0 };
+  v.ncaptions = 2;
+  v.caption_t = ct;
+  v.caption_text = cx;
+  v.caption_seconds = 3.0;
+  tsv_frames f;
+  tsv_frames_init(&f, &m, &o, &tr, &v);
+  tsv_scene sc;
+  tsv_scene_init(&sc);
+  const struct { double t; const char *want; } cases[] = { { 1.9, NULL }, { 2.0, "first" }, { 4.9, "first" },
+                                                          { 5.1, NULL }, { 9.5, "second" }, { 12.5, NULL } };
+  for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+    assert_int_equal(tsv_frames_build(&f, cases[i].t, &sc), 0);
+    assert_int_equal(has_text(&sc, "first"), cases[i].want && strcmp(cases[i].want, "first") == 0);
+    assert_int_equal(has_text(&sc, "second"), cases[i].want && strcmp(cases[i].want, "second") == 0);
+  }
+  tsv_scene_free(&sc);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(follow_centres_on_the_cg),
     cmocka_unit_test(overview_frames_the_whole_path),
     cmocka_unit_test(a_frame_has_every_layer),
+    cmocka_unit_test(captions_show_for_their_window),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -455,6 +455,10 @@ static int render(const run_args *a, const tsc_scenario *sc, const ts_outline *o
   view.threshold_behind = rs->threshold_behind;
   view.title = sc->name;
   view.speed = run_speed(a);
+  view.ncaptions = sc->ncaptions;
+  view.caption_t = sc->caption_t;
+  view.caption_text = sc->caption_text;
+  view.caption_seconds = TSC_CAPTION_SECONDS;
   tsv_frames fb;
   tsv_frames_init(&fb, &sc->model, outline, tr, &view);
 

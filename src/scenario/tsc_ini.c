@@ -289,7 +289,7 @@ int tsc_ini_check_schema(const tsc_ini *ini, const tsc_schema *schema, int n, ts
   for (int i = 0; i < ini->count; i++) {
     const tsc_entry *e = &ini->entries[i];
     const tsc_schema *s = schema_section(schema, n, e->section);
-    if (s && !is_known(e->key, s->keys)) {
+    if (s && s->keys && !is_known(e->key, s->keys)) {
       join(allowed, sizeof allowed, s->keys, "", "");
       return tsc_fail(err, "%s:%d: [%s] %s: unknown key (a typo?); keys of [%s]: %s", ini->path, e->line,
                       e->section, e->key, e->section, allowed);

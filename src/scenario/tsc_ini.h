@@ -52,7 +52,7 @@ int tsc_ini_section_line(const tsc_ini *ini, const char *section);
 /* The sections a file may have and the keys each may hold. */
 typedef struct tsc_schema {
   const char *section;
-  const char *const *keys;   /* NULL-terminated */
+  const char *const *keys;   /* NULL-terminated; NULL itself: any key (checked by the section's reader) */
 } tsc_schema;
 
 /* Every section and key must appear in schema (n entries). Reports the first offender in file

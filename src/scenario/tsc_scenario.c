@@ -73,6 +73,32 @@ static int read_render(tsc_ini *ini, tsc_scenario *sc, tsc_error *err)
   return 0;
 }
 
+/* [captions]: every key a time in seconds within the run, every value at most 63 characters */
+static int read_captions(tsc_ini *ini, tsc_scenario *sc, tsc_error *err)
+{
+  for (int i = 0; i < ini->count; i++) {
+    tsc_entry *e = &ini->entries[i];
+    if (strcmp(e->section, "captions") != 0)
+      continue;
+    double t;
+    char why[160];
+    if (tsc_parse_number(e->key, &t, why, sizeof why) != 0 || t < 0 || t > sc->model.duration)
+      return tsc_ini_fail(ini, e, err, "a caption's key is its time: a number of seconds from 0 to %g (the duration)",
+                          sc->model.duration);
+    if (strlen(e->value) >= sizeof sc->caption_text[0])
+      return tsc_ini_fail(ini, e, err, "a caption is at most %zu characters", sizeof sc->caption_text[0] - 1);
+    if (sc->ncaptions == TSC_MAX_CAPTIONS)
+      return tsc_ini_fail(ini, e, err, "more than %d captions", TSC_MAX_CAPTIONS);
+    if (sc->ncaptions > 0 && !(t > sc->caption_t[sc->ncaptions - 1]))
+      return tsc_ini_fail(ini, e, err, "caption times must increase (previous caption at %g s)",
+                          sc->caption_t[sc->ncaptions - 1]);
+    sc->caption_t[sc->ncaptions] = t;
+    strcpy(sc->caption_text[sc->ncaptions], e->value);
+    sc->ncaptions++;
+  }
+  return 0;
+}
+
 static int read_location(tsc_ini *ini, tsc_scenario *sc, tsc_error *err)
 {
   if (!tsc_ini_section_line(ini, "location"))
@@ -256,7 +282,7 @@ static int build(tsc_ini *ini_p, int rc, const char *path, const char *assets_di
   static const char *const k_location[] = { "latitude", "longitude", "heading", NULL };
   static const tsc_schema schema[] = { { "scenario", k_scenario }, { "aircraft", k_aircraft }, { "initial", k_initial },
                                        { "controls", k_controls }, { "environment", k_environment },
-                                       { "render", k_render }, { "location", k_location } };
+                                       { "render", k_render }, { "location", k_location }, { "captions", NULL } };
   memset(sc, 0, sizeof *sc);
   ts_model *m = &sc->model;
   ts_model_defaults(m);
@@ -290,6 +316,8 @@ static int build(tsc_ini *ini_p, int rc, const char *path, const char *assets_di
     rc = read_render(&ini, sc, err);
   if (rc == 0)
     rc = read_location(&ini, sc, err);
+  if (rc == 0)
+    rc = read_captions(&ini, sc, err);
   if (rc == 0 && ts_model_derive(m) != 0)
     rc = tsc_fail(err, "%s: the CG at %.1f %% MAC lies outside the gear base of %s", path, m->cg * 100,
                   sc->aircraft_path);

@@ -32,6 +32,8 @@ typedef struct tsc_render {
 #define TSC_RENDER_MAX_PIXELS (7680L * 4320L) /* a frame buffer is at most 133 MB (8K UHD) */
 #define TSC_RENDER_MAX_FRAMES 216001L         /* an hour at 60 frames/s */
 #define TSC_MAX_SAMPLES 1000000L              /* the trajectory of a run is held in memory: 240 MB */
+#define TSC_MAX_CAPTIONS 64
+#define TSC_CAPTION_SECONDS 3.0               /* [s] of simulated time a caption stays up */
 
 /* Names of the cameras, indexed by tsc_camera, and the lookup; -1 for an unknown name. */
 extern const char *const tsc_camera_names[];
@@ -45,6 +47,9 @@ typedef struct tsc_scenario {
   tsc_aircraft_info aircraft;
   ts_model model;             /* derived, ready for ts_sim */
   tsc_render render;
+  int ncaptions;              /* [captions] "t = text": shown from t for TSC_CAPTION_SECONDS */
+  double caption_t[TSC_MAX_CAPTIONS];              /* [s], increasing */
+  char caption_text[TSC_MAX_CAPTIONS][64];
   int has_location;           /* [location] given: where the sim's origin is on the Earth */
   double latitude, longitude; /* [deg] of the sim's origin (X = Y = 0) */
   double location_heading;    /* [rad] true bearing of the sim's X axis (a runway's direction) */

@@ -101,5 +101,13 @@ int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
                         ts_schedule_eval(&f->model->ctl.throttle_left, t),
                         ts_schedule_eval(&f->model->ctl.throttle_right, t), f->scales, f->grid, f->view.speed };
   tsv_hud_draw(sc, &info);
+  /* the latest caption whose window holds t */
+  const double show = f->view.caption_seconds > 0 ? f->view.caption_seconds : 3.0;
+  for (int i = f->view.ncaptions - 1; i >= 0; i--)
+    if (f->view.caption_t[i] <= t + 1e-9) {
+      if (t < f->view.caption_t[i] + show)
+        tsv_hud_caption(sc, f->view.caption_text[i]);
+      break;
+    }
   return tsv_scene_failed(sc) ? -1 : 0;
 }

@@ -23,6 +23,10 @@ typedef struct tsv_view {
   double threshold_behind;    /* [m] threshold distance behind the initial position */
   const char *title;          /* scenario name for the HUD */
   double speed;               /* playback speed shown in the HUD when not 1 (slow motion < 1); 0 = 1 */
+  int ncaptions;              /* captions: caption_text[i] shown for caption_seconds from caption_t[i] */
+  const double *caption_t;    /* [s] simulated time, increasing */
+  const char (*caption_text)[64];
+  double caption_seconds;     /* [s] simulated time; 0 = 3 */
 } tsv_view;
 
 typedef struct tsv_frames {

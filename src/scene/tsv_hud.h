@@ -21,4 +21,7 @@ double tsv_hud_text_px(int h);
 
 void tsv_hud_draw(tsv_scene *sc, const tsv_hud_info *info);
 
+/* A caption banner at the top centre of the frame. */
+void tsv_hud_caption(tsv_scene *sc, const char *text);
+
 #endif
