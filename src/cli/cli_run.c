@@ -45,6 +45,8 @@ void cli_run_help(void)
          "  --view-width M    metres across the frame for the follow cameras (default 120)\n"
          "  --start T         first frame at T seconds (default 0)\n"
          "  --speed S         playback speed: 0.5 = slow motion, twice the frames (default 1)\n"
+         "  --title-card S    the scenario's set-up over the first S seconds of video (default 2, 0 = none)\n"
+         "  --end-card S      the summary figures over the last S seconds of video (default 0 = none)\n"
          "  --end T           last frame at or before T seconds (default: the duration)\n"
          "  --png-level N     zlib level 0-9: 0-2 fastest, 9 smallest (default 1)\n"
          "  --msaa N          multisampling, 0 or up to the GL limit (default 0: shader anti-aliasing)\n"
@@ -73,7 +75,7 @@ typedef struct run_args {
   const char *scenario[MAX_SCENARIOS];
   int nscenarios;
   const char *out, *assets, *camera, *backend, *codec, *preset;
-  double width, height, fps, view_width, start, end, png_level, msaa, threads, crf, jobs, speed;
+  double width, height, fps, view_width, start, end, png_level, msaa, threads, crf, jobs, speed, title_card, end_card;
   int quiet, verbose, no_video, no_frames, acmi;
   tso_codec video_codec;
   char ffmpeg[4096];
@@ -97,7 +99,7 @@ static int parse_args(int argc, char **argv, run_args *a)
   memset(a, 0, sizeof *a);
   a->out = "out";
   a->width = a->height = a->fps = a->view_width = a->start = a->end = a->png_level = a->msaa = a->threads = NAN;
-  a->crf = a->jobs = a->speed = NAN;
+  a->crf = a->jobs = a->speed = a->title_card = a->end_card = NAN;
   for (int i = 1; i < argc; i++) {
     const char *o = argv[i];
     const char **str = NULL;
@@ -110,6 +112,8 @@ static int parse_args(int argc, char **argv, run_args *a)
     else if (strcmp(o, "--preset") == 0) str = &a->preset;
     else if (strcmp(o, "--crf") == 0) num = &a->crf;
     else if (strcmp(o, "--speed") == 0) num = &a->speed;
+    else if (strcmp(o, "--title-card") == 0) num = &a->title_card;
+    else if (strcmp(o, "--end-card") == 0) num = &a->end_card;
     else if (strcmp(o, "-j") == 0 || strcmp(o, "--jobs") == 0) num = &a->jobs;
     else if (strcmp(o, "--no-video") == 0) { a->no_video = 1; continue; }
     else if (strcmp(o, "--no-frames") == 0) { a->no_frames = 1; continue; }
@@ -176,6 +180,11 @@ static int parse_args(int argc, char **argv, run_args *a)
   if (!isnan(a->crf) && (a->crf != floor(a->crf) || a->crf < 0 || a->crf > crf_max)) {
     fprintf(stderr, "taxisim run: --crf %g: the %s quality must be a whole number from 0 to %d\n", a->crf,
             a->video_codec == TSO_CODEC_VP9 ? "vp9" : "h264", crf_max);
+    return -1;
+  }
+  if ((!isnan(a->title_card) && (a->title_card < 0 || a->title_card > 60))
+      || (!isnan(a->end_card) && (a->end_card < 0 || a->end_card > 60))) {
+    fprintf(stderr, "taxisim run: --title-card and --end-card take 0 (none) to 60 seconds of video\n");
     return -1;
   }
   if (!isnan(a->speed) && (a->speed < 0.05 || a->speed > 20)) {
@@ -349,7 +358,7 @@ static int write_text_file(const char *path, const char *text, char *err, size_t
 }
 
 /* Simulates into tr, writing the CSV and summary as it goes. */
-static int simulate(const tsc_scenario *sc, const char *dir, ts_trajectory *tr, char *err, size_t cap)
+static int simulate(const tsc_scenario *sc, const char *dir, ts_trajectory *tr, ts_stats *stats, char *err, size_t cap)
 {
   char path[4200];
   ts_sim sim;
@@ -393,6 +402,7 @@ static int simulate(const tsc_scenario *sc, const char *dir, ts_trajectory *tr, 
   }
   if (tso_file_commit(&csv, err, cap) != 0)
     return -1;
+  *stats = st;
   char *json = tso_summary_json(sc, &st);
   if (!json) {
     snprintf(err, cap, "out of memory writing the summary");
@@ -423,8 +433,57 @@ static void progress(const char *name, long rendered, long png, long video, long
   fflush(stderr);
 }
 
+/* The title card: the scenario's set-up. */
+static int title_lines(const tsc_scenario *sc, char (*l)[96])
+{
+  const ts_model *m = &sc->model;
+  int n = 0;
+  snprintf(l[n++], 96, "%.60s", sc->name);
+  if (sc->description[0])
+    snprintf(l[n++], 96, "%.90s", sc->description);
+  snprintf(l[n++], 96, "%.50s, %.40s", sc->aircraft.name, sc->aircraft.engine);
+  snprintf(l[n++], 96, "mass %.0f kg   CG %.1f %% MAC   flaps %s", m->mass, 100 * m->cg,
+           m->flaps == TS_FLAPS_CONF1F ? "1+F" : "clean");
+  const ts_schedule *tl = &m->ctl.throttle_left, *trr = &m->ctl.throttle_right;
+  if (tl->n == 1 && trr->n == 1)
+    snprintf(l[n++], 96, "thrust %.1f %% left, %.1f %% right (of maximum)", 100 * tl->v[0], 100 * trr->v[0]);
+  else
+    snprintf(l[n++], 96, "thrust: a schedule (%d and %d points)", tl->n, trr->n);
+  char steer[96] = "steering (s:deg)";
+  for (int i = 0; i < m->ctl.steering.n; i++) {
+    char pt[32];
+    snprintf(pt, sizeof pt, "%s %g:%g", i ? "," : "", m->ctl.steering.t[i], m->ctl.steering.v[i] * 180.0 / TS_PI);
+    if (strlen(steer) + strlen(pt) + 4 >= sizeof steer) {
+      strcat(steer, " ...");
+      break;
+    }
+    strcat(steer, pt);
+  }
+  snprintf(l[n++], 96, "%s", steer);
+  snprintf(l[n++], 96, "from %.1f m/s, %g s", m->initial.vx, m->duration);
+  return n;
+}
+
+/* The end card: the run's key figures. */
+static int end_lines(const ts_stats *st, char (*l)[96])
+{
+  const double d = 180.0 / TS_PI;
+  const ts_state *s = &st->last.s;
+  int n = 0;
+  snprintf(l[n++], 96, "summary");
+  snprintf(l[n++], 96, "peak yaw rate %.2f deg/s   peak |Vy| %.3f m/s", st->peak_r * d, st->peak_vy);
+  snprintf(l[n++], 96, "peak heading change %.1f deg", st->peak_psi * d);
+  snprintf(l[n++], 96, "slip peaks: nose %.1f, left %.1f, right %.1f deg", st->peak_alpha[0] * d,
+           st->peak_alpha[1] * d, st->peak_alpha[2] * d);
+  snprintf(l[n++], 96, "at %.1f s: x %.1f m, y %.1f m, heading %.1f deg, Vx %.2f m/s", s->t, s->x, s->y, s->psi * d,
+           s->vx);
+  if (st->t_stop >= 0)
+    snprintf(l[n++], 96, "came to rest at %.1f s", st->t_stop);
+  return n;
+}
+
 static int render(const run_args *a, const tsc_scenario *sc, const ts_outline *outline, const ts_trajectory *tr,
-                  const char *dir, tsr_backend backend, char *err, size_t cap)
+                  const ts_stats *stats, const char *dir, tsr_backend backend, char *err, size_t cap)
 {
   const tsc_render *rs = &sc->render;
   char frames_dir[4200];
@@ -459,6 +518,18 @@ static int render(const run_args *a, const tsc_scenario *sc, const ts_outline *o
   view.caption_t = sc->caption_t;
   view.caption_text = sc->caption_text;
   view.caption_seconds = TSC_CAPTION_SECONDS;
+  char title[8][96], ending[8][96];
+  const double title_s = isnan(a->title_card) ? 2.0 : a->title_card, end_s = isnan(a->end_card) ? 0.0 : a->end_card;
+  if (title_s > 0) {
+    view.ntitle = title_lines(sc, title);
+    view.title_lines = (const char (*)[96])title;
+    view.title_until = run_start(a) + title_s * run_speed(a);   /* video seconds -> simulated */
+  }
+  if (end_s > 0) {
+    view.nend = end_lines(stats, ending);
+    view.end_lines = (const char (*)[96])ending;
+    view.end_from = run_end(a, sc) - end_s * run_speed(a);
+  }
   tsv_frames fb;
   tsv_frames_init(&fb, &sc->model, outline, tr, &view);
 
@@ -580,13 +651,14 @@ static int run_one(const run_args *a, const tsc_scenario *sc, const ts_outline *
 {
   char dir[4200], err[4600] = "";
   ts_trajectory tr = { 0 };
+  ts_stats stats;
   int r = join_path(dir, sizeof dir, a->out, sc->name, err, sizeof err);
   if (r == 0)
     r = make_dir(dir, err, sizeof err);
   if (r == 0)
-    r = simulate(sc, dir, &tr, err, sizeof err);
+    r = simulate(sc, dir, &tr, &stats, err, sizeof err);
   if (r == 0)
-    r = render(a, sc, outline, &tr, dir, backend, err, sizeof err);
+    r = render(a, sc, outline, &tr, &stats, dir, backend, err, sizeof err);
   if (r == 0 && a->acmi)
     r = write_acmi(a, sc, &tr, dir, err, sizeof err);
   ts_trajectory_free(&tr);

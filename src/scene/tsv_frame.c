@@ -109,5 +109,9 @@ int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
         tsv_hud_caption(sc, f->view.caption_text[i]);
       break;
     }
+  if (f->view.ntitle > 0 && t < f->view.title_until)
+    tsv_hud_card(sc, f->view.title_lines, f->view.ntitle);
+  else if (f->view.nend > 0 && t >= f->view.end_from)
+    tsv_hud_card(sc, f->view.end_lines, f->view.nend);
   return tsv_scene_failed(sc) ? -1 : 0;
 }

@@ -27,6 +27,12 @@ typedef struct tsv_view {
   const double *caption_t;    /* [s] simulated time, increasing */
   const char (*caption_text)[64];
   double caption_seconds;     /* [s] simulated time; 0 = 3 */
+  int ntitle;                 /* title card lines (the first is the heading), shown while t < title_until */
+  const char (*title_lines)[96];
+  double title_until;         /* [s] simulated time */
+  int nend;                   /* end card lines, shown from t >= end_from */
+  const char (*end_lines)[96];
+  double end_from;            /* [s] simulated time */
 } tsv_view;
 
 typedef struct tsv_frames {

@@ -22,6 +22,9 @@ static void panel(tsv_scene *sc, double x0, double y0, double x1, double y1)
   tsv_rect(&sc->screen, x0, y0, x1, y1, PANEL);
 }
 
+/* v rounded to the shown decimals never prints as "-0.00" */
+static double shown(double v, double step) { return fabs(v) < 0.5 * step ? 0.0 : v; }
+
 static void telemetry(tsv_scene *sc, const tsv_hud_info *in, double fs)
 {
   const ts_sample *s = in->sample;
@@ -29,11 +32,11 @@ static void telemetry(tsv_scene *sc, const tsv_hud_info *in, double fs)
   char lines[12][64];
   int n = 0;
   snprintf(lines[n++], 64, "t       %7.2f s", s->s.t);
-  snprintf(lines[n++], 64, "Vx      %7.2f m/s", s->s.vx);
-  snprintf(lines[n++], 64, "Vy      %7.3f m/s", s->s.vy);
-  snprintf(lines[n++], 64, "r       %7.2f deg/s", s->s.r * DEG);
+  snprintf(lines[n++], 64, "Vx      %7.2f m/s", shown(s->s.vx, 0.01));
+  snprintf(lines[n++], 64, "Vy      %7.3f m/s", shown(s->s.vy, 0.001));
+  snprintf(lines[n++], 64, "r       %7.2f deg/s", shown(s->s.r * DEG, 0.01));
   snprintf(lines[n++], 64, "heading %7.1f deg", fmod(fmod(s->s.psi * DEG, 360.0) + 360.0, 360.0));
-  snprintf(lines[n++], 64, "delta   %7.1f deg", s->delta * DEG);
+  snprintf(lines[n++], 64, "delta   %7.1f deg", shown(s->delta * DEG, 0.1));
   snprintf(lines[n++], 64, "thrust L %5.1f kN %4.1f %%", s->thrust_left / 1e3, 100.0 * in->throttle_left);
   snprintf(lines[n++], 64, "thrust R %5.1f kN %4.1f %%", s->thrust_right / 1e3, 100.0 * in->throttle_right);
   snprintf(lines[n++], 64, "mass %6.0f kg  CG %4.1f %% MAC", m->mass, 100.0 * m->cg);
@@ -137,4 +140,25 @@ void tsv_hud_caption(tsv_scene *sc, const char *text)
   const double w = tsv_text_width(strlen(text), fs) + 2 * pad, cx = 0.5 * sc->cam.w, top = sc->cam.h - 0.6 * fs;
   tsv_rect(&sc->screen, cx - 0.5 * w, top - 1.6 * fs, cx + 0.5 * w, top, 0x1a2a44e0u);
   tsv_text_add(sc, TSV_SCREEN, cx, top - 1.15 * fs, fs, TSV_CENTER, 0xffffffffu, "%s", text);
+}
+
+void tsv_hud_card(tsv_scene *sc, const char (*lines)[96], int n)
+{
+  if (n <= 0)
+    return;
+  const double fs = tsv_hud_text_px(sc->cam.h), big = 1.8 * fs, lh = 1.45 * fs, pad = 1.2 * fs;
+  size_t wmax = 0;
+  for (int i = 1; i < n; i++)
+    if (strlen(lines[i]) > wmax)
+      wmax = strlen(lines[i]);
+  double w = fmax(tsv_text_width(wmax, fs), tsv_text_width(strlen(lines[0]), big)) + 2 * pad;
+  if (w > 0.96 * sc->cam.w)
+    w = 0.96 * sc->cam.w;
+  const double h = big + 0.6 * fs + (n - 1) * lh + 2 * pad;
+  const double x0 = 0.5 * (sc->cam.w - w), y1 = 0.5 * (sc->cam.h + h);
+  tsv_rect(&sc->screen, x0, y1 - h, x0 + w, y1, 0x0d1117d8u);
+  tsv_text_add(sc, TSV_SCREEN, x0 + pad, y1 - pad - big * 0.8, big, TSV_LEFT, 0xffffffffu, "%s", lines[0]);
+  double y = y1 - pad - big - 0.6 * fs - 0.8 * fs;
+  for (int i = 1; i < n; i++, y -= lh)
+    tsv_text_add(sc, TSV_SCREEN, x0 + pad, y, fs, TSV_LEFT, 0xd8dee6ffu, "%s", lines[i]);
 }

@@ -43,7 +43,7 @@ typedef struct tsv_text {
   tsv_align align;
   tsv_rgba color;
   int big;                        /* use the large glyph atlas (world text, titles) */
-  char s[64];
+  char s[100];
 } tsv_text;
 
 typedef struct tsv_scene {
