@@ -45,6 +45,7 @@ void cli_run_help(void)
          "  --view-width M    metres across the frame for the follow cameras (default 120)\n"
          "  --start T         first frame at T seconds (default 0)\n"
          "  --speed S         playback speed: 0.5 = slow motion, twice the frames (default 1)\n"
+         "  --units NAME      display units: si (m/s, m; default) or aviation (kt, ft); the CSV stays SI\n"
          "  --title-card S    the scenario's set-up over the first S seconds of video (default 2, 0 = none)\n"
          "  --end-card S      the summary figures over the last S seconds of video (default 0 = none)\n"
          "  --end T           last frame at or before T seconds (default: the duration)\n"
@@ -74,7 +75,7 @@ void cli_run_help(void)
 typedef struct run_args {
   const char *scenario[MAX_SCENARIOS];
   int nscenarios;
-  const char *out, *assets, *camera, *backend, *codec, *preset;
+  const char *out, *assets, *camera, *backend, *codec, *preset, *units;
   double width, height, fps, view_width, start, end, png_level, msaa, threads, crf, jobs, speed, title_card, end_card;
   int quiet, verbose, no_video, no_frames, acmi;
   tso_codec video_codec;
@@ -110,6 +111,7 @@ static int parse_args(int argc, char **argv, run_args *a)
     else if (strcmp(o, "--backend") == 0) str = &a->backend;
     else if (strcmp(o, "--codec") == 0) str = &a->codec;
     else if (strcmp(o, "--preset") == 0) str = &a->preset;
+    else if (strcmp(o, "--units") == 0) str = &a->units;
     else if (strcmp(o, "--crf") == 0) num = &a->crf;
     else if (strcmp(o, "--speed") == 0) num = &a->speed;
     else if (strcmp(o, "--title-card") == 0) num = &a->title_card;
@@ -153,6 +155,10 @@ static int parse_args(int argc, char **argv, run_args *a)
   }
   if (a->nscenarios == 0) {
     fprintf(stderr, "usage: taxisim run SCENARIO... [-o DIR] [--width W --height H --fps F] [--camera NAME]\n");
+    return -1;
+  }
+  if (a->units && strcmp(a->units, "si") != 0 && strcmp(a->units, "aviation") != 0) {
+    fprintf(stderr, "taxisim run: --units %s: unknown units; use si (m/s, m) or aviation (kt, ft)\n", a->units);
     return -1;
   }
   a->video_codec = TSO_CODEC_H264;
@@ -514,6 +520,7 @@ static int render(const run_args *a, const tsc_scenario *sc, const ts_outline *o
   view.threshold_behind = rs->threshold_behind;
   view.title = sc->name;
   view.speed = run_speed(a);
+  view.aviation_units = a->units && strcmp(a->units, "aviation") == 0;
   view.ncaptions = sc->ncaptions;
   view.caption_t = sc->caption_t;
   view.caption_text = sc->caption_text;

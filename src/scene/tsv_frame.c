@@ -39,7 +39,9 @@ void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, cons
 
   const double view_m = v->camera == TSV_CAM_OVERVIEW ? c.mpp * v->width : v->view_width;
   f->mpp = view_m / v->width;
-  f->grid = tsv_nice_step(view_m / 14.0);
+  /* the grid is laid in the display unit, so that its label is a round number of it */
+  const double unit = v->aviation_units ? TSV_FT : 1.0;
+  f->grid = tsv_nice_step(view_m / 14.0 / unit) * unit;
 
   double vmax = 1.0, fmax_n = 1e4; /* a straight run has no side force: keep a legible scale */
   for (size_t i = 0; i < tr->n; i++) {
@@ -99,7 +101,8 @@ int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
 
   tsv_hud_info info = { f->view.title, f->model, &s,
                         ts_schedule_eval(&f->model->ctl.throttle_left, t),
-                        ts_schedule_eval(&f->model->ctl.throttle_right, t), f->scales, f->grid, f->view.speed };
+                        ts_schedule_eval(&f->model->ctl.throttle_right, t), f->scales, f->grid, f->view.speed,
+                        f->view.aviation_units };
   tsv_hud_draw(sc, &info);
   /* the latest caption whose window holds t */
   const double show = f->view.caption_seconds > 0 ? f->view.caption_seconds : 3.0;

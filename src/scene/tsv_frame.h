@@ -23,6 +23,7 @@ typedef struct tsv_view {
   double threshold_behind;    /* [m] threshold distance behind the initial position */
   const char *title;          /* scenario name for the HUD */
   double speed;               /* playback speed shown in the HUD when not 1 (slow motion < 1); 0 = 1 */
+  int aviation_units;         /* display: 0 SI (m/s, m), 1 aviation (kt, ft); data stay SI */
   int ncaptions;              /* captions: caption_text[i] shown for caption_seconds from caption_t[i] */
   const double *caption_t;    /* [s] simulated time, increasing */
   const char (*caption_text)[64];

@@ -32,8 +32,13 @@ static void telemetry(tsv_scene *sc, const tsv_hud_info *in, double fs)
   char lines[12][64];
   int n = 0;
   snprintf(lines[n++], 64, "t       %7.2f s", s->s.t);
-  snprintf(lines[n++], 64, "Vx      %7.2f m/s", shown(s->s.vx, 0.01));
-  snprintf(lines[n++], 64, "Vy      %7.3f m/s", shown(s->s.vy, 0.001));
+  if (in->aviation_units) {
+    snprintf(lines[n++], 64, "Vx      %7.2f kt", shown(s->s.vx / TSV_KT, 0.01));
+    snprintf(lines[n++], 64, "Vy      %7.3f kt", shown(s->s.vy / TSV_KT, 0.001));
+  } else {
+    snprintf(lines[n++], 64, "Vx      %7.2f m/s", shown(s->s.vx, 0.01));
+    snprintf(lines[n++], 64, "Vy      %7.3f m/s", shown(s->s.vy, 0.001));
+  }
   snprintf(lines[n++], 64, "r       %7.2f deg/s", shown(s->s.r * DEG, 0.01));
   snprintf(lines[n++], 64, "heading %7.1f deg", fmod(fmod(s->s.psi * DEG, 360.0) + 360.0, 360.0));
   snprintf(lines[n++], 64, "delta   %7.1f deg", shown(s->delta * DEG, 0.1));
@@ -99,17 +104,19 @@ static void legend(tsv_scene *sc, const tsv_hud_info *in, double fs)
 static void scale_bar(tsv_scene *sc, const tsv_hud_info *in, double fs)
 {
   const tsv_camera *c = &sc->cam;
-  const double len_m = tsv_nice_floor(0.2 * c->mpp * c->w);
-  const double len_px = len_m / c->mpp, pad = 0.6 * fs;
+  const double unit = in->aviation_units ? TSV_FT : 1.0;
+  const char *uname = in->aviation_units ? "ft" : "m";
+  const double len_u = tsv_nice_floor(0.2 * c->mpp * c->w / unit);
+  const double len_px = len_u * unit / c->mpp, pad = 0.6 * fs;
   const double x1 = c->w - 2 * pad, x0 = x1 - len_px, y = 2 * pad + 0.6 * fs;
   char grid[48];
-  snprintf(grid, sizeof grid, "grid %g m", in->grid);
+  snprintf(grid, sizeof grid, "grid %g %s", in->grid / unit, uname);
   const double w = fmax(len_px, tsv_text_width(strlen(grid), fs)) + 2 * pad;
   panel(sc, x1 + pad - w, pad, x1 + pad, pad + 3.6 * fs);
   tsv_rect(&sc->screen, x0, y, x1, y + 0.35 * fs, TEXT);
   tsv_rect(&sc->screen, x0, y, x0 + 2, y + 0.8 * fs, TEXT);
   tsv_rect(&sc->screen, x1 - 2, y, x1, y + 0.8 * fs, TEXT);
-  tsv_text_add(sc, TSV_SCREEN, 0.5 * (x0 + x1), y + 1.0 * fs, fs, TSV_CENTER, TEXT, "%g m", len_m);
+  tsv_text_add(sc, TSV_SCREEN, 0.5 * (x0 + x1), y + 1.0 * fs, fs, TSV_CENTER, TEXT, "%g %s", len_u, uname);
   tsv_text_add(sc, TSV_SCREEN, x1, pad + 0.35 * fs, 0.85 * fs, TSV_RIGHT, DIM, "%s", grid);
 }
 

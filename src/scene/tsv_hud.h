@@ -6,6 +6,9 @@
 #include "tsv_aircraft.h"
 #include "tsv_scene.h"
 
+#define TSV_KT 0.514444444444  /* [m/s] per knot */
+#define TSV_FT 0.3048          /* [m] per foot */
+
 typedef struct tsv_hud_info {
   const char *scenario;
   const ts_model *model;
@@ -14,6 +17,7 @@ typedef struct tsv_hud_info {
   tsv_vector_scales scales;
   double grid;                            /* [m] grid spacing */
   double speed;                           /* playback speed; 1 (or 0) is not shown */
+  int aviation_units;                     /* kt and ft instead of m/s and m */
 } tsv_hud_info;
 
 /* Text em size [px] for a frame of height h. */

@@ -132,6 +132,12 @@ expect_status "speed 0.5" 0 "$bin" run "$lc" -o "$tmp/slow" --width 64 --height 
 [ "$(ls "$tmp/slow/lane_change_heavy_fwd/frames" | wc -l)" -eq 41 ]; check "speed 0.5: 41 frames for 2 s at 10 fps" $?
 expect_status "speed out of range" 2 "$bin" run "$lc" -o "$tmp/slow2" --speed 0 --quiet
 
+# display units: aviation is accepted, anything else refused; the CSV stays SI either way
+expect_status "units aviation" 0 "$bin" run "$lc" -o "$tmp/kt" --width 64 --height 36 --fps 5 --end 1 --no-video --units aviation --quiet
+head -n 1 "$tmp/kt/lane_change_heavy_fwd/trajectory.csv" | grep -q '^t_s,x_m,y_m,psi_deg,vx_mps'; check "units: the CSV stays SI" $?
+expect_status "units unknown" 2 "$bin" run "$lc" -o "$tmp/kt2" --units imperial --quiet
+expect_stderr "units message" "use si (m/s, m) or aviation (kt, ft)"
+
 # Tacview: --acmi needs a [location]; with one, NAME.acmi at the video's frame times
 expect_status "acmi without location" 2 "$bin" run "$src/scenarios/takeoff_validation.ini" -o "$tmp/acmi0" --acmi --quiet
 expect_stderr "acmi without location message" "--acmi needs a [location] section"
