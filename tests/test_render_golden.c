@@ -45,20 +45,22 @@ typedef struct golden_case {
   tsv_camera_mode camera;
   double t;
   const char *tag;
+  int charts;      /* 1: strip charts of vx, r and delta */
 } golden_case;
 
 static const golden_case cases[] = {
-  { "lane_change_heavy_fwd", TSV_CAM_FOLLOW, 0.0, "follow_t00" },
-  { "lane_change_heavy_fwd", TSV_CAM_FOLLOW, 7.0, "follow_t07" },
-  { "lane_change_heavy_fwd", TSV_CAM_FOLLOW, 14.0, "follow_t14" },
-  { "lane_change_heavy_fwd", TSV_CAM_FOLLOW_NORTH, 7.0, "follow_north_t07" },
-  { "lane_change_heavy_fwd", TSV_CAM_OVERVIEW, 20.0, "overview_t20" },
-  { "lane_change_heavy_fwd", TSV_CAM_FOLLOW, 10.0, "caption_t10" },
-  { "lane_change_light_fwd", TSV_CAM_FOLLOW, 7.0, "follow_t07" },
-  { "lane_change_light_rwd", TSV_CAM_FOLLOW, 7.0, "follow_t07" },
-  { "lane_change_heavy_rwd", TSV_CAM_FOLLOW, 7.0, "follow_t07" },
-  { "takeoff_validation", TSV_CAM_FOLLOW, 15.0, "follow_t15" },
-  { "takeoff_validation", TSV_CAM_OVERVIEW, 30.0, "overview_t30" },
+  { "lane_change_heavy_fwd", TSV_CAM_FOLLOW, 0.0, "follow_t00", 0 },
+  { "lane_change_heavy_fwd", TSV_CAM_FOLLOW, 7.0, "follow_t07", 0 },
+  { "lane_change_heavy_fwd", TSV_CAM_FOLLOW, 14.0, "follow_t14", 0 },
+  { "lane_change_heavy_fwd", TSV_CAM_FOLLOW_NORTH, 7.0, "follow_north_t07", 0 },
+  { "lane_change_heavy_fwd", TSV_CAM_OVERVIEW, 20.0, "overview_t20", 0 },
+  { "lane_change_heavy_fwd", TSV_CAM_FOLLOW, 10.0, "caption_t10", 0 },
+  { "lane_change_heavy_fwd", TSV_CAM_FOLLOW, 12.0, "charts_t12", 1 },
+  { "lane_change_light_fwd", TSV_CAM_FOLLOW, 7.0, "follow_t07", 0 },
+  { "lane_change_light_rwd", TSV_CAM_FOLLOW, 7.0, "follow_t07", 0 },
+  { "lane_change_heavy_rwd", TSV_CAM_FOLLOW, 7.0, "follow_t07", 0 },
+  { "takeoff_validation", TSV_CAM_FOLLOW, 15.0, "follow_t15", 0 },
+  { "takeoff_validation", TSV_CAM_OVERVIEW, 30.0, "overview_t30", 0 },
 };
 
 static int updating(void) { return getenv("TAXISIM_UPDATE_GOLDENS") && strcmp(getenv("TAXISIM_UPDATE_GOLDENS"), "1") == 0; }
@@ -113,6 +115,12 @@ static const char *render_case_with(const golden_case *c, tsr_backend backend, u
   v.ncaptions = sc.ncaptions;
   v.caption_t = sc.caption_t;
   v.caption_text = (const char (*)[64])sc.caption_text; /* adding const to an array pointer needs a cast in C11 */
+  if (c->charts) {
+    v.ncharts = 3;
+    v.charts[0] = TSV_CH_VX;
+    v.charts[1] = TSV_CH_R;
+    v.charts[2] = TSV_CH_DELTA;
+  }
   tsv_frames f;
   tsv_frames_init(&f, &sc.model, &o, &tr, &v);
   tsv_scene scene;

@@ -46,6 +46,7 @@ void cli_run_help(void)
          "  --start T         first frame at T seconds (default 0)\n"
          "  --speed S         playback speed: 0.5 = slow motion, twice the frames (default 1)\n"
          "  --units NAME      display units: si (m/s, m; default) or aviation (kt, ft); the CSV stays SI\n"
+         "  --charts LIST     strip charts, e.g. vx,vy,r,psi,delta,alpha_n (also alpha_l, alpha_r)\n"
          "  --title-card S    the scenario's set-up over the first S seconds of video (default 2, 0 = none)\n"
          "  --end-card S      the summary figures over the last S seconds of video (default 0 = none)\n"
          "  --end T           last frame at or before T seconds (default: the duration)\n"
@@ -75,7 +76,7 @@ void cli_run_help(void)
 typedef struct run_args {
   const char *scenario[MAX_SCENARIOS];
   int nscenarios;
-  const char *out, *assets, *camera, *backend, *codec, *preset, *units;
+  const char *out, *assets, *camera, *backend, *codec, *preset, *units, *charts;
   double width, height, fps, view_width, start, end, png_level, msaa, threads, crf, jobs, speed, title_card, end_card;
   int quiet, verbose, no_video, no_frames, acmi;
   tso_codec video_codec;
@@ -92,6 +93,32 @@ static int parse_number(const char *opt, const char *s, double *out)
     return -1;
   }
   *out = v;
+  return 0;
+}
+
+/* "vx,vy,r" -> channels; -1 with a message naming the bad one and the choices */
+static int parse_charts(const char *list, tsv_channel *out, int *n)
+{
+  char buf[256];
+  snprintf(buf, sizeof buf, "%s", list);
+  int k = 0;
+  for (char *save = NULL, *tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+    const int c = tsv_channel_from_name(tok);
+    if (c < 0 || k == TSV_CHART_MAX) {
+      fprintf(stderr, "taxisim run: --charts %s: %s '%s'; channels: %s (at most %d)\n", list,
+              c < 0 ? "unknown channel" : "too many charts at", tok, tsv_channel_names(), TSV_CHART_MAX);
+      return -1;
+    }
+    if (out)
+      out[k] = (tsv_channel)c;
+    k++;
+  }
+  if (k == 0) {
+    fprintf(stderr, "taxisim run: --charts needs channels: %s\n", tsv_channel_names());
+    return -1;
+  }
+  if (n)
+    *n = k;
   return 0;
 }
 
@@ -112,6 +139,7 @@ static int parse_args(int argc, char **argv, run_args *a)
     else if (strcmp(o, "--codec") == 0) str = &a->codec;
     else if (strcmp(o, "--preset") == 0) str = &a->preset;
     else if (strcmp(o, "--units") == 0) str = &a->units;
+    else if (strcmp(o, "--charts") == 0) str = &a->charts;
     else if (strcmp(o, "--crf") == 0) num = &a->crf;
     else if (strcmp(o, "--speed") == 0) num = &a->speed;
     else if (strcmp(o, "--title-card") == 0) num = &a->title_card;
@@ -161,6 +189,8 @@ static int parse_args(int argc, char **argv, run_args *a)
     fprintf(stderr, "taxisim run: --units %s: unknown units; use si (m/s, m) or aviation (kt, ft)\n", a->units);
     return -1;
   }
+  if (a->charts && parse_charts(a->charts, NULL, NULL) != 0)
+    return -1;
   a->video_codec = TSO_CODEC_H264;
   if (a->codec) {
     if (strcmp(a->codec, "vp9") == 0)
@@ -521,6 +551,11 @@ static int render(const run_args *a, const tsc_scenario *sc, const ts_outline *o
   view.title = sc->name;
   view.speed = run_speed(a);
   view.aviation_units = a->units && strcmp(a->units, "aviation") == 0;
+  if (a->charts) {
+    parse_charts(a->charts, view.charts, &view.ncharts);
+    view.chart_t0 = run_start(a);
+    view.chart_t1 = run_end(a, sc);
+  }
   view.ncaptions = sc->ncaptions;
   view.caption_t = sc->caption_t;
   view.caption_text = sc->caption_text;

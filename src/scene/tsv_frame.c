@@ -50,6 +50,9 @@ void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, cons
       fmax_n = fmax(fmax_n, fabs(tr->s[i].fy[g]));
   }
   f->scales.travel_s = tsv_nice_floor(0.12 * view_m / vmax);
+  const double ct0 = v->chart_t1 > v->chart_t0 ? v->chart_t0 : tr->s[0].s.t;
+  const double ct1 = v->chart_t1 > v->chart_t0 ? v->chart_t1 : tr->s[tr->n - 1].s.t;
+  tsv_charts_init(&f->charts, v->charts, v->ncharts, tr, ct0, ct1);
   f->scales.n_per_m = tsv_nice_step(fmax_n / (0.12 * view_m));
 }
 
@@ -104,6 +107,11 @@ int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
                         ts_schedule_eval(&f->model->ctl.throttle_right, t), f->scales, f->grid, f->view.speed,
                         f->view.aviation_units };
   tsv_hud_draw(sc, &info);
+  if (f->charts.n > 0) { /* down the right side, between the north arrow and the scale bar */
+    const double w = 0.27 * f->view.width;
+    tsv_charts_draw(sc, &f->charts, f->traj, t, f->view.width - w - 0.6 * fs, 4.6 * fs, f->view.width - 0.6 * fs,
+                    f->view.height - 5.0 * fs, 0.8 * fs);
+  }
   /* the latest caption whose window holds t */
   const double show = f->view.caption_seconds > 0 ? f->view.caption_seconds : 3.0;
   for (int i = f->view.ncaptions - 1; i >= 0; i--)

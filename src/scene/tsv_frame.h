@@ -7,6 +7,7 @@
 #include "ts_outline.h"
 #include "ts_trajectory.h"
 #include "tsv_aircraft.h"
+#include "tsv_charts.h"
 #include "tsv_ground.h"
 #include "tsv_scene.h"
 
@@ -24,6 +25,9 @@ typedef struct tsv_view {
   const char *title;          /* scenario name for the HUD */
   double speed;               /* playback speed shown in the HUD when not 1 (slow motion < 1); 0 = 1 */
   int aviation_units;         /* display: 0 SI (m/s, m), 1 aviation (kt, ft); data stay SI */
+  int ncharts;                /* strip charts down the right side, 0 = none */
+  tsv_channel charts[TSV_CHART_MAX];
+  double chart_t0, chart_t1;  /* [s] their time axis; 0, 0 = the whole trajectory */
   int ncaptions;              /* captions: caption_text[i] shown for caption_seconds from caption_t[i] */
   const double *caption_t;    /* [s] simulated time, increasing */
   const char (*caption_text)[64];
@@ -46,6 +50,7 @@ typedef struct tsv_frames {
   double grid;                /* [m] */
   tsv_camera overview;        /* the fixed camera of the overview mode */
   double mpp;                 /* [m/px] of the camera in use */
+  tsv_charts charts;
 } tsv_frames;
 
 /* Prepares scales, runway and cameras for a trajectory (at least one sample). */

@@ -132,6 +132,11 @@ expect_status "speed 0.5" 0 "$bin" run "$lc" -o "$tmp/slow" --width 64 --height 
 [ "$(ls "$tmp/slow/lane_change_heavy_fwd/frames" | wc -l)" -eq 41 ]; check "speed 0.5: 41 frames for 2 s at 10 fps" $?
 expect_status "speed out of range" 2 "$bin" run "$lc" -o "$tmp/slow2" --speed 0 --quiet
 
+# strip charts: known channels only
+expect_status "charts" 0 "$bin" run "$lc" -o "$tmp/ch" --width 320 --height 180 --fps 5 --end 1 --no-video --charts vx,r,alpha_l --quiet
+expect_status "charts unknown" 2 "$bin" run "$lc" -o "$tmp/ch2" --charts vx,speed --quiet
+expect_stderr "charts message" "unknown channel 'speed'; channels: vx, vy, r, psi, delta, alpha_n, alpha_l, alpha_r"
+
 # display units: aviation is accepted, anything else refused; the CSV stays SI either way
 expect_status "units aviation" 0 "$bin" run "$lc" -o "$tmp/kt" --width 64 --height 36 --fps 5 --end 1 --no-video --units aviation --quiet
 head -n 1 "$tmp/kt/lane_change_heavy_fwd/trajectory.csv" | grep -q '^t_s,x_m,y_m,psi_deg,vx_mps'; check "units: the CSV stays SI" $?

@@ -1,0 +1,103 @@
+#include "tsv_charts.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "tsv_camera.h"
+
+static const char *const names[TSV_CH_COUNT] = { "vx", "vy", "r", "psi", "delta", "alpha_n", "alpha_l", "alpha_r" };
+static const char *const units[TSV_CH_COUNT] = { "m/s", "m/s", "deg/s", "deg", "deg", "deg", "deg", "deg" };
+static const tsv_rgba colours[TSV_CH_COUNT] = { 0x22d3ffffu, 0x9fe6ffffu, 0xffd83dffu, 0xff9a1fffu,
+                                                0xffffffffu, 0xff4fd8ffu, 0xb8f05affu, 0x7ae2a0ffu };
+
+int tsv_channel_from_name(const char *name)
+{
+  for (int i = 0; i < TSV_CH_COUNT; i++)
+    if (strcmp(name, names[i]) == 0)
+      return i;
+  return -1;
+}
+
+const char *tsv_channel_names(void) { return "vx, vy, r, psi, delta, alpha_n, alpha_l, alpha_r"; }
+
+double tsv_channel_value(tsv_channel c, const ts_sample *s)
+{
+  const double d = 180.0 / TS_PI;
+  switch (c) {
+  case TSV_CH_VX: return s->s.vx;
+  case TSV_CH_VY: return s->s.vy;
+  case TSV_CH_R: return s->s.r * d;
+  case TSV_CH_PSI: return s->s.psi * d;
+  case TSV_CH_DELTA: return s->delta * d;
+  case TSV_CH_ALPHA_N: return s->alpha[TS_GEAR_NOSE] * d;
+  case TSV_CH_ALPHA_L: return s->alpha[TS_GEAR_LEFT] * d;
+  default: return s->alpha[TS_GEAR_RIGHT] * d;
+  }
+}
+
+void tsv_charts_init(tsv_charts *c, const tsv_channel *ch, int n, const ts_trajectory *tr, double t0, double t1)
+{
+  memset(c, 0, sizeof *c);
+  c->n = n < TSV_CHART_MAX ? n : TSV_CHART_MAX;
+  c->t0 = t0;
+  c->t1 = t1 > t0 ? t1 : t0 + 1.0;
+  c->npts = TSV_CHART_POINTS;
+  for (int i = 0; i < c->n; i++) {
+    c->ch[i] = ch[i];
+    double lo = 1e300, hi = -1e300;
+    for (int k = 0; k < c->npts; k++) {
+      ts_sample s;
+      ts_trajectory_at(tr, c->t0 + (c->t1 - c->t0) * k / (c->npts - 1), &s);
+      const double v = tsv_channel_value(ch[i], &s);
+      c->pt[i][k] = v;
+      lo = fmin(lo, v);
+      hi = fmax(hi, v);
+    }
+    if (hi - lo < 1e-9) { /* a flat line sits in the middle */
+      lo -= 1.0;
+      hi += 1.0;
+    }
+    const double pad = 0.08 * (hi - lo);
+    c->lo[i] = lo - pad;
+    c->hi[i] = hi + pad;
+  }
+}
+
+void tsv_charts_draw(tsv_scene *sc, const tsv_charts *c, const ts_trajectory *tr, double t, double x0, double y0,
+                     double x1, double y1, double fs)
+{
+  if (c->n == 0)
+    return;
+  const double gap = 0.5 * fs, h = (y1 - y0 - (c->n - 1) * gap) / c->n, small = 0.8 * fs;
+  ts_sample now;
+  ts_trajectory_at(tr, t, &now);
+  for (int i = 0; i < c->n; i++) {
+    const double top = y1 - i * (h + gap), bottom = top - h;
+    const double px0 = x0 + 4.2 * small, px1 = x1 - 0.4 * fs;   /* plot area, room for tick labels */
+    const double py0 = bottom + 0.4 * fs, py1 = top - 1.3 * fs; /* room for the title */
+    tsv_rect(&sc->screen, x0, bottom, x1, top, 0x0d1117c0u);
+    const double lo = c->lo[i], hi = c->hi[i];
+    /* ticks: the ends of the range and zero where it lies inside */
+    double ticks[3] = { lo, hi, 0.0 };
+    const int nt = (lo < 0 && hi > 0) ? 3 : 2;
+    for (int k = 0; k < nt; k++) {
+      const double y = py0 + (ticks[k] - lo) / (hi - lo) * (py1 - py0);
+      tsv_stroke(&sc->screen, px0, y, px1, y, 1.0, k == 2 ? 0xffffff55u : 0xffffff30u);
+      tsv_text_add(sc, TSV_SCREEN, px0 - 0.3 * small, y - 0.35 * small, small, TSV_RIGHT, 0xaab4bfffu, "%.3g",
+                   fabs(ticks[k]) < 1e-9 ? 0.0 : ticks[k]);
+    }
+    tsv_stroke(&sc->screen, px0, py0, px0, py1, 1.0, 0xffffff60u);
+    double xs[TSV_CHART_POINTS], ys[TSV_CHART_POINTS];
+    for (int k = 0; k < c->npts; k++) {
+      xs[k] = px0 + (px1 - px0) * k / (c->npts - 1);
+      ys[k] = py0 + (c->pt[i][k] - lo) / (hi - lo) * (py1 - py0);
+    }
+    tsv_polyline(&sc->screen, xs, ys, c->npts, 1.5, colours[c->ch[i]]);
+    /* the "now" cursor and the current value */
+    const double u = (t - c->t0) / (c->t1 - c->t0), xc = px0 + (px1 - px0) * fmin(fmax(u, 0.0), 1.0);
+    tsv_stroke(&sc->screen, xc, py0, xc, py1, 1.5, 0xffffffc0u);
+    const double v = tsv_channel_value(c->ch[i], &now);
+    tsv_text_add(sc, TSV_SCREEN, x0 + 0.4 * fs, top - 1.0 * fs, fs, TSV_LEFT, colours[c->ch[i]], "%s %+.2f %s",
+                 names[c->ch[i]], fabs(v) < 0.005 ? 0.0 : v, units[c->ch[i]]);
+  }
+}

@@ -1,0 +1,41 @@
+/* tsv_charts.h: telemetry strip charts in the frame: one small chart per channel, the whole run
+ * from start to end, with its axis, ticks, unit, the current value and a moving "now" cursor. */
+#ifndef TSV_CHARTS_H
+#define TSV_CHARTS_H
+
+#include "ts_trajectory.h"
+#include "tsv_scene.h"
+
+typedef enum tsv_channel {
+  TSV_CH_VX, TSV_CH_VY, TSV_CH_R, TSV_CH_PSI, TSV_CH_DELTA, TSV_CH_ALPHA_N, TSV_CH_ALPHA_L, TSV_CH_ALPHA_R,
+  TSV_CH_COUNT
+} tsv_channel;
+
+#define TSV_CHART_MAX 8
+#define TSV_CHART_POINTS 240
+
+/* The channel named `name` ("vx", "vy", "r", "psi", "delta", "alpha_n", "alpha_l", "alpha_r"), or -1. */
+int tsv_channel_from_name(const char *name);
+/* All names, comma-separated, for messages. */
+const char *tsv_channel_names(void);
+
+/* Value of channel c at sample s, in its display unit (m/s, deg, deg/s). */
+double tsv_channel_value(tsv_channel c, const ts_sample *s);
+
+typedef struct tsv_charts {
+  int n;
+  tsv_channel ch[TSV_CHART_MAX];
+  double t0, t1;                          /* [s] time axis */
+  double lo[TSV_CHART_MAX], hi[TSV_CHART_MAX];
+  int npts;
+  double pt[TSV_CHART_MAX][TSV_CHART_POINTS]; /* channel values at t0 + k (t1 - t0) / (npts - 1) */
+} tsv_charts;
+
+/* Samples the channels over [t0, t1] from the trajectory once per run. */
+void tsv_charts_init(tsv_charts *c, const tsv_channel *ch, int n, const ts_trajectory *tr, double t0, double t1);
+
+/* Draws the charts into the screen box x0..x1, y0..y1 [px] with the cursor at time t. */
+void tsv_charts_draw(tsv_scene *sc, const tsv_charts *c, const ts_trajectory *tr, double t, double x0, double y0,
+                     double x1, double y1, double fs);
+
+#endif

@@ -1,0 +1,69 @@
+#include "tt.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "tsv_charts.h"
+
+static ts_trajectory tr;
+
+static void ramp(void)
+{
+  tr = (ts_trajectory){ 0 };
+  for (int i = 0; i <= 100; i++) {   /* vx 10 -> 20 m/s over 10 s, r = 0.1 rad/s */
+    ts_sample s = { 0 };
+    s.s.t = i * 0.1;
+    s.s.vx = 10.0 + i * 0.1;
+    s.s.r = 0.1;
+    s.alpha[TS_GEAR_LEFT] = -2.0 * TT_DEG;
+    ts_trajectory_push(&tr, &s);
+  }
+}
+
+static void channels(void **st)
+{
+  (void)st;
+  assert_int_equal(tsv_channel_from_name("alpha_n"), TSV_CH_ALPHA_N);
+  assert_int_equal(tsv_channel_from_name("speed"), -1);
+  ts_sample s = { 0 };
+  s.s.r = 0.1;
+  s.alpha[TS_GEAR_LEFT] = 0.05;
+  assert_near(tsv_channel_value(TSV_CH_R, &s), 0.1 * 180 / TS_PI, 1e-12);        /* deg/s */
+  assert_near(tsv_channel_value(TSV_CH_ALPHA_L, &s), 0.05 * 180 / TS_PI, 1e-12);  /* deg */
+}
+
+static void curves_fit_their_boxes(void **st)
+{
+  (void)st;
+  ramp();
+  const tsv_channel ch[2] = { TSV_CH_VX, TSV_CH_R };
+  tsv_charts c;
+  tsv_charts_init(&c, ch, 2, &tr, 0.0, 10.0);
+  assert_int_equal(c.n, 2);
+  assert_true(c.lo[0] < 10.0 && c.hi[0] > 20.0);          /* the range holds the data */
+  assert_near(c.pt[0][0], 10.0, 1e-12);
+  assert_near(c.pt[0][TSV_CHART_POINTS - 1], 20.0, 1e-12);
+  assert_true(c.lo[1] < c.pt[1][0] && c.hi[1] > c.pt[1][0]); /* a flat line gets a range */
+  tsv_scene sc;
+  tsv_scene_init(&sc);
+  tsv_charts_draw(&sc, &c, &tr, 5.0, 900, 100, 1260, 600, 14);
+  for (size_t i = 0; i < sc.screen.n; i++) {
+    assert_true(sc.screen.v[i].x >= 900 - 3 && sc.screen.v[i].x <= 1260 + 3);
+    assert_true(sc.screen.v[i].y >= 100 - 3 && sc.screen.v[i].y <= 600 + 3);
+  }
+  int found = 0;
+  for (size_t i = 0; i < sc.ntexts; i++)
+    found |= strcmp(sc.texts[i].s, "vx +15.00 m/s") == 0;   /* the current value at 5 s */
+  assert_true(found);
+  tsv_scene_free(&sc);
+  ts_trajectory_free(&tr);
+}
+
+int main(void)
+{
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(channels),
+    cmocka_unit_test(curves_fit_their_boxes),
+  };
+  return cmocka_run_group_tests(tests, NULL, NULL);
+}
