@@ -36,6 +36,7 @@ add_test(NAME video_frames COMMAND test_video_frames $<TARGET_FILE:taxisim>)
 add_test(NAME video COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_video.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 
 add_test(NAME cards COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cards.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
+add_test(NAME compare COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_compare.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 add_test(NAME diff COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_diff.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 
 add_test(NAME faults COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_faults.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})

@@ -38,12 +38,13 @@ static void curves_fit_their_boxes(void **st)
   ramp();
   const tsv_channel ch[2] = { TSV_CH_VX, TSV_CH_R };
   tsv_charts c;
-  tsv_charts_init(&c, ch, 2, &tr, 0.0, 10.0);
+  const ts_trajectory *trs[1] = { &tr };
+  tsv_charts_init(&c, ch, 2, trs, 1, NULL, 0.0, 10.0);
   assert_int_equal(c.n, 2);
   assert_true(c.lo[0] < 10.0 && c.hi[0] > 20.0);          /* the range holds the data */
-  assert_near(c.pt[0][0], 10.0, 1e-12);
-  assert_near(c.pt[0][TSV_CHART_POINTS - 1], 20.0, 1e-12);
-  assert_true(c.lo[1] < c.pt[1][0] && c.hi[1] > c.pt[1][0]); /* a flat line gets a range */
+  assert_near(c.pt[0][0][0], 10.0, 1e-12);
+  assert_near(c.pt[0][0][TSV_CHART_POINTS - 1], 20.0, 1e-12);
+  assert_true(c.lo[1] < c.pt[0][1][0] && c.hi[1] > c.pt[0][1][0]); /* a flat line gets a range */
   tsv_scene sc;
   tsv_scene_init(&sc);
   tsv_charts_draw(&sc, &c, &tr, 5.0, 900, 100, 1260, 600, 14);

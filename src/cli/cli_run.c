@@ -60,6 +60,8 @@ void cli_run_help(void)
          "  --crf N           quality, lower is better: h264 0-51 (default 20), vp9 0-63 (default 32)\n"
          "  --preset NAME     x264 preset, ultrafast ... veryslow (default veryfast)\n"
          "  -j N              render N scenarios in parallel (default 1)\n"
+         "  --compare         all the scenarios in one video, DIR/compare/compare.mp4, each aircraft\n"
+         "                    in its colour (2 to 6 scenarios; the first one's [render] settings)\n"
          "  --acmi            also write DIR/NAME/NAME.acmi for Tacview, at the frame times\n"
          "                    (needs the scenario's [location]: latitude, longitude, heading)\n"
          "  --assets DIR      look for aircraft files in DIR/aircraft/ first\n"
@@ -78,7 +80,7 @@ typedef struct run_args {
   int nscenarios;
   const char *out, *assets, *camera, *backend, *codec, *preset, *units, *charts;
   double width, height, fps, view_width, start, end, png_level, msaa, threads, crf, jobs, speed, title_card, end_card;
-  int quiet, verbose, no_video, no_frames, acmi;
+  int quiet, verbose, no_video, no_frames, acmi, compare;
   tso_codec video_codec;
   char ffmpeg[4096];
 } run_args;
@@ -148,6 +150,7 @@ static int parse_args(int argc, char **argv, run_args *a)
     else if (strcmp(o, "--no-video") == 0) { a->no_video = 1; continue; }
     else if (strcmp(o, "--no-frames") == 0) { a->no_frames = 1; continue; }
     else if (strcmp(o, "--acmi") == 0) { a->acmi = 1; continue; }
+    else if (strcmp(o, "--compare") == 0) { a->compare = 1; continue; }
     else if (strcmp(o, "--width") == 0) num = &a->width;
     else if (strcmp(o, "--height") == 0) num = &a->height;
     else if (strcmp(o, "--fps") == 0) num = &a->fps;
@@ -191,6 +194,14 @@ static int parse_args(int argc, char **argv, run_args *a)
   }
   if (a->charts && parse_charts(a->charts, NULL, NULL) != 0)
     return -1;
+  if (a->compare && (a->nscenarios < 2 || a->nscenarios > TSV_CHART_CASES)) {
+    fprintf(stderr, "taxisim run: --compare takes 2 to %d scenarios (%d given)\n", TSV_CHART_CASES, a->nscenarios);
+    return -1;
+  }
+  if (a->compare && a->acmi) {
+    fprintf(stderr, "taxisim run: --acmi writes one file per scenario: run it without --compare\n");
+    return -1;
+  }
   a->video_codec = TSO_CODEC_H264;
   if (a->codec) {
     if (strcmp(a->codec, "vp9") == 0)
@@ -518,8 +529,17 @@ static int end_lines(const ts_stats *st, char (*l)[96])
   return n;
 }
 
+/* The cases of a --compare run, for render(). */
+typedef struct compare_set {
+  int n;
+  const ts_trajectory *traj[TSV_CHART_CASES];
+  const ts_model *model[TSV_CHART_CASES];
+  const char *name[TSV_CHART_CASES];
+} compare_set;
+
 static int render(const run_args *a, const tsc_scenario *sc, const ts_outline *outline, const ts_trajectory *tr,
-                  const ts_stats *stats, const char *dir, tsr_backend backend, char *err, size_t cap)
+                  const ts_stats *stats, const compare_set *cmp, const char *dir, tsr_backend backend, char *err,
+                  size_t cap)
 {
   const tsc_render *rs = &sc->render;
   char frames_dir[4200];
@@ -562,12 +582,26 @@ static int render(const run_args *a, const tsc_scenario *sc, const ts_outline *o
   view.caption_seconds = TSC_CAPTION_SECONDS;
   char title[8][96], ending[8][96];
   const double title_s = isnan(a->title_card) ? 2.0 : a->title_card, end_s = isnan(a->end_card) ? 0.0 : a->end_card;
-  if (title_s > 0) {
+  if (cmp) {
+    view.ncompare = cmp->n;
+    view.compare_traj = cmp->traj;
+    view.compare_model = cmp->model;
+    view.compare_name = cmp->name;
+  }
+  if (title_s > 0 && cmp) {
+    view.ntitle = 0;
+    snprintf(title[view.ntitle++], 96, "compare: %d cases", cmp->n);
+    for (int j = 0; j < cmp->n && view.ntitle < 8; j++)
+      snprintf(title[view.ntitle++], 96, "%.40s: %.0f kg, CG %.1f %% MAC", cmp->name[j], cmp->model[j]->mass,
+               100 * cmp->model[j]->cg);
+    view.title_lines = (const char (*)[96])title;
+    view.title_until = run_start(a) + title_s * run_speed(a);
+  } else if (title_s > 0) {
     view.ntitle = title_lines(sc, title);
     view.title_lines = (const char (*)[96])title;
     view.title_until = run_start(a) + title_s * run_speed(a);   /* video seconds -> simulated */
   }
-  if (end_s > 0) {
+  if (end_s > 0 && !cmp) {
     view.nend = end_lines(stats, ending);
     view.end_lines = (const char (*)[96])ending;
     view.end_from = run_end(a, sc) - end_s * run_speed(a);
@@ -700,7 +734,7 @@ static int run_one(const run_args *a, const tsc_scenario *sc, const ts_outline *
   if (r == 0)
     r = simulate(sc, dir, &tr, &stats, err, sizeof err);
   if (r == 0)
-    r = render(a, sc, outline, &tr, &stats, dir, backend, err, sizeof err);
+    r = render(a, sc, outline, &tr, &stats, NULL, dir, backend, err, sizeof err);
   if (r == 0 && a->acmi)
     r = write_acmi(a, sc, &tr, dir, err, sizeof err);
   ts_trajectory_free(&tr);
@@ -723,6 +757,51 @@ static int run_one(const run_args *a, const tsc_scenario *sc, const ts_outline *
     fflush(stdout);
   }
   return 0;
+}
+
+/* --compare: every case simulated into its own folder, then one rendering of them all. */
+static int run_compare(const run_args *a, const tsc_scenario *sc, const ts_outline *outline, tsr_backend backend)
+{
+  static ts_trajectory tr[TSV_CHART_CASES];
+  static tsc_scenario combined;
+  compare_set cmp = { a->nscenarios, { 0 }, { 0 }, { 0 } };
+  char dir[4200], err[4600] = "";
+  int r = 0;
+  combined = sc[0];
+  for (int i = 0; i < a->nscenarios && r == 0; i++) {
+    ts_stats stats;
+    tr[i] = (ts_trajectory){ 0 };
+    r = join_path(dir, sizeof dir, a->out, sc[i].name, err, sizeof err);
+    if (r == 0)
+      r = make_dir(dir, err, sizeof err);
+    if (r == 0)
+      r = simulate(&sc[i], dir, &tr[i], &stats, err, sizeof err);
+    cmp.traj[i] = &tr[i];
+    cmp.model[i] = &sc[i].model;
+    cmp.name[i] = sc[i].name;
+    if (sc[i].model.duration > combined.model.duration)
+      combined.model.duration = sc[i].model.duration; /* the longest case sets the frame count */
+  }
+  snprintf(combined.name, sizeof combined.name, "compare");
+  if (r == 0)
+    r = join_path(dir, sizeof dir, a->out, "compare", err, sizeof err);
+  if (r == 0)
+    r = make_dir(dir, err, sizeof err);
+  if (r == 0)
+    r = render(a, &combined, &outline[0], &tr[0], NULL, &cmp, dir, backend, err, sizeof err);
+  for (int i = 0; i < a->nscenarios; i++)
+    ts_trajectory_free(&tr[i]);
+  if (r == -2 || cli_interrupted()) {
+    fprintf(stderr, "\ntaxisim: compare: %s\n", err[0] ? err : "interrupted");
+    return 128 + (cli_interrupted() ? cli_interrupted() : 2);
+  }
+  if (r != 0) {
+    fprintf(stderr, "taxisim: compare: %s\n", err);
+    return CLI_RUNTIME;
+  }
+  if (!a->quiet)
+    printf("compare: %s/ (frames/%s)\n", dir, a->no_video ? "" : ", compare.mp4");
+  return CLI_OK;
 }
 
 /* Scenarios in up to `jobs` child processes at once (each with its own GL context). */
@@ -830,7 +909,9 @@ int cli_run(int argc, char **argv)
   cli_install_signals();
   int failures = 0;
   const int jobs = isnan(a.jobs) ? 1 : (int)a.jobs;
-  if (rc == CLI_OK && jobs <= 1) {
+  if (rc == CLI_OK && a.compare) {
+    rc = run_compare(&a, sc, outline, backend);
+  } else if (rc == CLI_OK && jobs <= 1) {
     for (int i = 0; i < a.nscenarios; i++) {
       const int r = run_one(&a, &sc[i], &outline[i], backend);
       if (r == -2 || cli_interrupted()) {

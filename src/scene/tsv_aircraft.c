@@ -41,7 +41,20 @@ void tsv_gear_geometry(const ts_model *m, const ts_sample *s, ts_gear_id g, cons
   out->force_len = fabs(fy) / vs->n_per_m;
 }
 
+static void draw_aircraft(tsv_layer *l, const ts_model *m, const ts_outline *o, const ts_sample *s, tsv_rgba tint);
+
 void tsv_aircraft_draw(tsv_layer *l, const ts_model *m, const ts_outline *o, const ts_sample *s)
+{
+  draw_aircraft(l, m, o, s, 0);
+}
+
+void tsv_aircraft_draw_tinted(tsv_layer *l, const ts_model *m, const ts_outline *o, const ts_sample *s, tsv_rgba tint)
+{
+  draw_aircraft(l, m, o, s, tint);
+}
+
+/* tint 0: the natural colours; otherwise every part in the tint */
+static void draw_aircraft(tsv_layer *l, const ts_model *m, const ts_outline *o, const ts_sample *s, tsv_rgba tint)
 {
   /* outline coordinates are aft of the nose tip; the CG sits cg * MAC aft of the LEMAC */
   const double x_cg = o->lemac_from_nose + m->cg * m->ac.mac;
@@ -50,9 +63,10 @@ void tsv_aircraft_draw(tsv_layer *l, const ts_model *m, const ts_outline *o, con
     double n[TS_OUTLINE_MAX_POINTS], e[TS_OUTLINE_MAX_POINTS];
     for (int i = 0; i < part->n; i++)
       tsv_body_to_earth(s, x_cg - part->x[i], part->y[i], &n[i], &e[i]);
-    tsv_convex(l, e, n, part->n, shade_color[part->shade]);
-    tsv_polyline(l, e, n, part->n, 1.0, RIM);
-    tsv_stroke(l, e[part->n - 1], n[part->n - 1], e[0], n[0], 1.0, RIM);
+    const tsv_rgba fill = tint ? tint : shade_color[part->shade], rim = tint ? (tint | 0xffu) : RIM;
+    tsv_convex(l, e, n, part->n, fill);
+    tsv_polyline(l, e, n, part->n, 1.0, rim);
+    tsv_stroke(l, e[part->n - 1], n[part->n - 1], e[0], n[0], 1.0, rim);
   }
   /* tyres: nose 30x8.8R15 (0.76 x 0.22 m), main 46x17R20 (1.17 x 0.43 m), twin, 0.6 / 0.93 m apart */
   for (int g = 0; g < TS_GEAR_COUNT; g++) {
@@ -143,4 +157,22 @@ void tsv_trail_draw(tsv_layer *l, const ts_model *m, const ts_trajectory *tr, co
     k++;
     tsv_polyline(l, e, n, k, track == 2 ? 3.0 : 1.5, track == 2 ? TSV_COLOR_TRAIL : TSV_COLOR_TRACK);
   }
+}
+
+void tsv_trail_draw_color(tsv_layer *l, const ts_trajectory *tr, const ts_sample *now, tsv_rgba c)
+{
+  enum { MAXP = 1500 };
+  const size_t last = ts_trajectory_index(tr, now->s.t);
+  const size_t step = last / MAXP + 1;
+  double n[MAXP + 2], e[MAXP + 2];
+  int k = 0;
+  for (size_t i = 0; i <= last && k < MAXP; i += step) {
+    n[k] = tr->s[i].s.x;
+    e[k] = tr->s[i].s.y;
+    k++;
+  }
+  n[k] = now->s.x;
+  e[k] = now->s.y;
+  k++;
+  tsv_polyline(l, e, n, k, 3.0, c);
 }

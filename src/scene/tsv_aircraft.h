@@ -35,12 +35,18 @@ void tsv_body_to_earth(const ts_sample *s, double xb, double yb, double *north, 
 /* Silhouette and gears into l. */
 void tsv_aircraft_draw(tsv_layer *l, const ts_model *m, const ts_outline *o, const ts_sample *s);
 
+/* The same in one colour (RGB of tint, alpha a), for several aircraft at once. */
+void tsv_aircraft_draw_tinted(tsv_layer *l, const ts_model *m, const ts_outline *o, const ts_sample *s, tsv_rgba tint);
+
 /* Gear vectors into l, slip labels (pixels of size label_px) into sc. */
 void tsv_gear_vectors_draw(tsv_scene *sc, tsv_layer *l, const ts_model *m, const ts_sample *s,
                            const tsv_vector_scales *vs, double label_px);
 
 /* CG trail and main-gear tracks up to the time of `now`. */
 void tsv_trail_draw(tsv_layer *l, const ts_model *m, const ts_trajectory *tr, const ts_sample *now);
+
+/* The CG trail alone, in colour c. */
+void tsv_trail_draw_color(tsv_layer *l, const ts_trajectory *tr, const ts_sample *now, tsv_rgba c);
 
 /* Colours, shared with the legend. */
 #define TSV_COLOR_HEADING 0xffffffffu

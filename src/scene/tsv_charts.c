@@ -35,24 +35,29 @@ double tsv_channel_value(tsv_channel c, const ts_sample *s)
   }
 }
 
-void tsv_charts_init(tsv_charts *c, const tsv_channel *ch, int n, const ts_trajectory *tr, double t0, double t1)
+void tsv_charts_init(tsv_charts *c, const tsv_channel *ch, int n, const ts_trajectory *const *tr, int ntr,
+                     const tsv_rgba *colors, double t0, double t1)
 {
   memset(c, 0, sizeof *c);
   c->n = n < TSV_CHART_MAX ? n : TSV_CHART_MAX;
+  c->ncases = ntr < TSV_CHART_CASES ? ntr : TSV_CHART_CASES;
+  for (int j = 0; j < c->ncases; j++)
+    c->case_color[j] = colors ? colors[j] : 0xffffffffu;
   c->t0 = t0;
   c->t1 = t1 > t0 ? t1 : t0 + 1.0;
   c->npts = TSV_CHART_POINTS;
   for (int i = 0; i < c->n; i++) {
     c->ch[i] = ch[i];
     double lo = 1e300, hi = -1e300;
-    for (int k = 0; k < c->npts; k++) {
-      ts_sample s;
-      ts_trajectory_at(tr, c->t0 + (c->t1 - c->t0) * k / (c->npts - 1), &s);
-      const double v = tsv_channel_value(ch[i], &s);
-      c->pt[i][k] = v;
-      lo = fmin(lo, v);
-      hi = fmax(hi, v);
-    }
+    for (int j = 0; j < c->ncases; j++)
+      for (int k = 0; k < c->npts; k++) {
+        ts_sample s;
+        ts_trajectory_at(tr[j], c->t0 + (c->t1 - c->t0) * k / (c->npts - 1), &s);
+        const double v = tsv_channel_value(ch[i], &s);
+        c->pt[j][i][k] = v;
+        lo = fmin(lo, v);
+        hi = fmax(hi, v);
+      }
     if (hi - lo < 1e-9) { /* a flat line sits in the middle */
       lo -= 1.0;
       hi += 1.0;
@@ -88,16 +93,22 @@ void tsv_charts_draw(tsv_scene *sc, const tsv_charts *c, const ts_trajectory *tr
     }
     tsv_stroke(&sc->screen, px0, py0, px0, py1, 1.0, 0xffffff60u);
     double xs[TSV_CHART_POINTS], ys[TSV_CHART_POINTS];
-    for (int k = 0; k < c->npts; k++) {
-      xs[k] = px0 + (px1 - px0) * k / (c->npts - 1);
-      ys[k] = py0 + (c->pt[i][k] - lo) / (hi - lo) * (py1 - py0);
+    for (int j = 0; j < c->ncases; j++) {
+      for (int k = 0; k < c->npts; k++) {
+        xs[k] = px0 + (px1 - px0) * k / (c->npts - 1);
+        ys[k] = py0 + (c->pt[j][i][k] - lo) / (hi - lo) * (py1 - py0);
+      }
+      tsv_polyline(&sc->screen, xs, ys, c->npts, 1.5, c->ncases > 1 ? c->case_color[j] : colours[c->ch[i]]);
     }
-    tsv_polyline(&sc->screen, xs, ys, c->npts, 1.5, colours[c->ch[i]]);
     /* the "now" cursor and the current value */
     const double u = (t - c->t0) / (c->t1 - c->t0), xc = px0 + (px1 - px0) * fmin(fmax(u, 0.0), 1.0);
     tsv_stroke(&sc->screen, xc, py0, xc, py1, 1.5, 0xffffffc0u);
     const double v = tsv_channel_value(c->ch[i], &now);
-    tsv_text_add(sc, TSV_SCREEN, x0 + 0.4 * fs, top - 1.0 * fs, fs, TSV_LEFT, colours[c->ch[i]], "%s %+.2f %s",
-                 names[c->ch[i]], fabs(v) < 0.005 ? 0.0 : v, units[c->ch[i]]);
+    if (c->ncases > 1)
+      tsv_text_add(sc, TSV_SCREEN, x0 + 0.4 * fs, top - 1.0 * fs, fs, TSV_LEFT, 0xd8dee6ffu, "%s, %s", names[c->ch[i]],
+                   units[c->ch[i]]);
+    else
+      tsv_text_add(sc, TSV_SCREEN, x0 + 0.4 * fs, top - 1.0 * fs, fs, TSV_LEFT, colours[c->ch[i]], "%s %+.2f %s",
+                   names[c->ch[i]], fabs(v) < 0.005 ? 0.0 : v, units[c->ch[i]]);
   }
 }

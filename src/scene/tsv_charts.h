@@ -13,6 +13,7 @@ typedef enum tsv_channel {
 
 #define TSV_CHART_MAX 8
 #define TSV_CHART_POINTS 240
+#define TSV_CHART_CASES 6
 
 /* The channel named `name` ("vx", "vy", "r", "psi", "delta", "alpha_n", "alpha_l", "alpha_r"), or -1. */
 int tsv_channel_from_name(const char *name);
@@ -23,18 +24,23 @@ const char *tsv_channel_names(void);
 double tsv_channel_value(tsv_channel c, const ts_sample *s);
 
 typedef struct tsv_charts {
-  int n;
+  int n;                                  /* channels */
   tsv_channel ch[TSV_CHART_MAX];
+  int ncases;                             /* trajectories drawn in each chart (compare mode: several) */
+  tsv_rgba case_color[TSV_CHART_CASES];   /* line colours when ncases > 1 */
   double t0, t1;                          /* [s] time axis */
   double lo[TSV_CHART_MAX], hi[TSV_CHART_MAX];
   int npts;
-  double pt[TSV_CHART_MAX][TSV_CHART_POINTS]; /* channel values at t0 + k (t1 - t0) / (npts - 1) */
+  double pt[TSV_CHART_CASES][TSV_CHART_MAX][TSV_CHART_POINTS]; /* values at t0 + k (t1 - t0) / (npts - 1) */
 } tsv_charts;
 
-/* Samples the channels over [t0, t1] from the trajectory once per run. */
-void tsv_charts_init(tsv_charts *c, const tsv_channel *ch, int n, const ts_trajectory *tr, double t0, double t1);
+/* Samples the channels over [t0, t1] from each of ntr trajectories once per run (colors: one per
+ * trajectory, used when ntr > 1; may be NULL for one). */
+void tsv_charts_init(tsv_charts *c, const tsv_channel *ch, int n, const ts_trajectory *const *tr, int ntr,
+                     const tsv_rgba *colors, double t0, double t1);
 
-/* Draws the charts into the screen box x0..x1, y0..y1 [px] with the cursor at time t. */
+/* Draws the charts into the screen box x0..x1, y0..y1 [px] with the cursor at time t; the current
+ * value (of the first trajectory, when there is only one) is printed in each title. */
 void tsv_charts_draw(tsv_scene *sc, const tsv_charts *c, const ts_trajectory *tr, double t, double x0, double y0,
                      double x1, double y1, double fs);
 

@@ -1,8 +1,15 @@
 #include "tsv_frame.h"
 
 #include <math.h>
+#include <stdio.h>
+#include <string.h>
 
 #include "tsv_hud.h"
+
+static const tsv_rgba compare_colors[TSV_CHART_CASES] = { 0x3d8bffffu, 0xff8c1affu, 0x3ddc84ffu,
+                                                           0xe05cffffu, 0xffd83dffu, 0x2ee6e6ffu };
+
+tsv_rgba tsv_compare_color(int i) { return compare_colors[i % TSV_CHART_CASES]; }
 
 void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, const ts_trajectory *tr,
                      const tsv_view *view)
@@ -22,11 +29,15 @@ void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, cons
   /* overview: the whole path, runway direction pointing right, 15 % margin, at least 60 m */
   double lo_f = 1e300, hi_f = -1e300, lo_r = 1e300, hi_r = -1e300;
   tsv_camera c = { 0, 0, v->runway_heading - 0.5 * TS_PI, 1.0, v->width, v->height };
-  for (size_t i = 0; i < tr->n; i++) {
-    double px, py;
-    tsv_camera_to_px(&c, tr->s[i].s.x, tr->s[i].s.y, &px, &py);
-    lo_r = fmin(lo_r, px); hi_r = fmax(hi_r, px);
-    lo_f = fmin(lo_f, py); hi_f = fmax(hi_f, py);
+  const int ncases = v->ncompare > 0 ? v->ncompare : 1;
+  for (int j = 0; j < ncases; j++) {
+    const ts_trajectory *tj = v->ncompare > 0 ? v->compare_traj[j] : tr;
+    for (size_t i = 0; i < tj->n; i++) {
+      double px, py;
+      tsv_camera_to_px(&c, tj->s[i].s.x, tj->s[i].s.y, &px, &py);
+      lo_r = fmin(lo_r, px); hi_r = fmax(hi_r, px);
+      lo_f = fmin(lo_f, py); hi_f = fmax(hi_f, py);
+    }
   }
   const double span_r = fmax(hi_r - lo_r + 40.0, 60.0), span_f = fmax(hi_f - lo_f + 40.0, 60.0);
   c.mpp = 1.15 * fmax(span_r / v->width, span_f / v->height);
@@ -37,6 +48,8 @@ void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, cons
   c.cy = mf * sn + mr * cs;
   f->overview = c;
 
+  if (v->ncompare > 0)
+    v->camera = TSV_CAM_OVERVIEW; /* one camera frames them all */
   const double view_m = v->camera == TSV_CAM_OVERVIEW ? c.mpp * v->width : v->view_width;
   f->mpp = view_m / v->width;
   /* the grid is laid in the display unit, so that its label is a round number of it */
@@ -52,7 +65,11 @@ void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, cons
   f->scales.travel_s = tsv_nice_floor(0.12 * view_m / vmax);
   const double ct0 = v->chart_t1 > v->chart_t0 ? v->chart_t0 : tr->s[0].s.t;
   const double ct1 = v->chart_t1 > v->chart_t0 ? v->chart_t1 : tr->s[tr->n - 1].s.t;
-  tsv_charts_init(&f->charts, v->charts, v->ncharts, tr, ct0, ct1);
+  const ts_trajectory *one[1] = { tr };
+  if (v->ncompare > 0)
+    tsv_charts_init(&f->charts, v->charts, v->ncharts, v->compare_traj, v->ncompare, compare_colors, ct0, ct1);
+  else
+    tsv_charts_init(&f->charts, v->charts, v->ncharts, one, 1, NULL, ct0, ct1);
   f->scales.n_per_m = tsv_nice_step(fmax_n / (0.12 * view_m));
 }
 
@@ -84,6 +101,70 @@ static void build_ground(tsv_frames *f, tsv_scene *sc)
   sc->ground_version++;
 }
 
+/* The overlays every frame shares: charts, captions, cards. */
+static void overlays(tsv_frames *f, double t, tsv_scene *sc, double fs)
+{
+  if (f->charts.n > 0) { /* down the right side, between the north arrow and the scale bar */
+    const double w = 0.27 * f->view.width;
+    tsv_charts_draw(sc, &f->charts, f->traj, t, f->view.width - w - 0.6 * fs, 4.6 * fs, f->view.width - 0.6 * fs,
+                    f->view.height - 5.0 * fs, 0.8 * fs);
+  }
+  /* the latest caption whose window holds t */
+  const double show = f->view.caption_seconds > 0 ? f->view.caption_seconds : 3.0;
+  for (int i = f->view.ncaptions - 1; i >= 0; i--)
+    if (f->view.caption_t[i] <= t + 1e-9) {
+      if (t < f->view.caption_t[i] + show)
+        tsv_hud_caption(sc, f->view.caption_text[i], f->view.ncompare > 0); /* the compare legend has the top */
+      break;
+    }
+  if (f->view.ntitle > 0 && t < f->view.title_until)
+    tsv_hud_card(sc, f->view.title_lines, f->view.ntitle);
+  else if (f->view.nend > 0 && t >= f->view.end_from)
+    tsv_hud_card(sc, f->view.end_lines, f->view.nend);
+}
+
+/* Several cases on one runway: each aircraft and trail in its colour, a legend naming them. */
+static int build_compare(tsv_frames *f, double t, tsv_scene *sc, double fs)
+{
+  const tsv_view *v = &f->view;
+  for (int j = 0; j < v->ncompare; j++) {
+    ts_sample s;
+    ts_trajectory_at(v->compare_traj[j], t, &s);
+    tsv_trail_draw_color(&sc->world, v->compare_traj[j], &s, compare_colors[j % TSV_CHART_CASES]);
+  }
+  for (int j = 0; j < v->ncompare; j++) {
+    ts_sample s;
+    ts_trajectory_at(v->compare_traj[j], t, &s);
+    tsv_aircraft_draw_tinted(&sc->world, v->compare_model[j], f->outline, &s,
+                             (compare_colors[j % TSV_CHART_CASES] & 0xffffff00u) | 0xa0u);
+  }
+  /* legend: colour, name, mass, CG, and each case's state now */
+  const double lh = 1.35 * fs, pad = 0.6 * fs;
+  char line[TSV_CHART_CASES][100];
+  size_t wmax = 0;
+  for (int j = 0; j < v->ncompare; j++) {
+    ts_sample s;
+    ts_trajectory_at(v->compare_traj[j], t, &s);
+    snprintf(line[j], sizeof line[j], "%-22.22s %6.0f kg CG %4.1f %%  Vx %5.2f  r %+6.2f  psi %+6.1f",
+             v->compare_name[j], v->compare_model[j]->mass, 100 * v->compare_model[j]->cg, s.s.vx,
+             fabs(s.s.r) < 5e-5 ? 0.0 : s.s.r * 180 / TS_PI, s.s.psi * 180 / TS_PI);
+    if (strlen(line[j]) > wmax)
+      wmax = strlen(line[j]);
+  }
+  const double w = tsv_text_width(wmax, fs) + 3.0 * fs, h = (v->ncompare + 1) * lh + 2 * pad;
+  const double top = v->height - pad;
+  tsv_rect(&sc->screen, pad, top - h, pad + w, top, 0x0d1117c8u);
+  tsv_text_add(sc, TSV_SCREEN, 2 * pad, top - pad - fs, fs, TSV_LEFT, 0xf0f3f6ffu,
+               "t %6.2f s   (Vx m/s, r deg/s, psi deg)", t);
+  for (int j = 0; j < v->ncompare; j++) {
+    const double y = top - pad - (j + 2) * lh + 0.3 * fs;
+    tsv_rect(&sc->screen, 2 * pad, y, 2 * pad + 1.6 * fs, y + 0.7 * fs, compare_colors[j % TSV_CHART_CASES]);
+    tsv_text_add(sc, TSV_SCREEN, 2 * pad + 2.2 * fs, y, fs, TSV_LEFT, 0xd8dee6ffu, "%s", line[j]);
+  }
+  overlays(f, t, sc, fs);
+  return tsv_scene_failed(sc) ? -1 : 0;
+}
+
 int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
 {
   ts_sample s;
@@ -97,9 +178,11 @@ int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
   sc->screen.unit_per_px = 1.0;
 
   tsv_ground_texts(sc, &f->runway);
+  const double fs = tsv_hud_text_px(f->view.height);
+  if (f->view.ncompare > 0)
+    return build_compare(f, t, sc, fs);
   tsv_trail_draw(&sc->world, f->model, f->traj, &s);
   tsv_aircraft_draw(&sc->world, f->model, f->outline, &s);
-  const double fs = tsv_hud_text_px(f->view.height);
   tsv_gear_vectors_draw(sc, &sc->world, f->model, &s, &f->scales, 0.9 * fs);
 
   tsv_hud_info info = { f->view.title, f->model, &s,
@@ -107,22 +190,6 @@ int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
                         ts_schedule_eval(&f->model->ctl.throttle_right, t), f->scales, f->grid, f->view.speed,
                         f->view.aviation_units };
   tsv_hud_draw(sc, &info);
-  if (f->charts.n > 0) { /* down the right side, between the north arrow and the scale bar */
-    const double w = 0.27 * f->view.width;
-    tsv_charts_draw(sc, &f->charts, f->traj, t, f->view.width - w - 0.6 * fs, 4.6 * fs, f->view.width - 0.6 * fs,
-                    f->view.height - 5.0 * fs, 0.8 * fs);
-  }
-  /* the latest caption whose window holds t */
-  const double show = f->view.caption_seconds > 0 ? f->view.caption_seconds : 3.0;
-  for (int i = f->view.ncaptions - 1; i >= 0; i--)
-    if (f->view.caption_t[i] <= t + 1e-9) {
-      if (t < f->view.caption_t[i] + show)
-        tsv_hud_caption(sc, f->view.caption_text[i]);
-      break;
-    }
-  if (f->view.ntitle > 0 && t < f->view.title_until)
-    tsv_hud_card(sc, f->view.title_lines, f->view.ntitle);
-  else if (f->view.nend > 0 && t >= f->view.end_from)
-    tsv_hud_card(sc, f->view.end_lines, f->view.nend);
+  overlays(f, t, sc, fs);
   return tsv_scene_failed(sc) ? -1 : 0;
 }

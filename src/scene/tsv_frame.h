@@ -28,6 +28,10 @@ typedef struct tsv_view {
   int ncharts;                /* strip charts down the right side, 0 = none */
   tsv_channel charts[TSV_CHART_MAX];
   double chart_t0, chart_t1;  /* [s] their time axis; 0, 0 = the whole trajectory */
+  int ncompare;               /* compare mode: these cases at once (2..TSV_CHART_CASES); 0 = off */
+  const ts_trajectory *const *compare_traj;
+  const ts_model *const *compare_model;
+  const char *const *compare_name;
   int ncaptions;              /* captions: caption_text[i] shown for caption_seconds from caption_t[i] */
   const double *caption_t;    /* [s] simulated time, increasing */
   const char (*caption_text)[64];
@@ -53,7 +57,11 @@ typedef struct tsv_frames {
   tsv_charts charts;
 } tsv_frames;
 
-/* Prepares scales, runway and cameras for a trajectory (at least one sample). */
+/* Colour of case i in compare mode. */
+tsv_rgba tsv_compare_color(int i);
+
+/* Prepares scales, runway and cameras for a trajectory (at least one sample). In compare mode
+ * (view->ncompare > 0), m and tr are those of the first case. */
 void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, const ts_trajectory *tr,
                      const tsv_view *view);
 

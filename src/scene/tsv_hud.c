@@ -141,10 +141,11 @@ void tsv_hud_draw(tsv_scene *sc, const tsv_hud_info *in)
   north_arrow(sc, fs);
 }
 
-void tsv_hud_caption(tsv_scene *sc, const char *text)
+void tsv_hud_caption(tsv_scene *sc, const char *text, int bottom)
 {
   const double fs = 1.25 * tsv_hud_text_px(sc->cam.h), pad = 0.5 * fs;
-  const double w = tsv_text_width(strlen(text), fs) + 2 * pad, cx = 0.5 * sc->cam.w, top = sc->cam.h - 0.6 * fs;
+  const double w = tsv_text_width(strlen(text), fs) + 2 * pad, cx = 0.5 * sc->cam.w;
+  const double top = bottom ? 2.6 * fs : sc->cam.h - 0.6 * fs;
   tsv_rect(&sc->screen, cx - 0.5 * w, top - 1.6 * fs, cx + 0.5 * w, top, 0x1a2a44e0u);
   tsv_text_add(sc, TSV_SCREEN, cx, top - 1.15 * fs, fs, TSV_CENTER, 0xffffffffu, "%s", text);
 }

@@ -28,7 +28,7 @@ void tsv_hud_draw(tsv_scene *sc, const tsv_hud_info *info);
 /* A card in the middle of the frame: lines[0] large, the rest below it. */
 void tsv_hud_card(tsv_scene *sc, const char (*lines)[96], int n);
 
-/* A caption banner at the top centre of the frame. */
-void tsv_hud_caption(tsv_scene *sc, const char *text);
+/* A caption banner at the top (or bottom) centre of the frame. */
+void tsv_hud_caption(tsv_scene *sc, const char *text, int bottom);
 
 #endif
