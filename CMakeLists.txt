@@ -92,6 +92,7 @@ add_library(tsv_scene STATIC
   src/scene/tsv_aircraft.c
   src/scene/tsv_hud.c
   src/scene/tsv_charts.c
+  src/scene/tsv_plot.c
   src/scene/tsv_frame.c)
 target_include_directories(tsv_scene PUBLIC src/scene)
 target_link_libraries(tsv_scene PUBLIC ts_core)
@@ -147,7 +148,8 @@ add_executable(taxisim
   src/cli/main.c
   src/cli/cli_simulate.c
   src/cli/cli_run.c
-  src/cli/cli_diff.c)
+  src/cli/cli_diff.c
+  src/cli/cli_plot.c)
 target_include_directories(taxisim PRIVATE src/cli)
 target_compile_definitions(taxisim PRIVATE TAXISIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(taxisim PRIVATE ts_core tsc_scenario tsv_scene tsr_render tso_output tsd_imgdiff)

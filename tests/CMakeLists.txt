@@ -19,7 +19,7 @@ endfunction()
 
 foreach(m ts_atmosphere ts_thrust ts_tyre ts_gear ts_schedule ts_dynamics ts_sim ts_stats ts_trajectory
           tsc_value tsc_ini tsc_assets tsc_aircraft tsc_scenario tsc_outline
-          tsv_scene tsv_camera tsv_ground tsv_aircraft tsv_hud tsv_charts tsv_frame
+          tsv_scene tsv_camera tsv_ground tsv_aircraft tsv_hud tsv_charts tsv_plot tsv_frame
           tsr_context tsr_font tsr_renderer
           tso_file tso_csv tso_summary tso_png tso_frames tso_video tso_acmi
           tsd_diff
@@ -36,6 +36,7 @@ add_test(NAME video_frames COMMAND test_video_frames $<TARGET_FILE:taxisim>)
 add_test(NAME video COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_video.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 
 add_test(NAME cards COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cards.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
+add_test(NAME plot COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_plot.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 add_test(NAME compare COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_compare.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 add_test(NAME diff COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_diff.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 

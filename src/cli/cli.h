@@ -11,6 +11,8 @@ int cli_run(int argc, char **argv);
 void cli_run_help(void);
 int cli_diff(int argc, char **argv);
 void cli_diff_help(void);
+int cli_plot(int argc, char **argv);
+void cli_plot_help(void);
 
 /* Set by SIGINT/SIGTERM; long loops poll it and clean up. */
 int cli_interrupted(void);

@@ -40,6 +40,7 @@ static void usage(FILE *f)
           "  run SCENARIO... [-o DIR] [--width W --height H --fps F]  simulate and render to PNG frames\n"
           "  simulate SCENARIO [-o FILE.csv] [--summary FILE.json]   trajectory as CSV\n"
           "  diff A B [--threshold T] [--max-diff-pixels N]          compare images, frame folders, videos\n"
+          "  plot SCENARIO... -o DIR                                 figures like the paper's (PNG)\n"
           "  help [COMMAND]                                          this text, or a command's\n"
           "\n"
           "options:\n"
@@ -66,7 +67,11 @@ static int help(int argc, char **argv)
     cli_diff_help();
     return CLI_OK;
   }
-  fprintf(stderr, "taxisim help: unknown command '%s'; commands: run, simulate, diff, help\n", argv[1]);
+  if (strcmp(argv[1], "plot") == 0) {
+    cli_plot_help();
+    return CLI_OK;
+  }
+  fprintf(stderr, "taxisim help: unknown command '%s'; commands: run, simulate, diff, plot, help\n", argv[1]);
   return CLI_USAGE;
 }
 
@@ -90,6 +95,8 @@ int main(int argc, char **argv)
     return cli_run(argc - 1, argv + 1);
   if (strcmp(cmd, "diff") == 0)
     return cli_diff(argc - 1, argv + 1);
+  if (strcmp(cmd, "plot") == 0)
+    return cli_plot(argc - 1, argv + 1);
   fprintf(stderr, "taxisim: unknown command '%s'; try 'taxisim help'\n", cmd);
   return CLI_USAGE;
 }
