@@ -271,7 +271,7 @@ static int check_int(const char *opt, double v, double lo, double hi, const char
   return 0;
 }
 
-static int apply_overrides(const run_args *a, tsc_scenario *sc)
+static int apply_overrides(const run_args *a, const char *path, tsc_scenario *sc)
 {
   tsc_render *r = &sc->render;
   if (check_int("--width", a->width, TSC_RENDER_MIN_SIZE, TSC_RENDER_MAX_SIZE, "the frame width in pixels") != 0
@@ -307,6 +307,10 @@ static int apply_overrides(const run_args *a, tsc_scenario *sc)
   if ((long)r->width * r->height > TSC_RENDER_MAX_PIXELS) {
     fprintf(stderr, "taxisim run: %s: %dx%d: a frame may have at most %ld pixels (7680x4320)\n", sc->name, r->width,
             r->height, TSC_RENDER_MAX_PIXELS);
+    return -1;
+  }
+  if (!a->charts && r->charts[0] && parse_charts(r->charts, NULL, NULL) != 0) {
+    fprintf(stderr, "taxisim: %s:%d: [render] charts = %s: see the channels above\n", path, r->charts_line, r->charts);
     return -1;
   }
   if (!a->no_video && (r->width % 2 || r->height % 2)) {
@@ -571,8 +575,9 @@ static int render(const run_args *a, const tsc_scenario *sc, const ts_outline *o
   view.title = sc->name;
   view.speed = run_speed(a);
   view.aviation_units = a->units && strcmp(a->units, "aviation") == 0;
-  if (a->charts) {
-    parse_charts(a->charts, view.charts, &view.ncharts);
+  const char *charts = a->charts ? a->charts : rs->charts[0] ? rs->charts : NULL;
+  if (charts) {
+    parse_charts(charts, view.charts, &view.ncharts);
     view.chart_t0 = run_start(a);
     view.chart_t1 = run_end(a, sc);
   }
@@ -891,7 +896,7 @@ int cli_run(int argc, char **argv)
     if (tsc_scenario_load(a.scenario[i], a.assets, &sc[i], &e) != 0) {
       fprintf(stderr, "taxisim: %s\n", e.msg);
       rc = CLI_USAGE;
-    } else if (apply_overrides(&a, &sc[i]) != 0) {
+    } else if (apply_overrides(&a, a.scenario[i], &sc[i]) != 0) {
       rc = CLI_USAGE;
     } else {
       snprintf(name, sizeof name, "%.40s_outline", sc[i].aircraft_type);

@@ -65,6 +65,13 @@ static int read_render(tsc_ini *ini, tsc_scenario *sc, tsc_error *err)
       return tsc_ini_fail(ini, fe, err, "%g s at %g frames/s is more than %ld frames", sc->model.duration, r->fps,
                           TSC_RENDER_MAX_FRAMES);
   }
+  tsc_entry *ce = tsc_ini_find(ini, "render", "charts");
+  if (ce) {
+    if (strlen(ce->value) >= sizeof r->charts)
+      return tsc_ini_fail(ini, ce, err, "at most %zu characters", sizeof r->charts - 1);
+    strcpy(r->charts, ce->value);
+    r->charts_line = ce->line;
+  }
   r->width = (int)w;
   r->height = (int)h;
   r->camera = (tsc_camera)cam;
@@ -278,7 +285,7 @@ static int build(tsc_ini *ini_p, int rc, const char *path, const char *assets_di
   static const char *const k_controls[] = { "thrust", "thrust_left", "thrust_right", "steering", NULL };
   static const char *const k_environment[] = { "elevation", "isa_deviation", "rolling_resistance", NULL };
   static const char *const k_render[] = { "width", "height", "fps", "camera", "view_width", "surroundings",
-                                          "runway_length", "runway_heading", "threshold_behind", NULL };
+                                          "runway_length", "runway_heading", "threshold_behind", "charts", NULL };
   static const char *const k_location[] = { "latitude", "longitude", "heading", NULL };
   static const tsc_schema schema[] = { { "scenario", k_scenario }, { "aircraft", k_aircraft }, { "initial", k_initial },
                                        { "controls", k_controls }, { "environment", k_environment },

@@ -23,6 +23,8 @@ typedef struct tsc_render {
   double runway_length;       /* [m] drawn from the threshold, 500..6000 */
   double runway_heading;      /* [rad] runway direction; default the initial heading */
   double threshold_behind;    /* [m] threshold this far behind the initial position, 0..5000 */
+  char charts[128];           /* strip chart channels, e.g. "vx,r,psi"; checked by the renderer's user */
+  int charts_line;            /* its line in the file, for messages */
 } tsc_render;
 
 #define TSC_RENDER_MIN_SIZE 16

@@ -137,6 +137,10 @@ expect_status "charts" 0 "$bin" run "$lc" -o "$tmp/ch" --width 320 --height 180 
 expect_status "charts unknown" 2 "$bin" run "$lc" -o "$tmp/ch2" --charts vx,speed --quiet
 expect_stderr "charts message" "unknown channel 'speed'; channels: vx, vy, r, psi, delta, alpha_n, alpha_l, alpha_r"
 
+printf '[scenario]\nname = rc\nduration = 1\n[aircraft]\ntype = a319\nmass = 60000\ncg = 25\n[controls]\nthrust = 10\n[render]\ncharts = vx,bogus\n' >"$tmp/rc.ini"
+expect_status "[render] charts unknown" 2 "$bin" run "$tmp/rc.ini" -o "$tmp/rc" --quiet
+expect_stderr "[render] charts message" "rc.ini:11: [render] charts = vx,bogus"
+
 # display units: aviation is accepted, anything else refused; the CSV stays SI either way
 expect_status "units aviation" 0 "$bin" run "$lc" -o "$tmp/kt" --width 64 --height 36 --fps 5 --end 1 --no-video --units aviation --quiet
 head -n 1 "$tmp/kt/lane_change_heavy_fwd/trajectory.csv" | grep -q '^t_s,x_m,y_m,psi_deg,vx_mps'; check "units: the CSV stays SI" $?
