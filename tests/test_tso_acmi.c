@@ -53,7 +53,7 @@ static void file_follows_the_format_and_round_trips(void **st)
   size_t acmi_len = 0, csv_len = 0;
   FILE *f = open_memstream(&acmi, &acmi_len);
   const long n = 121; /* 12 s at 10 frames/s */
-  assert_true(tso_acmi_write(f, &place, "acmi_test", "Airbus A319-100", &tr, 0.0, 0.1, n) >= 0);
+  assert_true(tso_acmi_write(f, &place, "acmi_test", "Airbus A319-100", &tr, 0.0, 0.1, 0.1, n) >= 0);
   fclose(f);
   f = open_memstream(&csv, &csv_len);
   tso_csv_header(f);

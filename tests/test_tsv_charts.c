@@ -39,7 +39,7 @@ static void curves_fit_their_boxes(void **st)
   const tsv_channel ch[2] = { TSV_CH_VX, TSV_CH_R };
   tsv_charts c;
   const ts_trajectory *trs[1] = { &tr };
-  tsv_charts_init(&c, ch, 2, trs, 1, NULL, 0.0, 10.0);
+  tsv_charts_init(&c, ch, 2, trs, 1, NULL, 0.0, 10.0, 0);
   assert_int_equal(c.n, 2);
   assert_true(c.lo[0] < 10.0 && c.hi[0] > 20.0);          /* the range holds the data */
   assert_near(c.pt[0][0][0], 10.0, 1e-12);
@@ -55,6 +55,15 @@ static void curves_fit_their_boxes(void **st)
   int found = 0;
   for (size_t i = 0; i < sc.ntexts; i++)
     found |= strcmp(sc.texts[i].s, "vx +15.00 m/s") == 0;   /* the current value at 5 s */
+  assert_true(found);
+  /* aviation units: the speed in knots, labelled */
+  tsv_charts_init(&c, ch, 2, trs, 1, NULL, 0.0, 10.0, 1);
+  assert_near(c.pt[0][0][0], 10.0 / 0.514444444444, 1e-9);
+  tsv_scene_clear_frame(&sc);
+  tsv_charts_draw(&sc, &c, &tr, 5.0, 900, 100, 1260, 600, 14);
+  found = 0;
+  for (size_t i = 0; i < sc.ntexts; i++)
+    found |= strcmp(sc.texts[i].s, "vx +29.16 kt") == 0;   /* 15 m/s */
   assert_true(found);
   tsv_scene_free(&sc);
   ts_trajectory_free(&tr);

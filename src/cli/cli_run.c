@@ -717,8 +717,9 @@ static int write_acmi(const run_args *a, const tsc_scenario *sc, const ts_trajec
   tso_file f;
   if (tso_file_open(&f, path, err, cap) != 0)
     return -1;
-  /* one ACMI frame per video frame, stamped in simulated seconds (Tacview plays at its own speed) */
-  if (tso_acmi_write(f.f, &place, sc->name, sc->aircraft.name, tr, run_start(a), run_speed(a) / sc->render.fps, n) < 0) {
+  /* one ACMI frame per video frame, stamped with the video's clock (so slow motion stays in step) */
+  if (tso_acmi_write(f.f, &place, sc->name, sc->aircraft.name, tr, run_start(a), run_speed(a) / sc->render.fps,
+                     1.0 / sc->render.fps, n) < 0) {
     const int saved = errno;
     tso_file_abort(&f);
     snprintf(err, cap, "%s: write failed: %s", path, strerror(saved));

@@ -17,7 +17,7 @@ void tso_acmi_offsets(const tso_acmi_place *p, double x, double y, double *dlat,
 }
 
 int tso_acmi_write(FILE *f, const tso_acmi_place *p, const char *title, const char *aircraft, const ts_trajectory *tr,
-                   double t0, double dt, long n)
+                   double t0, double dt, double stamp_dt, long n)
 {
   int rc = fprintf(f, "FileType=text/acmi/tacview\nFileVersion=2.2\n"
                       "0,ReferenceTime=2017-05-31T00:00:00Z\n0,DataSource=taxisim\n0,Title=%s\n"
@@ -32,7 +32,7 @@ int tso_acmi_write(FILE *f, const tso_acmi_place *p, const char *title, const ch
     double yaw = fmod((s.s.psi + p->heading) * DEG, 360.0);
     if (yaw < 0)
       yaw += 360.0;
-    rc = fprintf(f, "#%.4f\n", (double)k * dt);
+    rc = fprintf(f, "#%.4f\n", (double)k * stamp_dt);
     if (rc >= 0 && k == 0)
       rc = fprintf(f, "101,T=%.9f|%.9f|%.2f|0|0|%.3f,Name=%s,Type=Air+FixedWing,Color=Blue,CallSign=%s\n", dlon, dlat,
                    p->altitude, yaw, aircraft, title);

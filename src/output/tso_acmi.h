@@ -20,9 +20,10 @@ typedef struct tso_acmi_place {
 /* Degrees of latitude and longitude of sim point (x, y) [m] (offsets from the reference). */
 void tso_acmi_offsets(const tso_acmi_place *p, double x, double y, double *dlat, double *dlon);
 
-/* Writes the file: header, reference point, then one time frame per t = t0 + k * dt, k = 0..n-1.
- * Returns the fprintf result of the last write (negative on a write error). */
+/* Writes the file: header, reference point, then n time frames: frame k stamped k * stamp_dt [s]
+ * (the video's clock) with the state at simulated time t0 + k * dt. Returns the fprintf result of
+ * the last write (negative on a write error). */
 int tso_acmi_write(FILE *f, const tso_acmi_place *p, const char *title, const char *aircraft, const ts_trajectory *tr,
-                   double t0, double dt, long n);
+                   double t0, double dt, double stamp_dt, long n);
 
 #endif

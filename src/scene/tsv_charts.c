@@ -35,10 +35,22 @@ double tsv_channel_value(tsv_channel c, const ts_sample *s)
   }
 }
 
+double tsv_channel_display(tsv_channel c, const ts_sample *s, int aviation_units)
+{
+  const double v = tsv_channel_value(c, s);
+  return aviation_units && (c == TSV_CH_VX || c == TSV_CH_VY) ? v / 0.514444444444 : v;
+}
+
+const char *tsv_channel_unit(tsv_channel c, int aviation_units)
+{
+  return aviation_units && (c == TSV_CH_VX || c == TSV_CH_VY) ? "kt" : units[c];
+}
+
 void tsv_charts_init(tsv_charts *c, const tsv_channel *ch, int n, const ts_trajectory *const *tr, int ntr,
-                     const tsv_rgba *colors, double t0, double t1)
+                     const tsv_rgba *colors, double t0, double t1, int aviation_units)
 {
   memset(c, 0, sizeof *c);
+  c->aviation_units = aviation_units;
   c->n = n < TSV_CHART_MAX ? n : TSV_CHART_MAX;
   c->ncases = ntr < TSV_CHART_CASES ? ntr : TSV_CHART_CASES;
   for (int j = 0; j < c->ncases; j++)
@@ -53,7 +65,7 @@ void tsv_charts_init(tsv_charts *c, const tsv_channel *ch, int n, const ts_traje
       for (int k = 0; k < c->npts; k++) {
         ts_sample s;
         ts_trajectory_at(tr[j], c->t0 + (c->t1 - c->t0) * k / (c->npts - 1), &s);
-        const double v = tsv_channel_value(ch[i], &s);
+        const double v = tsv_channel_display(ch[i], &s, aviation_units);
         c->pt[j][i][k] = v;
         lo = fmin(lo, v);
         hi = fmax(hi, v);
@@ -103,12 +115,12 @@ void tsv_charts_draw(tsv_scene *sc, const tsv_charts *c, const ts_trajectory *tr
     /* the "now" cursor and the current value */
     const double u = (t - c->t0) / (c->t1 - c->t0), xc = px0 + (px1 - px0) * fmin(fmax(u, 0.0), 1.0);
     tsv_stroke(&sc->screen, xc, py0, xc, py1, 1.5, 0xffffffc0u);
-    const double v = tsv_channel_value(c->ch[i], &now);
+    const double v = tsv_channel_display(c->ch[i], &now, c->aviation_units);
+    const char *unit = tsv_channel_unit(c->ch[i], c->aviation_units);
     if (c->ncases > 1)
-      tsv_text_add(sc, TSV_SCREEN, x0 + 0.4 * fs, top - 1.0 * fs, fs, TSV_LEFT, 0xd8dee6ffu, "%s, %s", names[c->ch[i]],
-                   units[c->ch[i]]);
+      tsv_text_add(sc, TSV_SCREEN, x0 + 0.4 * fs, top - 1.0 * fs, fs, TSV_LEFT, 0xd8dee6ffu, "%s, %s", names[c->ch[i]], unit);
     else
       tsv_text_add(sc, TSV_SCREEN, x0 + 0.4 * fs, top - 1.0 * fs, fs, TSV_LEFT, colours[c->ch[i]], "%s %+.2f %s",
-                   names[c->ch[i]], fabs(v) < 0.005 ? 0.0 : v, units[c->ch[i]]);
+                   names[c->ch[i]], fabs(v) < 0.005 ? 0.0 : v, unit);
   }
 }

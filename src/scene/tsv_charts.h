@@ -23,10 +23,15 @@ const char *tsv_channel_names(void);
 /* Value of channel c at sample s, in its display unit (m/s, deg, deg/s). */
 double tsv_channel_value(tsv_channel c, const ts_sample *s);
 
+/* The same in the display units chosen (aviation: speeds in kt), and that unit's name. */
+double tsv_channel_display(tsv_channel c, const ts_sample *s, int aviation_units);
+const char *tsv_channel_unit(tsv_channel c, int aviation_units);
+
 typedef struct tsv_charts {
   int n;                                  /* channels */
   tsv_channel ch[TSV_CHART_MAX];
   int ncases;                             /* trajectories drawn in each chart (compare mode: several) */
+  int aviation_units;                     /* speeds in kt instead of m/s */
   tsv_rgba case_color[TSV_CHART_CASES];   /* line colours when ncases > 1 */
   double t0, t1;                          /* [s] time axis */
   double lo[TSV_CHART_MAX], hi[TSV_CHART_MAX];
@@ -37,7 +42,7 @@ typedef struct tsv_charts {
 /* Samples the channels over [t0, t1] from each of ntr trajectories once per run (colors: one per
  * trajectory, used when ntr > 1; may be NULL for one). */
 void tsv_charts_init(tsv_charts *c, const tsv_channel *ch, int n, const ts_trajectory *const *tr, int ntr,
-                     const tsv_rgba *colors, double t0, double t1);
+                     const tsv_rgba *colors, double t0, double t1, int aviation_units);
 
 /* Draws the charts into the screen box x0..x1, y0..y1 [px] with the cursor at time t; the current
  * value (of the first trajectory, when there is only one) is printed in each title. */

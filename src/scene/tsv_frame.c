@@ -67,9 +67,10 @@ void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, cons
   const double ct1 = v->chart_t1 > v->chart_t0 ? v->chart_t1 : tr->s[tr->n - 1].s.t;
   const ts_trajectory *one[1] = { tr };
   if (v->ncompare > 0)
-    tsv_charts_init(&f->charts, v->charts, v->ncharts, v->compare_traj, v->ncompare, compare_colors, ct0, ct1);
+    tsv_charts_init(&f->charts, v->charts, v->ncharts, v->compare_traj, v->ncompare, compare_colors, ct0, ct1,
+                    v->aviation_units);
   else
-    tsv_charts_init(&f->charts, v->charts, v->ncharts, one, 1, NULL, ct0, ct1);
+    tsv_charts_init(&f->charts, v->charts, v->ncharts, one, 1, NULL, ct0, ct1, v->aviation_units);
   f->scales.n_per_m = tsv_nice_step(fmax_n / (0.12 * view_m));
 }
 

@@ -155,5 +155,8 @@ expect_status "acmi" 0 "$bin" run "$lc" -o "$tmp/acmi" --width 64 --height 36 --
 a="$tmp/acmi/lane_change_heavy_fwd/lane_change_heavy_fwd.acmi"
 head -n 1 "$a" | grep -qx 'FileType=text/acmi/tacview'; check "acmi header" $?
 [ "$(grep -c '^#' "$a")" -eq 21 ]; check "acmi: one time frame per video frame (21)" $?
+expect_status "acmi slow motion" 0 "$bin" run "$lc" -o "$tmp/acmi2" --width 64 --height 36 --fps 10 --end 2 --no-video --acmi --speed 0.5 --quiet
+a2="$tmp/acmi2/lane_change_heavy_fwd/lane_change_heavy_fwd.acmi"
+[ "$(grep -c '^#' "$a2")" -eq 41 ] && [ "$(grep '^#' "$a2" | tail -n 1)" = "#4.0000" ]; check "acmi at --speed 0.5: 41 frames on the video's 4 s clock" $?
 
 finish
