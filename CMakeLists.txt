@@ -144,6 +144,12 @@ target_link_libraries(tso_output PUBLIC ts_core tsc_scenario PkgConfig::CJSON Pk
 taxisim_target_defaults(tso_output)
 
 # --- command line -----------------------------------------------------------------------------------
+# the scenario -> view mapping, shared with the golden test and the benchmarks
+add_library(cli_view STATIC src/cli/cli_view.c)
+target_include_directories(cli_view PUBLIC src/cli)
+target_link_libraries(cli_view PUBLIC tsc_scenario tsv_scene)
+taxisim_target_defaults(cli_view)
+
 add_executable(taxisim
   src/cli/main.c
   src/cli/cli_simulate.c
@@ -152,7 +158,7 @@ add_executable(taxisim
   src/cli/cli_plot.c)
 target_include_directories(taxisim PRIVATE src/cli)
 target_compile_definitions(taxisim PRIVATE TAXISIM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(taxisim PRIVATE ts_core tsc_scenario tsv_scene tsr_render tso_output tsd_imgdiff)
+target_link_libraries(taxisim PRIVATE ts_core tsc_scenario tsv_scene tsr_render tso_output tsd_imgdiff cli_view)
 taxisim_target_defaults(taxisim)
 
 install(TARGETS taxisim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -165,12 +171,12 @@ endif()
 
 # Benchmarks print figures; they are not tests (bench/README in the README's performance section).
 add_executable(bench_render bench/bench_render.c)
-target_link_libraries(bench_render PRIVATE ts_core tsc_scenario tsv_scene tsr_render tso_output)
+target_link_libraries(bench_render PRIVATE ts_core tsc_scenario tsv_scene tsr_render tso_output cli_view)
 target_compile_definitions(bench_render PRIVATE BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(bench_render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 taxisim_target_defaults(bench_render)
 add_executable(bench_diff bench/bench_diff.c)
-target_link_libraries(bench_diff PRIVATE ts_core tsc_scenario tsv_scene tsr_render tso_output tsd_imgdiff)
+target_link_libraries(bench_diff PRIVATE ts_core tsc_scenario tsv_scene tsr_render tso_output tsd_imgdiff cli_view)
 target_compile_definitions(bench_diff PRIVATE BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(bench_diff PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 taxisim_target_defaults(bench_diff)

@@ -16,6 +16,7 @@
 
 #include <gsl/gsl_errno.h>
 
+#include "cli_view.h"
 #include "ts_trajectory.h"
 #include "tsc_outline.h"
 #include "tsc_scenario.h"
@@ -95,13 +96,7 @@ int main(int argc, char **argv)
     fprintf(stderr, "bench_diff: %s\n", err);
     return 1;
   }
-  tsv_view v = { 0 };
-  v.width = W;
-  v.height = H;
-  v.view_width = sc.render.view_width;
-  v.runway_heading = sc.render.runway_heading;
-  v.threshold_behind = sc.render.threshold_behind;
-  v.title = sc.name;
+  const tsv_view v = cli_view_of(&sc, W, H);
   tsv_frames fb;
   tsv_frames_init(&fb, &sc.model, &o, &tr, &v);
   tsv_scene scene;

@@ -20,6 +20,7 @@
 
 #include <gsl/gsl_errno.h>
 
+#include "cli_view.h"
 #include "ts_sim.h"
 #include "ts_trajectory.h"
 #include "tsc_outline.h"
@@ -70,13 +71,7 @@ static void bench_size(const tsc_scenario *sc, const ts_outline *o, const ts_tra
   tsr_renderer *r = tsr_renderer_create(&ro, err, sizeof err);
   if (!r)
     die("renderer", err);
-  tsv_view view = { 0 };
-  view.width = w;
-  view.height = h;
-  view.view_width = sc->render.view_width;
-  view.runway_heading = sc->render.runway_heading;
-  view.threshold_behind = sc->render.threshold_behind;
-  view.title = sc->name;
+  const tsv_view view = cli_view_of(sc, w, h);
   tsv_frames fb;
   tsv_frames_init(&fb, &sc->model, o, tr, &view);
   tsv_scene scene;

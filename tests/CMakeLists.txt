@@ -10,7 +10,7 @@ taxisim_target_defaults(tt_support)
 # One test program per module: tests/test_<module>.c
 function(taxisim_unit_test module)
   add_executable(test_${module} test_${module}.c)
-  target_link_libraries(test_${module} PRIVATE tt_support tso_output ts_core tsc_scenario tsv_scene tsr_render tsd_imgdiff)
+  target_link_libraries(test_${module} PRIVATE tt_support tso_output ts_core tsc_scenario tsv_scene tsr_render tsd_imgdiff cli_view)
   target_compile_definitions(test_${module} PRIVATE TT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                     TT_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   taxisim_target_defaults(test_${module})

@@ -28,6 +28,7 @@
 #include "tsc_outline.h"
 #include "tsc_scenario.h"
 #include "tso_file.h"
+#include "cli_view.h"
 #include "tsd_diff.h"
 #include "tso_png.h"
 #include "tsr_renderer.h"
@@ -102,19 +103,8 @@ static const char *render_case_with(const golden_case *c, tsr_backend backend, u
     fail_msg("%s", e.msg);
   ts_trajectory tr = { 0 };
   assert_int_equal(ts_trajectory_simulate(&sc.model, &tr), 0);
-  tsv_view v = { 0 };
-  v.width = W;
-  v.height = H;
+  tsv_view v = cli_view_of(&sc, W, H);
   v.camera = c->camera;
-  v.view_width = sc.render.view_width;
-  v.runway_length = sc.render.runway_length;
-  v.runway_heading = sc.render.runway_heading;
-  v.threshold_behind = sc.render.threshold_behind;
-  v.apron = sc.render.surroundings == TSC_SURROUND_APRON;
-  v.title = sc.name;
-  v.ncaptions = sc.ncaptions;
-  v.caption_t = sc.caption_t;
-  v.caption_text = (const char (*)[64])sc.caption_text; /* adding const to an array pointer needs a cast in C11 */
   if (c->charts) {
     v.ncharts = 3;
     v.charts[0] = TSV_CH_VX;

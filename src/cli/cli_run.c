@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "cli_view.h"
 #include "ts_sim.h"
 #include "ts_stats.h"
 #include "ts_trajectory.h"
@@ -563,16 +564,7 @@ static int render(const run_args *a, const tsc_scenario *sc, const ts_outline *o
   if (a->verbose)
     fprintf(stderr, "taxisim: %s: OpenGL %s\n", sc->name, tsr_renderer_info(r));
 
-  tsv_view view = { 0 };
-  view.width = rs->width;
-  view.height = rs->height;
-  view.camera = (tsv_camera_mode)rs->camera;
-  view.view_width = rs->view_width;
-  view.apron = rs->surroundings == TSC_SURROUND_APRON;
-  view.runway_length = rs->runway_length;
-  view.runway_heading = rs->runway_heading;
-  view.threshold_behind = rs->threshold_behind;
-  view.title = sc->name;
+  tsv_view view = cli_view_of(sc, rs->width, rs->height);
   view.speed = run_speed(a);
   view.aviation_units = a->units && strcmp(a->units, "aviation") == 0;
   const char *charts = a->charts ? a->charts : rs->charts[0] ? rs->charts : NULL;
@@ -581,10 +573,6 @@ static int render(const run_args *a, const tsc_scenario *sc, const ts_outline *o
     view.chart_t0 = run_start(a);
     view.chart_t1 = run_end(a, sc);
   }
-  view.ncaptions = sc->ncaptions;
-  view.caption_t = sc->caption_t;
-  view.caption_text = sc->caption_text;
-  view.caption_seconds = TSC_CAPTION_SECONDS;
   char title[8][96], ending[8][96];
   const double title_s = isnan(a->title_card) ? 2.0 : a->title_card, end_s = isnan(a->end_card) ? 0.0 : a->end_card;
   if (cmp) {

@@ -49,26 +49,36 @@ static void usage(FILE *f)
           "Exit status: 0 success, 1 runtime failure (diff: different), 2 bad usage or bad input.\n");
 }
 
+typedef struct command {
+  const char *name;
+  int (*run)(int argc, char **argv);
+  void (*help)(void);
+} command;
+
+static const command commands[] = {
+  { "run", cli_run, cli_run_help },
+  { "simulate", cli_simulate, cli_simulate_help },
+  { "diff", cli_diff, cli_diff_help },
+  { "plot", cli_plot, cli_plot_help },
+};
+
+static const command *find(const char *name)
+{
+  for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+    if (strcmp(name, commands[i].name) == 0)
+      return &commands[i];
+  return NULL;
+}
+
 static int help(int argc, char **argv)
 {
   if (argc < 2) {
     usage(stdout);
     return CLI_OK;
   }
-  if (strcmp(argv[1], "simulate") == 0) {
-    cli_simulate_help();
-    return CLI_OK;
-  }
-  if (strcmp(argv[1], "run") == 0) {
-    cli_run_help();
-    return CLI_OK;
-  }
-  if (strcmp(argv[1], "diff") == 0) {
-    cli_diff_help();
-    return CLI_OK;
-  }
-  if (strcmp(argv[1], "plot") == 0) {
-    cli_plot_help();
+  const command *c = find(argv[1]);
+  if (c) {
+    c->help();
     return CLI_OK;
   }
   fprintf(stderr, "taxisim help: unknown command '%s'; commands: run, simulate, diff, plot, help\n", argv[1]);
@@ -89,14 +99,9 @@ int main(int argc, char **argv)
   }
   if (strcmp(cmd, "help") == 0 || strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0)
     return help(argc - 1, argv + 1);
-  if (strcmp(cmd, "simulate") == 0)
-    return cli_simulate(argc - 1, argv + 1);
-  if (strcmp(cmd, "run") == 0)
-    return cli_run(argc - 1, argv + 1);
-  if (strcmp(cmd, "diff") == 0)
-    return cli_diff(argc - 1, argv + 1);
-  if (strcmp(cmd, "plot") == 0)
-    return cli_plot(argc - 1, argv + 1);
+  const command *c = find(cmd);
+  if (c)
+    return c->run(argc - 1, argv + 1);
   fprintf(stderr, "taxisim: unknown command '%s'; try 'taxisim help'\n", cmd);
   return CLI_USAGE;
 }

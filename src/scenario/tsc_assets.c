@@ -12,7 +12,8 @@
 #define TAXISIM_SOURCE_ASSETS "assets"
 #endif
 
-int tsc_assets_dirs(const char *explicit_dir, const char *dirs[4])
+/* The asset directories in search order. */
+static int tsc_assets_dirs(const char *explicit_dir, const char *dirs[4])
 {
   int n = 0;
   if (explicit_dir && explicit_dir[0])

@@ -11,7 +11,4 @@
  * Returns 0, or -1 with a message listing the places searched. type must be [a-z0-9_-]+. */
 int tsc_assets_aircraft(const char *explicit_dir, const char *type, char *out, size_t cap, tsc_error *err);
 
-/* The list of asset directories in search order (NULL entries skipped), for messages and help. */
-int tsc_assets_dirs(const char *explicit_dir, const char *dirs[4]);
-
 #endif

@@ -325,7 +325,8 @@ int tsc_ini_fail_missing(const tsc_ini *ini, const char *section, const char *ke
                   ini->last_line, section, key, section, what);
 }
 
-void tsc_range_text(tsc_range r, char *out, size_t cap)
+/* "35400 to 75500 kg" or "more than 0 and at most 3600 s" */
+static void tsc_range_text(tsc_range r, char *out, size_t cap)
 {
   const char *sp = r.unit && r.unit[0] ? " " : "";
   const char *u = r.unit ? r.unit : "";

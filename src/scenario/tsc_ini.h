@@ -83,8 +83,6 @@ typedef struct tsc_range {
 int tsc_ini_number(tsc_ini *ini, const char *section, const char *key, int required, tsc_range range,
                    double *out, tsc_error *err);
 
-/* Message text for a range, e.g. "35400 to 75500 kg" or "more than 0 and at most 3600 s". */
-void tsc_range_text(tsc_range range, char *out, size_t cap);
 #endif
 
 /* Looks up a word among choices (NULL-terminated); *out is its index. Returns like tsc_ini_number. */
