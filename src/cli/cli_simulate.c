@@ -110,12 +110,18 @@ int cli_simulate(int argc, char **argv)
   ts_sample smp;
   ts_sim_status s;
   int io_errno = io < 0 ? errno : 0;
-  while (io >= 0 && (s = ts_sim_next(&sim, &smp)) == TS_SIM_SAMPLE) {
+  /* a reader that leaves early (`| head`) is no failure: stop writing, finish the summary */
+  int reader_gone = io < 0 && csv.through && io_errno == EPIPE;
+  while ((s = ts_sim_next(&sim, &smp)) == TS_SIM_SAMPLE) {
     ts_stats_add(&st, &smp);
-    io = tso_csv_row(csv.f, &smp);
-    if (io < 0)
-      io_errno = errno;
-    if (cli_interrupted())
+    if (io >= 0) {
+      io = tso_csv_row(csv.f, &smp);
+      if (io < 0) {
+        io_errno = errno;
+        reader_gone = csv.through && io_errno == EPIPE;
+      }
+    }
+    if (cli_interrupted() || (io < 0 && !reader_gone))
       break;
   }
   if (cli_interrupted()) {
@@ -123,8 +129,8 @@ int cli_simulate(int argc, char **argv)
     rc = 128 + cli_interrupted();
     goto done;
   }
-  if (io < 0) {
-    snprintf(msg, sizeof msg, "%s: write failed: %s", csv.is_stdout ? "standard output" : csv.path, strerror(io_errno));
+  if (io < 0 && !reader_gone) {
+    snprintf(msg, sizeof msg, "%s: write failed: %s", tso_file_name(&csv), strerror(io_errno));
     goto done;
   }
   if (s == TS_SIM_ERROR) {
@@ -132,7 +138,9 @@ int cli_simulate(int argc, char **argv)
              ts_sim_error(&sim));
     goto done;
   }
-  if (tso_file_commit(&csv, msg, sizeof msg) != 0)
+  if (reader_gone)
+    tso_file_abort(&csv);
+  else if (tso_file_commit(&csv, msg, sizeof msg) != 0 && !(csv.through && csv.error == EPIPE))
     goto done;
   if (a.summary) {
     char *json = tso_summary_json(sc, &st);

@@ -1,6 +1,15 @@
-/* tso_file.h: an output file written under a temporary name in the same directory and renamed
- * into place only when complete, so that a failure never leaves a truncated file under the final
- * name (and an existing file is kept until the new one is whole). "-" means standard output. */
+/* tso_file.h: an output file that is never left half-written and never destroys what the name
+ * points at.
+ *
+ * What the name is decides how it is written:
+ *   - a regular file, or nothing yet: written under a temporary name in the same folder and
+ *     renamed into place when complete (an existing file keeps its permission bits and stays
+ *     whole until its replacement is);
+ *   - a symbolic link: the same, in the folder of the file it finally points at; the link stays;
+ *   - "-", /dev/stdout, /dev/stderr, /dev/fd/N: written through that descriptor;
+ *   - a FIFO or a device (/dev/null, /dev/full, a terminal): written through, in place.
+ * Temporaries are created with mode 0666 (or the old file's bits) and O_EXCL, so the kernel
+ * applies the user's umask; the process umask is never touched (it is shared by all threads). */
 #ifndef TSO_FILE_H
 #define TSO_FILE_H
 
@@ -9,18 +18,26 @@
 
 typedef struct tso_file {
   FILE *f;
-  int is_stdout;
-  char path[4096];      /* final name */
-  char tmp[4096];       /* temporary name while writing */
+  int through;          /* written in place (stream, pipe, device): there is no temporary */
+  int is_stdout;        /* "-": standard output */
+  int error;            /* errno of the failure reported by tso_file_commit, 0 if none */
+  char path[4096];      /* the name as given, for messages */
+  char final[4096];     /* the file the temporary is renamed onto (a symlink's target) */
+  char tmp[4096];       /* temporary name while writing; empty when there is none */
 } tso_file;
 
-/* Opens a temporary file next to path. Returns 0, or -1 with "PATH: reason" in err. */
+/* Opens path for writing as described above. Returns 0, or -1 with "PATH: reason" in err. */
 int tso_file_open(tso_file *o, const char *path, char *err, size_t cap);
 
-/* Flushes, syncs, closes and renames into place. Returns 0, or -1 (temporary removed). */
+/* Flushes and closes; a temporary is synced and renamed into place. Returns 0, or -1 with
+ * "PATH: write failed: reason" in err, o->error set and the temporary removed. A reader that
+ * went away (a pipe) gives o->error == EPIPE. */
 int tso_file_commit(tso_file *o, char *err, size_t cap);
 
-/* Closes and removes the temporary file; the final name is untouched. Safe to call twice. */
+/* Closes; a temporary is removed and the final name untouched. Safe to call twice. */
 void tso_file_abort(tso_file *o);
+
+/* The name to use in messages: the path, or "standard output" for "-". */
+const char *tso_file_name(const tso_file *o);
 
 #endif
