@@ -226,9 +226,32 @@ static void sample_count_and_times(void **st)
   m.duration = 2.0;
   m.sample_rate = 30;
   assert_int_equal(ts_sim_sample_count(&m), 61);
+  /* a duration off the rate's grid ends with a shorter step, exactly at the duration */
   m.duration = 0.1;
   m.sample_rate = 1;
-  assert_int_equal(ts_sim_sample_count(&m), 1);
+  assert_int_equal(ts_sim_sample_count(&m), 2);
+  assert_true(ts_sim_sample_time(&m, 1) == 0.1);
+  m.duration = 10.019;
+  m.sample_rate = 50;
+  assert_int_equal(ts_sim_sample_count(&m), 502);
+  assert_true(ts_sim_sample_time(&m, 500) == 10.0);
+  assert_true(ts_sim_sample_time(&m, 501) == 10.019);
+  ts_sim sim;
+  assert_int_equal(ts_sim_init(&sim, &m), 0);
+  ts_sample smp;
+  size_t n = 0;
+  double last = -1;
+  while (ts_sim_next(&sim, &smp) == TS_SIM_SAMPLE) {
+    n++;
+    last = smp.s.t;
+  }
+  ts_sim_free(&sim);
+  assert_int_equal(n, 502);
+  assert_true(last == 10.019);
+  /* on the grid, no extra sample: 30 s at 50 Hz is 1501 samples, the last at 30 s */
+  m.duration = 30.0;
+  assert_int_equal(ts_sim_sample_count(&m), 1501);
+  assert_true(ts_sim_sample_time(&m, 1500) == 30.0);
 }
 
 static void rolls_to_a_clean_stop(void **st)

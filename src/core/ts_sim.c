@@ -34,9 +34,22 @@ static int rhs(double t, const double y[], double dydt[], void *params)
   return GSL_SUCCESS;
 }
 
-size_t ts_sim_sample_count(const ts_model *m)
+/* Samples on the rate's grid k / rate up to the duration, plus one at the duration itself when it
+ * falls between two grid points, so that the run always ends exactly at `duration`. */
+static size_t grid_samples(const ts_model *m) { return (size_t)floor(m->duration * m->sample_rate + 1e-9) + 1; }
+
+static int ends_off_grid(const ts_model *m)
 {
-  return (size_t)floor(m->duration * m->sample_rate + 1e-9) + 1;
+  return m->duration * m->sample_rate - (double)(grid_samples(m) - 1) > 1e-9;
+}
+
+size_t ts_sim_sample_count(const ts_model *m) { return grid_samples(m) + (ends_off_grid(m) ? 1 : 0); }
+
+double ts_sim_sample_time(const ts_model *m, size_t k)
+{
+  if (k + 1 >= ts_sim_sample_count(m) && ends_off_grid(m))
+    return m->duration;
+  return (double)k / m->sample_rate;
 }
 
 /* Static thrust exceeds what rolling friction can hold: the aircraft starts (or keeps) moving. */
@@ -125,7 +138,7 @@ ts_sim_status ts_sim_next(ts_sim *sim, ts_sample *out)
   const ts_model *m = sim->m;
   if (sim->index >= sim->count)
     return TS_SIM_DONE;
-  const double t = (double)sim->index / m->sample_rate;
+  const double t = ts_sim_sample_time(m, sim->index);
 
   if (sim->index > 0) {
     if (sim->at_rest && thrust_breaks_away(m, sim->state.t)) {

@@ -40,8 +40,12 @@ int ts_sim_init(ts_sim *sim, const ts_model *m);
 ts_sim_status ts_sim_next(ts_sim *sim, ts_sample *out);
 void ts_sim_free(ts_sim *sim);
 
-/* Number of samples the model produces: floor(duration * rate + 1e-9) + 1. */
+/* Number of samples the model produces: those at k / rate for k = 0 .. floor(duration * rate),
+ * and one more at exactly `duration` when it is not on that grid (a shorter final step). */
 size_t ts_sim_sample_count(const ts_model *m);
+
+/* Time [s] of sample k (0 <= k < ts_sim_sample_count). */
+double ts_sim_sample_time(const ts_model *m, size_t k);
 
 /* Human-readable reason for TS_SIM_ERROR. */
 const char *ts_sim_error(const ts_sim *sim);

@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "ts_sim.h"
 #include "tsc_assets.h"
 #include "tsc_ini.h"
 #include "tsc_value.h"
@@ -304,12 +305,12 @@ static int build(tsc_ini *ini_p, int rc, const char *path, const char *assets_di
   if (rc == 0 && tsc_ini_number(&ini, "scenario", "sample_rate", 0, (tsc_range){ 0, 1000, 1, "Hz", "output sample rate" },
                                 &m->sample_rate, err) < 0)
     rc = -1;
-  if (rc == 0 && floor(m->duration * m->sample_rate + 1e-9) + 1 > TSC_MAX_SAMPLES) {
+  if (rc == 0 && (double)ts_sim_sample_count(m) > TSC_MAX_SAMPLES) {
     tsc_entry *e = tsc_ini_find(&ini, "scenario", "sample_rate");
     if (!e)
       e = tsc_ini_find(&ini, "scenario", "duration");
     rc = tsc_ini_fail(&ini, e, err, "%g s at %g samples/s is %.0f samples; at most %ld (lower the sample rate)",
-                      m->duration, m->sample_rate, floor(m->duration * m->sample_rate + 1e-9) + 1, TSC_MAX_SAMPLES);
+                      m->duration, m->sample_rate, (double)ts_sim_sample_count(m), TSC_MAX_SAMPLES);
   }
   if (rc == 0)
     rc = read_aircraft(&ini, assets_dir, sc, err);
