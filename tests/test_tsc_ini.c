@@ -96,7 +96,7 @@ static void schema_names_the_allowed_keys(void **st)
 {
   (void)st;
   static const char *const keys[] = { "mass", "cg", NULL };
-  const tsc_schema schema[] = { { "aircraft", keys } };
+  const tsc_schema schema[] = { { "aircraft", keys, NULL } };
   tsc_ini ini;
   tsc_error err;
   assert_int_equal(load("[aircraft]\nmass = 1\nmas = 2\n", &ini, &err), 0);
@@ -128,6 +128,36 @@ static void numbers_with_ranges(void **st)
   tsc_ini_free(&ini);
 }
 
+/* an indented line continues only a schedule or a text: "type = a319\n  mass = 60000" once became
+ * the type "a319 mass = 60000", and the error then named the wrong key and line */
+static void indented_line_continues_only_multiline_keys(void **st)
+{
+  (void)st;
+  static const char *const keys[] = { "type", "mass", "steering", NULL };
+  static const char *const multi[] = { "steering", NULL };
+  const tsc_schema schema[] = { { "aircraft", keys, multi } };
+  tsc_ini ini;
+  tsc_error err;
+  assert_int_equal(load("[aircraft]\n; a comment\n\ntype = a319\n  mass = 60000\n", &ini, &err), 0);
+  assert_int_equal(tsc_ini_check_schema(&ini, schema, 1, &err), -1);
+  assert_non_null(strstr(err.msg, "t.ini:5: this indented line continues [aircraft] type (line 4), which takes a single "
+                                  "value; remove the indentation"));
+  tsc_ini_free(&ini);
+  assert_int_equal(load("[aircraft]\nsteering = 0:0,\n   5:10\nmass = 1\n", &ini, &err), 0);
+  assert_int_equal(tsc_ini_check_schema(&ini, schema, 1, &err), 0);
+  tsc_ini_free(&ini);
+}
+
+static void repeated_section_is_refused(void **st)
+{
+  (void)st;
+  tsc_ini ini;
+  tsc_error err;
+  assert_int_equal(load("[aircraft]\ntype = a319\n[controls]\nthrust = 1\n [aircraft]\nmass = 6\n", &ini, &err), -1);
+  assert_non_null(strstr(err.msg, "t.ini:5: [aircraft] is given twice (first at line 1); give each section once"));
+  tsc_ini_free(&ini);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -138,6 +168,8 @@ int main(void)
     cmocka_unit_test(missing_file),
     cmocka_unit_test(schema_names_the_allowed_keys),
     cmocka_unit_test(numbers_with_ranges),
+    cmocka_unit_test(indented_line_continues_only_multiline_keys),
+    cmocka_unit_test(repeated_section_is_refused),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -39,9 +39,10 @@ int tsc_aircraft_load(const char *path, ts_aircraft *ac, tsc_aircraft_info *info
                                          "main_aopt_a1", "main_aopt_a0", NULL };
   static const char *const k_engines[] = { "designation", "max_thrust", "bypass_ratio", "lapse", NULL };
   static const char *const k_aero[] = { "cl_clean", "cd_clean", "cl_conf1f", "cd_conf1f", NULL };
-  static const tsc_schema schema[] = { { "aircraft", k_aircraft }, { "geometry", k_geometry }, { "limits", k_limits },
-                                       { "inertia", k_inertia }, { "gear", k_gear }, { "tyres", k_tyres },
-                                       { "engines", k_engines }, { "aero", k_aero } };
+  static const tsc_schema schema[] = { { "aircraft", k_aircraft, NULL }, { "geometry", k_geometry, NULL },
+                                       { "limits", k_limits, NULL }, { "inertia", k_inertia, NULL },
+                                       { "gear", k_gear, NULL }, { "tyres", k_tyres, NULL },
+                                       { "engines", k_engines, NULL }, { "aero", k_aero, NULL } };
   static const char *const laws[] = { "linear", "rankin", NULL };
   static const char *const lapses[] = { "none", "bartel_young", NULL };
   memset(ac, 0, sizeof *ac);

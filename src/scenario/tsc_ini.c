@@ -20,6 +20,8 @@ typedef struct reader {
   tsc_error err;
 } reader;
 
+static int handler_fail(reader *rd, const char *fmt, ...) TSC_PRINTF(2, 3);
+
 static void copy_name(char *dst, size_t cap, const char *src, size_t n)
 {
   if (n >= cap)
@@ -37,6 +39,18 @@ static void note_section(reader *rd, const char *p, size_t n)
   if (!close)
     return;
   tsc_ini *ini = rd->ini;
+  const char *a = p + 1, *b = close;
+  while (a < b && (*a == ' ' || *a == '\t')) a++;
+  while (b > a && (b[-1] == ' ' || b[-1] == '\t')) b--;
+  char name[64];
+  copy_name(name, sizeof name, a, (size_t)(b - a));
+  for (int i = 0; i < ini->nsections; i++)
+    if (strcmp(ini->sections[i].name, name) == 0) {
+      /* inih would merge the two silently; a second [aircraft] is a copy-paste slip */
+      handler_fail(rd, "%s:%d: [%s] is given twice (first at line %d); give each section once", ini->path, rd->line,
+                   name, ini->sections[i].line);
+      return;
+    }
   if (ini->nsections == ini->section_cap) {
     int cap = ini->section_cap ? 2 * ini->section_cap : 8;
     tsc_section *s = realloc(ini->sections, (size_t)cap * sizeof *s);
@@ -45,10 +59,7 @@ static void note_section(reader *rd, const char *p, size_t n)
     ini->section_cap = cap;
   }
   tsc_section *s = &ini->sections[ini->nsections++];
-  const char *a = p + 1, *b = close;
-  while (a < b && (*a == ' ' || *a == '\t')) a++;
-  while (b > a && (b[-1] == ' ' || b[-1] == '\t')) b--;
-  copy_name(s->name, sizeof s->name, a, (size_t)(b - a));
+  memcpy(s->name, name, sizeof s->name);
   s->line = rd->line;
 }
 
@@ -78,7 +89,6 @@ static char *read_line(char *str, int num, void *stream)
   return str;
 }
 
-static int handler_fail(reader *rd, const char *fmt, ...) TSC_PRINTF(2, 3);
 static int handler_fail(reader *rd, const char *fmt, ...)
 {
   if (rd->err_line == 0) {
@@ -109,6 +119,8 @@ static int on_value(void *user, const char *section, const char *key, const char
     v[a] = ' ';
     memcpy(v + a + 1, value, b + 1);
     last->value = v;
+    if (!last->cont_line)
+      last->cont_line = rd->line;
     return 1;
   }
   for (int i = 0; i < ini->count; i++)
@@ -294,6 +306,12 @@ int tsc_ini_check_schema(const tsc_ini *ini, const tsc_schema *schema, int n, ts
       return tsc_fail(err, "%s:%d: [%s] %s: unknown key (a typo?); keys of [%s]: %s", ini->path, e->line,
                       e->section, e->key, e->section, allowed);
     }
+    /* an indented "mass = 60000" under "type = a319" would silently become part of the type */
+    const int may_continue = s && (s->keys ? s->multiline && is_known(e->key, s->multiline) : 1);
+    if (e->cont_line && !may_continue)
+      return tsc_fail(err, "%s:%d: this indented line continues [%s] %s (line %d), which takes a single value; "
+                      "remove the indentation%s", ini->path, e->cont_line, e->section, e->key, e->line,
+                      s && s->multiline ? "" : " (only schedules and texts continue on indented lines)");
   }
   return 0;
 }

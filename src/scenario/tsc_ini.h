@@ -2,8 +2,9 @@
  * entries so that later validation can name the line of every value.
  *
  * Beyond what inih checks, loading rejects: unreadable, empty or oversized files, NUL bytes,
- * lines longer than inih's limit, keys outside a section and keys given twice. An indented line
- * continues the previous value (joined with a space), for long schedules. */
+ * lines longer than inih's limit, keys outside a section, keys given twice and sections given
+ * twice. An indented line continues the previous value (joined with a space), for long schedules
+ * and texts; the schema says which keys may continue (tsc_ini_check_schema). */
 #ifndef TSC_INI_H
 #define TSC_INI_H
 
@@ -20,6 +21,7 @@ typedef struct tsc_entry {
   char key[64];
   char *value;
   int line;
+  int cont_line;   /* first indented line that continued the value, 0 if none */
 } tsc_entry;
 
 typedef struct tsc_section {
@@ -52,11 +54,13 @@ int tsc_ini_section_line(const tsc_ini *ini, const char *section);
 /* The sections a file may have and the keys each may hold. */
 typedef struct tsc_schema {
   const char *section;
-  const char *const *keys;   /* NULL-terminated; NULL itself: any key (checked by the section's reader) */
+  const char *const *keys;       /* NULL-terminated; NULL itself: any key (checked by the section's reader) */
+  const char *const *multiline;  /* keys whose value may continue on indented lines (schedules, texts);
+                                    NULL: none, unless `keys` is NULL too (free text, e.g. captions) */
 } tsc_schema;
 
-/* Every section and key must appear in schema (n entries). Reports the first offender in file
- * order, with the allowed names. */
+/* Every section and key must appear in schema (n entries), and only multi-line keys may have an
+ * indented continuation. Reports the first offender in file order, with the allowed names. */
 int tsc_ini_check_schema(const tsc_ini *ini, const tsc_schema *schema, int n, tsc_error *err);
 
 /* Error for a value: "PATH:LINE: [section] key = value: " followed by the formatted problem. */

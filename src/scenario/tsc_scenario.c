@@ -288,9 +288,12 @@ static int build(tsc_ini *ini_p, int rc, const char *path, const char *assets_di
   static const char *const k_render[] = { "width", "height", "fps", "camera", "view_width", "surroundings",
                                           "runway_length", "runway_heading", "threshold_behind", "charts", NULL };
   static const char *const k_location[] = { "latitude", "longitude", "heading", NULL };
-  static const tsc_schema schema[] = { { "scenario", k_scenario }, { "aircraft", k_aircraft }, { "initial", k_initial },
-                                       { "controls", k_controls }, { "environment", k_environment },
-                                       { "render", k_render }, { "location", k_location }, { "captions", NULL } };
+  static const char *const m_scenario[] = { "description", NULL };
+  static const char *const m_controls[] = { "thrust", "thrust_left", "thrust_right", "steering", NULL };
+  static const tsc_schema schema[] = { { "scenario", k_scenario, m_scenario }, { "aircraft", k_aircraft, NULL },
+                                       { "initial", k_initial, NULL }, { "controls", k_controls, m_controls },
+                                       { "environment", k_environment, NULL }, { "render", k_render, NULL },
+                                       { "location", k_location, NULL }, { "captions", NULL, NULL } };
   memset(sc, 0, sizeof *sc);
   ts_model *m = &sc->model;
   ts_model_defaults(m);
