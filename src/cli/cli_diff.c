@@ -150,6 +150,11 @@ static void compare_images(const diff_args *d, const uint8_t *a, const uint8_t *
                            const char *diff_path)
 {
   uint8_t *img = diff_path ? malloc((size_t)w * h * 4) : NULL;
+  if (diff_path && !img) {
+    p->status = -1;
+    snprintf(p->err, sizeof p->err, "%s: out of memory for the diff image", diff_path);
+    return;
+  }
   tsd_compare(a, b, w, h, &d->opt, &p->r, img);
   p->pass = passes(d, &p->r);
   p->w = w;
@@ -280,9 +285,19 @@ static int list_pngs(const char *dir, char ***out, char *err, size_t cap)
         break;
       names = t;
     }
-    names[n++] = strdup(e->d_name);
+    if (!(names[n] = strdup(e->d_name)))
+      break;
+    n++;
   }
+  const int complete = e == NULL;
   closedir(dp);
+  if (!complete) { /* a partial list could let a comparison pass that never saw every frame */
+    for (int k = 0; k < n; k++)
+      free(names[k]);
+    free(names);
+    snprintf(err, cap, "%s: out of memory listing the folder", dir);
+    return -1;
+  }
   if (n > 0) /* qsort(NULL, 0, ...) is undefined (found by UBSan) */
     qsort(names, (size_t)n, sizeof *names, cmp_names);
   *out = names;
@@ -386,10 +401,8 @@ static int finish(const diff_args *d, pair *pairs, int n, const char *kind)
 
 static int make_out_dir(const char *dir)
 {
-  if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
-    fprintf(stderr, "taxisim diff: %s: cannot create the folder: %s\n", dir, strerror(errno));
+  if (mkdir(dir, 0777) != 0 && errno != EEXIST)
     return -1;
-  }
   return 0;
 }
 
@@ -416,13 +429,12 @@ static int diff_folders(const diff_args *d)
     goto done;
   }
   if (d->diff_out && make_out_dir(d->diff_out) != 0) {
-    rc = CLI_RUNTIME;
+    fprintf(stderr, "taxisim diff: %s: cannot create the folder: %s\n", d->diff_out, strerror(errno));
     goto done;
   }
   pair *pairs = calloc((size_t)(ka + kb), sizeof *pairs);
   if (!pairs) {
     fprintf(stderr, "taxisim diff: out of memory\n");
-    rc = CLI_RUNTIME;
     goto done;
   }
   int n = 0, i = 0, j = 0;
@@ -459,49 +471,71 @@ done:
   return rc;
 }
 
+/* Closes a decoder (ending and reaping its ffmpeg); the first failure is kept in err. */
+static void close_decoder(tso_decoder *v, int *failed, char *err, size_t cap)
+{
+  char why[600];
+  if (v && tso_decode_close(v, why, sizeof why) != 0 && !*failed) {
+    snprintf(err, cap, "%s", why);
+    *failed = 1;
+  }
+}
+
+/* Two videos frame by frame. Every path closes both decoders (no ffmpeg left unreaped), and a
+ * comparison that could not see every frame is an error, never a pass. */
 static int diff_videos(const diff_args *d)
 {
-  char err[600];
-  int wa, ha, wb, hb;
-  tso_decoder *va = tso_decode_open(d->a, &wa, &ha, err, sizeof err);
-  if (!va) {
-    fprintf(stderr, "taxisim diff: %s\n", err);
-    return CLI_USAGE;
-  }
-  tso_decoder *vb = tso_decode_open(d->b, &wb, &hb, err, sizeof err);
-  if (!vb) {
-    fprintf(stderr, "taxisim diff: %s\n", err);
-    tso_decode_close(va, err, sizeof err);
-    return CLI_USAGE;
-  }
-  if (wa != wb || ha != hb) {
-    fprintf(stderr, "taxisim diff: different sizes: %s is %dx%d, %s is %dx%d\n", d->a, wa, ha, d->b, wb, hb);
-    tso_decode_close(va, err, sizeof err);
-    tso_decode_close(vb, err, sizeof err);
-    return CLI_USAGE;
-  }
-  if (d->diff_out && make_out_dir(d->diff_out) != 0)
-    return CLI_RUNTIME;
-  uint8_t *fa = malloc((size_t)wa * ha * 4), *fb = malloc((size_t)wa * ha * 4);
+  char err[800] = "";
+  int failed = 0, wa = 0, ha = 0, wb = 0, hb = 0, n = 0, cap = 0;
+  uint8_t *fa = NULL, *fb = NULL;
   pair *pairs = NULL;
-  int n = 0, cap = 0, rc = CLI_OK;
-  for (long k = 0;; k++) {
+  tso_decoder *va = tso_decode_open(d->a, &wa, &ha, err, sizeof err), *vb = NULL;
+  if (!va)
+    failed = 1;
+  if (!failed && !(vb = tso_decode_open(d->b, &wb, &hb, err, sizeof err)))
+    failed = 1;
+  if (!failed && (wa != wb || ha != hb)) {
+    snprintf(err, sizeof err, "different sizes: %s is %dx%d, %s is %dx%d", d->a, wa, ha, d->b, wb, hb);
+    failed = 1;
+  }
+  if (!failed && d->diff_out && make_out_dir(d->diff_out) != 0) {
+    snprintf(err, sizeof err, "%s: cannot create the folder: %s", d->diff_out, strerror(errno));
+    failed = 1;
+  }
+  if (!failed) {
+    fa = malloc((size_t)wa * ha * 4);
+    fb = malloc((size_t)wa * ha * 4);
+    if (!fa || !fb) {
+      snprintf(err, sizeof err, "out of memory for two %dx%d frames", wa, ha);
+      failed = 1;
+    }
+  }
+  for (long k = 0; !failed; k++) {
     const int ra = tso_decode_next(va, fa), rb = tso_decode_next(vb, fb);
-    if (ra <= 0 && rb <= 0)
+    if (ra < 0 || rb < 0) {
+      snprintf(err, sizeof err, "%s: frame %ld is cut short (a truncated video?)", ra < 0 ? d->a : d->b, k);
+      failed = 1;
+      break;
+    }
+    if (ra == 0 && rb == 0)
       break;
     if (n == cap) {
-      cap = cap ? 2 * cap : 256;
-      pair *t = realloc(pairs, (size_t)cap * sizeof *t);
-      if (!t)
+      const int grown = cap ? 2 * cap : 256;
+      pair *t = realloc(pairs, (size_t)grown * sizeof *t);
+      if (!t) {
+        snprintf(err, sizeof err, "out of memory after %ld frames", k);
+        failed = 1;
         break;
+      }
       pairs = t;
+      cap = grown;
     }
     pair *p = &pairs[n++];
     memset(p, 0, sizeof *p);
     snprintf(p->name, sizeof p->name, "frame_%06ld", k);
     snprintf(p->a, sizeof p->a, "%s", d->a);
     snprintf(p->b, sizeof p->b, "%s", d->b);
-    if (ra <= 0 || rb <= 0) {
+    if (ra == 0 || rb == 0) {
       p->status = ra > 0 ? 1 : 2;   /* a frame only A has is missing in B */
       continue;
     }
@@ -510,11 +544,12 @@ static int diff_videos(const diff_args *d)
       snprintf(diff_path, sizeof diff_path, "%s/frame_%06ld.png", d->diff_out, k);
     compare_images(d, fa, fb, wa, ha, p, d->diff_out ? diff_path : NULL);
   }
-  if (tso_decode_close(va, err, sizeof err) != 0 || tso_decode_close(vb, err, sizeof err) != 0) {
+  close_decoder(va, &failed, err, sizeof err);
+  close_decoder(vb, &failed, err, sizeof err);
+  int rc = CLI_USAGE;
+  if (failed)
     fprintf(stderr, "taxisim diff: %s\n", err);
-    rc = CLI_USAGE;
-  }
-  if (rc == CLI_OK)
+  else
     rc = finish(d, pairs, n, "videos");
   free(fa);
   free(fb);

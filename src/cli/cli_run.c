@@ -361,20 +361,56 @@ static int make_dir(const char *path, char *err, size_t cap)
   return 0;
 }
 
-/* Frames of an earlier run would mix with this one's: remove frame_*.png first. */
-static void remove_old_frames(const char *dir)
+/* frame_NNNNNN.png, or the temporary of one (.frame_NNNNNN.png.tmp.XXXXXX) */
+static int is_frame_file(const char *n)
 {
-  DIR *d = opendir(dir);
+  const char *p = n[0] == '.' ? n + 1 : n;
+  if (strncmp(p, "frame_", 6) != 0)
+    return 0;
+  p += 6;
+  const size_t digits = strspn(p, "0123456789");
+  if (digits < 6 || strncmp(p + digits, ".png", 4) != 0)
+    return 0;
+  return n[0] == '.' ? strncmp(p + digits + 4, ".tmp.", 5) == 0 : p[digits + 4] == '\0';
+}
+
+/* What an earlier run left in dir (frames, videos of either codec, the ACMI file, ffmpeg's log,
+ * partial videos): it would stand beside this run's outputs as if it were theirs. Files that
+ * taxisim never makes are left alone. */
+static void remove_earlier_outputs(const char *dir, const char *name)
+{
+  static const char *const made[] = { "%s/%s.mp4", "%s/%s.webm", "%s/%s.acmi", "%s/.%s.mp4.partial",
+                                      "%s/.%s.webm.partial", NULL };
+  char path[4720];
+  for (int i = 0; made[i]; i++) {
+    snprintf(path, sizeof path, made[i], dir, name);
+    unlink(path);
+  }
+  snprintf(path, sizeof path, "%s/ffmpeg.log", dir);
+  unlink(path);
+  char frames[4400];
+  snprintf(frames, sizeof frames, "%s/frames", dir);
+  DIR *d = opendir(frames);
   if (!d)
     return;
   struct dirent *e;
-  char path[4608];
   while ((e = readdir(d)))
-    if (strncmp(e->d_name, "frame_", 6) == 0 && strstr(e->d_name, ".png")) {
-      snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+    if (is_frame_file(e->d_name)) {
+      snprintf(path, sizeof path, "%s/%s", frames, e->d_name);
       unlink(path);
     }
   closedir(d);
+  rmdir(frames); /* only if nothing else is in it */
+}
+
+/* The trajectory and summary of an earlier run, when this run could not write its own. */
+static void remove_earlier_results(const char *dir)
+{
+  char path[4608];
+  snprintf(path, sizeof path, "%s/trajectory.csv", dir);
+  unlink(path);
+  snprintf(path, sizeof path, "%s/summary.json", dir);
+  unlink(path);
 }
 
 /* dir/name into buf; -1 (with a message) when it does not fit */
@@ -539,6 +575,7 @@ typedef struct compare_set {
   int n;
   const ts_trajectory *traj[TSV_CHART_CASES];
   const ts_model *model[TSV_CHART_CASES];
+  const ts_outline *outline[TSV_CHART_CASES];
   const char *name[TSV_CHART_CASES];
 } compare_set;
 
@@ -551,11 +588,8 @@ static int render(const run_args *a, const tsc_scenario *sc, const ts_outline *o
   const int with_png = !a->no_frames, with_video = !a->no_video;
   if (join_path(frames_dir, sizeof frames_dir, dir, "frames", err, cap) != 0)
     return -1;
-  if (with_png) {
-    if (make_dir(frames_dir, err, cap) != 0)
-      return -1;
-    remove_old_frames(frames_dir);
-  }
+  if (with_png && make_dir(frames_dir, err, cap) != 0)
+    return -1;
 
   tsr_options ro = { rs->width, rs->height, backend, isnan(a->msaa) ? 0 : (int)a->msaa, 0 };
   tsr_renderer *r = tsr_renderer_create(&ro, err, cap);
@@ -579,6 +613,7 @@ static int render(const run_args *a, const tsc_scenario *sc, const ts_outline *o
     view.ncompare = cmp->n;
     view.compare_traj = cmp->traj;
     view.compare_model = cmp->model;
+    view.compare_outline = cmp->outline;
     view.compare_name = cmp->name;
   }
   if (title_s > 0 && cmp) {
@@ -725,8 +760,12 @@ static int run_one(const run_args *a, const tsc_scenario *sc, const ts_outline *
   int r = join_path(dir, sizeof dir, a->out, sc->name, err, sizeof err);
   if (r == 0)
     r = make_dir(dir, err, sizeof err);
-  if (r == 0)
+  if (r == 0) {
+    remove_earlier_outputs(dir, sc->name);
     r = simulate(sc, dir, &tr, &stats, err, sizeof err);
+    if (r != 0)
+      remove_earlier_results(dir);
+  }
   if (r == 0)
     r = render(a, sc, outline, &tr, &stats, NULL, dir, backend, err, sizeof err);
   if (r == 0 && a->acmi)
@@ -758,7 +797,7 @@ static int run_compare(const run_args *a, const tsc_scenario *sc, const ts_outli
 {
   static ts_trajectory tr[TSV_CHART_CASES];
   static tsc_scenario combined;
-  compare_set cmp = { a->nscenarios, { 0 }, { 0 }, { 0 } };
+  compare_set cmp = { .n = a->nscenarios };
   char dir[4200], err[4600] = "";
   int r = 0;
   combined = sc[0];
@@ -768,10 +807,15 @@ static int run_compare(const run_args *a, const tsc_scenario *sc, const ts_outli
     r = join_path(dir, sizeof dir, a->out, sc[i].name, err, sizeof err);
     if (r == 0)
       r = make_dir(dir, err, sizeof err);
-    if (r == 0)
+    if (r == 0) {
+      remove_earlier_outputs(dir, sc[i].name);
       r = simulate(&sc[i], dir, &tr[i], &stats, err, sizeof err);
+      if (r != 0)
+        remove_earlier_results(dir);
+    }
     cmp.traj[i] = &tr[i];
     cmp.model[i] = &sc[i].model;
+    cmp.outline[i] = &outline[i];
     cmp.name[i] = sc[i].name;
     if (sc[i].model.duration > combined.model.duration)
       combined.model.duration = sc[i].model.duration; /* the longest case sets the frame count */
@@ -781,6 +825,8 @@ static int run_compare(const run_args *a, const tsc_scenario *sc, const ts_outli
     r = join_path(dir, sizeof dir, a->out, "compare", err, sizeof err);
   if (r == 0)
     r = make_dir(dir, err, sizeof err);
+  if (r == 0)
+    remove_earlier_outputs(dir, "compare");
   if (r == 0)
     r = render(a, &combined, &outline[0], &tr[0], NULL, &cmp, dir, backend, err, sizeof err);
   for (int i = 0; i < a->nscenarios; i++)
@@ -802,7 +848,7 @@ static int run_compare(const run_args *a, const tsc_scenario *sc, const ts_outli
 static int run_parallel(const run_args *a, const tsc_scenario *sc, const ts_outline *outline, tsr_backend backend,
                         int jobs, int *failures)
 {
-  pid_t pid[MAX_SCENARIOS];
+  pid_t pid[MAX_SCENARIOS] = { 0 }; /* live children only; 0 = none (never signalled) */
   int next = 0, running = 0, interrupted = 0;
   run_args child_args = *a;
   child_args.quiet = 1; /* one progress line per child would garble the terminal */
@@ -821,6 +867,7 @@ static int run_parallel(const run_args *a, const tsc_scenario *sc, const ts_outl
       if (p < 0) {
         fprintf(stderr, "taxisim: %s: cannot start a process: %s\n", sc[next].name, strerror(errno));
         (*failures)++;
+        pid[next] = 0;
       } else {
         pid[next] = p;
         running++;
@@ -894,6 +941,21 @@ int cli_run(int argc, char **argv)
         fprintf(stderr, "taxisim: %s: the aircraft's silhouette: %s\n", a.scenario[i], e.msg);
         rc = CLI_USAGE;
       }
+    }
+  }
+  /* two runs into one folder would mix their frames and clobber each other's files */
+  for (int i = 0; i < a.nscenarios && rc == CLI_OK; i++) {
+    for (int j = 0; j < i && rc == CLI_OK; j++)
+      if (strcmp(sc[i].name, sc[j].name) == 0) {
+        fprintf(stderr, "taxisim run: %s:%d and %s:%d: both scenarios are named '%s', so both would write to %s/%s/; "
+                        "give each its own [scenario] name\n", a.scenario[j], sc[j].name_line, a.scenario[i],
+                sc[i].name_line, sc[i].name, a.out, sc[i].name);
+        rc = CLI_USAGE;
+      }
+    if (rc == CLI_OK && a.compare && strcmp(sc[i].name, "compare") == 0) {
+      fprintf(stderr, "taxisim run: %s:%d: [scenario] name = compare: --compare writes the combined video to %s/compare/; "
+                      "rename the scenario\n", a.scenario[i], sc[i].name_line, a.out);
+      rc = CLI_USAGE;
     }
   }
   if (rc == CLI_OK && !a.no_video && tso_video_find_ffmpeg(a.ffmpeg, sizeof a.ffmpeg, err, sizeof err) != 0) {

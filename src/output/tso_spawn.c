@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -43,12 +44,29 @@ pid_t tso_spawn(char *const argv[], int in_fd, int out_fd, int err_fd, char *err
   return pid;
 }
 
+/* An executable regular file (access(X_OK) alone passes a directory, as root even without x bits). */
+static int executable_file(const char *path)
+{
+  struct stat st;
+  if (stat(path, &st) != 0)
+    return 0;
+  if (!S_ISREG(st.st_mode)) {
+    errno = S_ISDIR(st.st_mode) ? EISDIR : EACCES;
+    return 0;
+  }
+  return access(path, X_OK) == 0 && (st.st_mode & 0111);
+}
+
 int tso_spawn_find(const char *name, const char *env, char *out, size_t cap)
 {
   const char *e = env ? getenv(env) : NULL;
   if (e && e[0]) {
     snprintf(out, cap, "%s", e);
-    return access(out, X_OK) == 0 ? 0 : -1;
+    if (executable_file(out))
+      return 0;
+    if (errno == 0)
+      errno = EACCES;
+    return -1;
   }
   const char *path = getenv("PATH");
   if (!path || !path[0])
@@ -56,7 +74,7 @@ int tso_spawn_find(const char *name, const char *env, char *out, size_t cap)
   for (const char *p = path; *p;) {
     const char *colon = strchr(p, ':');
     const size_t n = colon ? (size_t)(colon - p) : strlen(p);
-    if (n > 0 && (size_t)snprintf(out, cap, "%.*s/%s", (int)n, p, name) < cap && access(out, X_OK) == 0)
+    if (n > 0 && (size_t)snprintf(out, cap, "%.*s/%s", (int)n, p, name) < cap && executable_file(out))
       return 0;
     p += n + (colon ? 1 : 0);
   }

@@ -223,7 +223,13 @@ int tso_video_finish(tso_video *v, char *err, size_t cap)
       snprintf(how, sizeof how, "exited with status %d", WEXITSTATUS(status));
     else
       snprintf(how, sizeof how, "stopped reading frames");
-    snprintf(err, cap, "ffmpeg %s; no video written%s%s (full log: %s)", how, tail[0] ? ": " : "", tail, v->log);
+    struct stat st;
+    if (stat(v->log, &st) == 0 && st.st_size == 0) {
+      unlink(v->log); /* an empty log says nothing */
+      snprintf(err, cap, "ffmpeg %s; no video written (it printed nothing)", how);
+    } else {
+      snprintf(err, cap, "ffmpeg %s; no video written%s%s (full log: %s)", how, tail[0] ? ": " : "", tail, v->log);
+    }
     rc = v->killed ? -2 : -1;
   }
   free(v);

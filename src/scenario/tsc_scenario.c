@@ -135,6 +135,7 @@ static int read_name(tsc_ini *ini, tsc_scenario *sc, tsc_error *err)
     return tsc_ini_fail(ini, e, err, "a name is 1 to %zu letters, digits, '_', '-' or '.', not starting with '.'",
                         sizeof sc->name - 1);
   strcpy(sc->name, e->value);
+  sc->name_line = e->line;
   e = tsc_ini_find(ini, "scenario", "description");
   if (e) {
     if (strlen(e->value) >= sizeof sc->description)

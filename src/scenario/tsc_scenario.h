@@ -43,6 +43,7 @@ int tsc_camera_from_name(const char *name);
 
 typedef struct tsc_scenario {
   char name[64];              /* [scenario] name: letters, digits, '_', '-', '.' */
+  int name_line;              /* its line in the file, for messages */
   char description[512];
   char aircraft_type[40];     /* [aircraft] type */
   char aircraft_path[1024];   /* the aircraft file that was used */

@@ -136,7 +136,7 @@ static int build_compare(tsv_frames *f, double t, tsv_scene *sc, double fs)
   for (int j = 0; j < v->ncompare; j++) {
     ts_sample s;
     ts_trajectory_at(v->compare_traj[j], t, &s);
-    tsv_aircraft_draw_tinted(&sc->world, v->compare_model[j], f->outline, &s,
+    tsv_aircraft_draw_tinted(&sc->world, v->compare_model[j], v->compare_outline[j], &s,
                              (compare_colors[j % TSV_CHART_CASES] & 0xffffff00u) | 0xa0u);
   }
   /* legend: colour, name, mass, CG, and each case's state now */

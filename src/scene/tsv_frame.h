@@ -31,6 +31,7 @@ typedef struct tsv_view {
   int ncompare;               /* compare mode: these cases at once (2..TSV_CHART_CASES); 0 = off */
   const ts_trajectory *const *compare_traj;
   const ts_model *const *compare_model;
+  const ts_outline *const *compare_outline;  /* each case's silhouette */
   const char *const *compare_name;
   int ncaptions;              /* captions: caption_text[i] shown for caption_seconds from caption_t[i] */
   const double *caption_t;    /* [s] simulated time, increasing */

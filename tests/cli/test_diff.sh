@@ -58,4 +58,22 @@ grep -q "11 pairs compared: 0 differ" "$tmp/out"; check "video summary" $?
 check "different videos: exit 1" $?
 grep -q "frame_000011: extra in" "$tmp/out"; check "the longer video's extra frames reported" $?
 
+# video error paths: a decode that could not see every frame never passes, and no ffmpeg is left
+v1="$tmp/v1/lane_change_heavy_fwd/lane_change_heavy_fwd.mp4"
+v2="$tmp/v2/lane_change_heavy_fwd/lane_change_heavy_fwd.mp4"
+printf '#!/bin/sh\nhead -c 1000 /dev/zero\n' >"$tmp/short-ffmpeg"   # half a frame, then a clean exit
+chmod +x "$tmp/short-ffmpeg"
+[ "$(status env TAXISIM_FFMPEG="$tmp/short-ffmpeg" "$bin" diff "$v1" "$v2")" -eq 2 ]; check "a cut-short frame: exit 2, not a pass" $?
+grep -q "frame 0 is cut short" "$tmp/err"; check "a cut-short frame: said so" $?
+printf '#!/bin/sh\nexec sleep 29.25\n' >"$tmp/slow-ffmpeg"          # a decoder that never answers
+chmod +x "$tmp/slow-ffmpeg"
+[ "$(status env TAXISIM_FFMPEG="$tmp/slow-ffmpeg" "$bin" diff "$v1" "$v2" --diff-out /proc/taxisim-diff)" -eq 2 ]
+check "unwritable --diff-out with videos: exit 2" $?
+grep -q "/proc/taxisim-diff: cannot create the folder" "$tmp/err"; check "unwritable --diff-out: path named" $?
+left=0
+for p in /proc/[0-9]*; do
+  case "$(cat "$p/cmdline" 2>/dev/null | tr '\0' ' ')" in *"sleep 29.25"*) left=$((left + 1)); kill "${p#/proc/}" 2>/dev/null ;; esac
+done
+[ "$left" -eq 0 ]; check "unwritable --diff-out: both decoders ended and reaped ($left left)" $?
+
 finish
