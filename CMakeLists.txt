@@ -63,7 +63,10 @@ add_library(ts_core STATIC
   src/core/ts_sim.c
   src/core/ts_stats.c
   src/core/ts_trajectory.c
-  src/core/ts_outline.c)
+  src/core/ts_outline.c
+  src/core/ts_fields.c
+  src/core/ts_camera.c
+  src/core/ts_alloc.c)
 target_include_directories(ts_core PUBLIC src/core)
 target_link_libraries(ts_core PUBLIC PkgConfig::GSL m)
 taxisim_target_defaults(ts_core)
@@ -76,6 +79,7 @@ add_library(tsc_scenario STATIC
   src/scenario/tsc_assets.c
   src/scenario/tsc_aircraft.c
   src/scenario/tsc_outline.c
+  src/scenario/tsc_render.c
   src/scenario/tsc_scenario.c)
 target_include_directories(tsc_scenario PUBLIC src/scenario)
 target_link_libraries(tsc_scenario PUBLIC ts_core PkgConfig::INIH)
@@ -120,10 +124,6 @@ target_link_libraries(tsr_render PUBLIC tsv_scene PkgConfig::FREETYPE PkgConfig:
 taxisim_target_defaults(tsr_render)
 
 # --- imgdiff: perceptual image comparison (pixelmatch's algorithm) ------------------------------------
-add_library(tsd_imgdiff STATIC src/imgdiff/tsd_diff.c)
-target_include_directories(tsd_imgdiff PUBLIC src/imgdiff)
-target_link_libraries(tsd_imgdiff PUBLIC m)
-taxisim_target_defaults(tsd_imgdiff)
 
 # --- output: CSV, JSON summary, PNG, frame pipeline, atomic files ---------------------------------------
 add_library(tso_output STATIC
@@ -131,6 +131,7 @@ add_library(tso_output STATIC
   src/output/tso_csv.c
   src/output/tso_summary.c
   src/output/tso_png.c
+  src/output/tso_sink.c
   src/output/tso_frames.c
   src/output/tso_spawn.c
   src/output/tso_video.c
@@ -140,15 +141,31 @@ add_library(tso_output STATIC
 # descriptor out of the ffmpeg child
 set_source_files_properties(src/output/tso_spawn.c src/output/tso_file.c src/output/tso_png.c PROPERTIES COMPILE_DEFINITIONS _GNU_SOURCE)
 target_include_directories(tso_output PUBLIC src/output)
-target_link_libraries(tso_output PUBLIC ts_core tsc_scenario PkgConfig::CJSON PkgConfig::PNG Threads::Threads)
+target_link_libraries(tso_output PUBLIC ts_core PkgConfig::CJSON PkgConfig::PNG Threads::Threads)
 taxisim_target_defaults(tso_output)
 
-# --- command line -----------------------------------------------------------------------------------
-# the scenario -> view mapping, shared with the golden test and the benchmarks
-add_library(cli_view STATIC src/cli/cli_view.c)
-target_include_directories(cli_view PUBLIC src/cli)
-target_link_libraries(cli_view PUBLIC tsc_scenario tsv_scene)
-taxisim_target_defaults(cli_view)
+# --- imgdiff: perceptual comparison (pixelmatch's algorithm) and sets of images (files, folders, videos)
+add_library(tsd_imgdiff STATIC src/imgdiff/tsd_diff.c src/imgdiff/tsd_set.c src/imgdiff/tsd_report.c)
+target_include_directories(tsd_imgdiff PUBLIC src/imgdiff)
+target_link_libraries(tsd_imgdiff PUBLIC tso_output PkgConfig::CJSON Threads::Threads m)
+taxisim_target_defaults(tsd_imgdiff)
+
+# --- pipeline: scenario -> trajectory -> files, frames, video; every layer but the CLI ----------------
+add_library(tsp_pipeline STATIC
+  src/pipeline/tsp_timeline.c
+  src/pipeline/tsp_show.c
+  src/pipeline/tsp_simulate.c
+  src/pipeline/tsp_render.c
+  src/pipeline/tsp_run.c
+  src/pipeline/tsp_plot.c)
+target_include_directories(tsp_pipeline PUBLIC src/pipeline)
+target_link_libraries(tsp_pipeline PUBLIC ts_core tsc_scenario tsv_scene tsr_render tso_output)
+taxisim_target_defaults(tsp_pipeline)
+
+# --- command line: parsing, help and dispatch -----------------------------------------------------------
+add_library(cli_opts STATIC src/cli/cli_opts.c)
+target_include_directories(cli_opts PUBLIC src/cli)
+taxisim_target_defaults(cli_opts)
 
 add_executable(taxisim
   src/cli/main.c
@@ -158,7 +175,7 @@ add_executable(taxisim
   src/cli/cli_plot.c)
 target_include_directories(taxisim PRIVATE src/cli)
 target_compile_definitions(taxisim PRIVATE TAXISIM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(taxisim PRIVATE ts_core tsc_scenario tsv_scene tsr_render tso_output tsd_imgdiff cli_view)
+target_link_libraries(taxisim PRIVATE cli_opts tsp_pipeline tsd_imgdiff)
 taxisim_target_defaults(taxisim)
 
 install(TARGETS taxisim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -171,12 +188,12 @@ endif()
 
 # Benchmarks print figures; they are not tests (bench/README in the README's performance section).
 add_executable(bench_render bench/bench_render.c)
-target_link_libraries(bench_render PRIVATE ts_core tsc_scenario tsv_scene tsr_render tso_output cli_view)
+target_link_libraries(bench_render PRIVATE tsp_pipeline)
 target_compile_definitions(bench_render PRIVATE BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(bench_render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 taxisim_target_defaults(bench_render)
 add_executable(bench_diff bench/bench_diff.c)
-target_link_libraries(bench_diff PRIVATE ts_core tsc_scenario tsv_scene tsr_render tso_output tsd_imgdiff cli_view)
+target_link_libraries(bench_diff PRIVATE tsp_pipeline tsd_imgdiff)
 target_compile_definitions(bench_diff PRIVATE BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(bench_diff PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 taxisim_target_defaults(bench_diff)

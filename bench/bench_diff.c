@@ -16,7 +16,7 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "cli_view.h"
+#include "tsp_show.h"
 #include "ts_trajectory.h"
 #include "tsc_outline.h"
 #include "tsc_scenario.h"
@@ -53,7 +53,7 @@ static double median(double *v, int n)
 static double time_compare(const uint8_t *a, const uint8_t *b, int ignore_aa, uint8_t *diff, tsd_result *r)
 {
   double t[REPS];
-  tsd_options o = { 0 };
+  tsd_options o = tsd_options_defaults();
   o.ignore_aa = ignore_aa;
   for (int i = 0; i < REPS; i++) {
     const double t0 = now_s();
@@ -81,9 +81,7 @@ int main(int argc, char **argv)
   const char *taxisim = argc > 1 ? argv[1] : "build/taxisim";
   static tsc_scenario sc;
   tsc_error e;
-  ts_outline o;
-  if (tsc_scenario_load(BENCH_SOURCE_DIR "/scenarios/lane_change_heavy_fwd.ini", NULL, &sc, &e) != 0
-      || tsc_outline_load(BENCH_SOURCE_DIR "/assets/aircraft/a319_outline.ini", &o, &e) != 0) {
+  if (tsc_scenario_load(BENCH_SOURCE_DIR "/scenarios/lane_change_heavy_fwd.ini", NULL, &sc, &e) != 0) {
     fprintf(stderr, "bench_diff: %s\n", e.msg);
     return 1;
   }
@@ -96,9 +94,12 @@ int main(int argc, char **argv)
     fprintf(stderr, "bench_diff: %s\n", err);
     return 1;
   }
-  const tsv_view v = cli_view_of(&sc, W, H);
+  sc.render.width = W;
+  sc.render.height = H;
+  const tsp_show show = tsp_show_one(&sc, &tr, NULL);
+  tsp_view v;
   tsv_frames fb;
-  tsv_frames_init(&fb, &sc.model, &o, &tr, &v);
+  tsp_frames_init(&fb, &show, &v);
   tsv_scene scene;
   tsv_scene_init(&scene);
 

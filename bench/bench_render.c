@@ -20,12 +20,11 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "cli_view.h"
 #include "ts_sim.h"
 #include "ts_trajectory.h"
-#include "tsc_outline.h"
 #include "tsc_scenario.h"
 #include "tso_frames.h"
+#include "tsp_render.h"
 #include "tsr_renderer.h"
 #include "tsv_frame.h"
 
@@ -63,17 +62,45 @@ static void clean(const char *dir)
     fprintf(stderr, "bench_render: could not clean %s\n", dir);
 }
 
-static void bench_size(const tsc_scenario *sc, const ts_outline *o, const ts_trajectory *tr, int w, int h, int n,
-                       const char *dir)
+/* The encoder pool alone on frames already rendered (the PNG folder sink, as `run` uses it). */
+static double encode_alone(const tsc_scenario *sc, const uint8_t *frames, int w, int h, int n, int threads,
+                           const char *dir)
 {
   char err[600];
+  const size_t bytes = (size_t)w * h * 4;
+  clean(dir);
+  const double t0 = now_s();
+  tso_frames_options fo = { .width = w, .height = h, .threads = threads, .nsinks = 1 };
+  if (!(fo.sinks[0] = tso_sink_png_folder(dir, sc->name, w, h, 1, err, sizeof err)))
+    die("encoder", err);
+  tso_frames *fp = tso_frames_start(&fo, err, sizeof err);
+  if (!fp)
+    die("encoder", err);
+  for (int k = 0; k < n; k++) {
+    uint8_t *buf = tso_frames_acquire(fp);
+    memcpy(buf, frames + bytes * (size_t)k, bytes);
+    tso_frames_submit(fp, buf, k, k / sc->render.fps);
+  }
+  if (tso_frames_finish(fp, err, sizeof err, NULL) != 0)
+    die("encoder", err);
+  fo.sinks[0]->finish(fo.sinks[0], 1, err, sizeof err);
+  return now_s() - t0;
+}
+
+static void bench_size(tsc_scenario *sc, const ts_trajectory *tr, int w, int h, int n, const char *dir)
+{
+  char err[600];
+  sc->render.width = w;
+  sc->render.height = h;
   tsr_options ro = { w, h, TSR_BACKEND_OSMESA, 0, 0 };
   tsr_renderer *r = tsr_renderer_create(&ro, err, sizeof err);
   if (!r)
     die("renderer", err);
-  const tsv_view view = cli_view_of(sc, w, h);
+  tsp_show show = tsp_show_one(sc, tr, NULL);
+  show.timeline.end = (n - 1) / sc->render.fps;
+  tsp_view view;
   tsv_frames fb;
-  tsv_frames_init(&fb, &sc->model, o, tr, &view);
+  tsp_frames_init(&fb, &show, &view); /* the view `taxisim run` would use */
   tsv_scene scene;
   tsv_scene_init(&scene);
   const size_t bytes = (size_t)w * h * 4;
@@ -104,47 +131,16 @@ static void bench_size(const tsc_scenario *sc, const ts_outline *o, const ts_tra
     memcpy(frames + bytes * (size_t)k, one, bytes);
   }
 
-  /* 2. the encoder pool alone on those frames */
-  tso_frames_options fo = { dir, sc->name, w, h, 1, 0, 0, NULL };
+  /* 2. the encoder pool alone on those frames; 3. on one thread, for the per-core figure */
+  const double t_encode = encode_alone(sc, frames, w, h, n, 0, dir);
+  const double t_encode1 = encode_alone(sc, frames, w, h, n, 1, dir);
+
+  /* 4. the pipeline `taxisim run` uses: render into the pool's buffers while the encoders run */
   clean(dir);
   double t0 = now_s();
-  tso_frames *fp = tso_frames_start(&fo, err, sizeof err);
-  if (!fp)
-    die("encoder", err);
-  for (int k = 0; k < n; k++) {
-    uint8_t *buf = tso_frames_acquire(fp);
-    memcpy(buf, frames + bytes * (size_t)k, bytes);
-    tso_frames_submit(fp, buf, k, k / fps);
-  }
-  if (tso_frames_finish(fp, err, sizeof err) != 0)
-    die("encoder", err);
-  const double t_encode = now_s() - t0;
-
-  /* 3. one encoder thread, for the per-core figure */
-  clean(dir);
-  fo.threads = 1;
-  t0 = now_s();
-  fp = tso_frames_start(&fo, err, sizeof err);
-  for (int k = 0; k < n; k++) {
-    uint8_t *buf = tso_frames_acquire(fp);
-    memcpy(buf, frames + bytes * (size_t)k, bytes);
-    tso_frames_submit(fp, buf, k, k / fps);
-  }
-  tso_frames_finish(fp, err, sizeof err);
-  const double t_encode1 = now_s() - t0;
-  fo.threads = 0;
-
-  /* 4. the pipeline: render into the pool's buffers while the encoders run */
-  clean(dir);
-  t0 = now_s();
-  fp = tso_frames_start(&fo, err, sizeof err);
-  for (int k = 0; k < n; k++) {
-    uint8_t *buf = tso_frames_acquire(fp);
-    tsv_frames_build(&fb, k / fps, &scene);
-    tsr_renderer_draw(r, &scene, buf, err, sizeof err);
-    tso_frames_submit(fp, buf, k, k / fps);
-  }
-  if (tso_frames_finish(fp, err, sizeof err) != 0)
+  tso_sink *png = tso_sink_png_folder(dir, sc->name, w, h, 1, err, sizeof err);
+  const tsp_render_options ro4 = { .backend = TSR_BACKEND_OSMESA };
+  if (!png || tsp_render(&show, &ro4, &png, 1, err, sizeof err) != 0)
     die("pipeline", err);
   const double t_run = now_s() - t0;
 
@@ -232,16 +228,13 @@ int main(int argc, char **argv)
   tsc_error e;
   if (tsc_scenario_load(BENCH_SOURCE_DIR "/scenarios/lane_change_heavy_fwd.ini", NULL, sc, &e) != 0)
     die("scenario", e.msg);
-  ts_outline o;
-  if (tsc_outline_load(BENCH_SOURCE_DIR "/assets/aircraft/a319_outline.ini", &o, &e) != 0)
-    die("outline", e.msg);
   ts_trajectory tr = { 0 };
   if (ts_trajectory_simulate(&sc->model, &tr) != 0)
     die("simulation", "failed");
   const char *dir = scratch_dir();
   printf("bench_render: frames written to %s (%s)\n", dir, strncmp(dir, "/dev/shm", 8) == 0 ? "tmpfs" : "disk");
-  bench_size(sc, &o, &tr, 1280, 720, n, dir);
-  bench_size(sc, &o, &tr, 1920, 1080, n, dir);
+  bench_size(sc, &tr, 1280, 720, n, dir);
+  bench_size(sc, &tr, 1920, 1080, n, dir);
   if (access(taxisim, X_OK) == 0) {
     peak_rss(taxisim, dir, 1280, 720);
     peak_rss(taxisim, dir, 1920, 1080);

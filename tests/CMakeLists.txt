@@ -3,29 +3,46 @@ pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 
 add_library(tt_support STATIC support/tt.c)
 target_include_directories(tt_support PUBLIC support)
-target_link_libraries(tt_support PUBLIC ts_core tsc_scenario PkgConfig::CMOCKA)
+# the A319 fixture is read with the scenario layer, privately: a test sees only its own layer's headers
+target_link_libraries(tt_support PUBLIC ts_core PkgConfig::CMOCKA PRIVATE tsc_scenario)
 target_compile_definitions(tt_support PRIVATE TT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 taxisim_target_defaults(tt_support)
 
-# One test program per module: tests/test_<module>.c
-function(taxisim_unit_test module)
+# One test program per module: tests/test_<module>.c, linked with its own layer only (and so the
+# layers below it), so that a test that reaches upwards does not build.
+function(taxisim_unit_test module layer)
   add_executable(test_${module} test_${module}.c)
-  target_link_libraries(test_${module} PRIVATE tt_support tso_output ts_core tsc_scenario tsv_scene tsr_render tsd_imgdiff cli_view)
+  target_link_libraries(test_${module} PRIVATE tt_support ${layer})
   target_compile_definitions(test_${module} PRIVATE TT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                     TT_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   taxisim_target_defaults(test_${module})
   add_test(NAME ${module} COMMAND test_${module})
 endfunction()
 
-foreach(m ts_atmosphere ts_thrust ts_tyre ts_gear ts_schedule ts_dynamics ts_sim ts_stats ts_trajectory
-          tsc_value tsc_ini tsc_assets tsc_aircraft tsc_scenario tsc_outline
-          tsv_scene tsv_camera tsv_ground tsv_aircraft tsv_hud tsv_charts tsv_plot tsv_frame
-          tsr_context tsr_font tsr_renderer
-          tso_file tso_csv tso_summary tso_png tso_frames tso_video tso_acmi
-          tsd_diff
-          paper_cases render_golden faults_alloc)
-  taxisim_unit_test(${m})
+foreach(m ts_atmosphere ts_thrust ts_tyre ts_gear ts_schedule ts_dynamics ts_sim ts_stats ts_trajectory ts_fields)
+  taxisim_unit_test(${m} ts_core)
 endforeach()
+foreach(m tsc_value tsc_ini tsc_assets tsc_aircraft tsc_scenario tsc_outline tsc_render)
+  taxisim_unit_test(${m} tsc_scenario)
+endforeach()
+foreach(m tsv_scene tsv_camera tsv_ground tsv_aircraft tsv_hud tsv_charts tsv_plot tsv_frame)
+  taxisim_unit_test(${m} tsv_scene)
+endforeach()
+foreach(m tsr_context tsr_font tsr_renderer)
+  taxisim_unit_test(${m} tsr_render)
+endforeach()
+foreach(m tso_file tso_csv tso_summary tso_png tso_sink tso_frames tso_video tso_acmi)
+  taxisim_unit_test(${m} tso_output)
+endforeach()
+foreach(m tsd_diff tsd_set)
+  taxisim_unit_test(${m} tsd_imgdiff)
+endforeach()
+# the pipeline and what crosses every layer: the paper's cases, the golden frames, fault injection
+foreach(m tsp_timeline tsp_show tsp_simulate tsp_render tsp_run tsp_plot paper_cases faults_alloc)
+  taxisim_unit_test(${m} tsp_pipeline)
+endforeach()
+taxisim_unit_test(render_golden "tsp_pipeline;tsd_imgdiff")
+taxisim_unit_test(cli_opts cli_opts)
 
 # Video: decoded frames against the PNG frames, then the CLI's video behaviour end to end.
 add_executable(test_video_frames test_video_frames.c)

@@ -25,13 +25,11 @@
 
 #include "ts_sim.h"
 #include "ts_trajectory.h"
-#include "tsc_outline.h"
 #include "tsc_scenario.h"
-#include "tso_file.h"
-#include "cli_view.h"
 #include "tsd_diff.h"
+#include "tso_file.h"
 #include "tso_png.h"
-#include "tsr_renderer.h"
+#include "tsp_render.h"
 #include "tsv_frame.h"
 
 #ifndef TT_BINARY_DIR
@@ -43,25 +41,25 @@ enum { W = 320, H = 180 };
 
 typedef struct golden_case {
   const char *scenario;
-  tsv_camera_mode camera;
+  ts_camera_mode camera;
   double t;
   const char *tag;
   int charts;      /* 1: strip charts of vx, r and delta */
 } golden_case;
 
 static const golden_case cases[] = {
-  { "lane_change_heavy_fwd", TSV_CAM_FOLLOW, 0.0, "follow_t00", 0 },
-  { "lane_change_heavy_fwd", TSV_CAM_FOLLOW, 7.0, "follow_t07", 0 },
-  { "lane_change_heavy_fwd", TSV_CAM_FOLLOW, 14.0, "follow_t14", 0 },
-  { "lane_change_heavy_fwd", TSV_CAM_FOLLOW_NORTH, 7.0, "follow_north_t07", 0 },
-  { "lane_change_heavy_fwd", TSV_CAM_OVERVIEW, 20.0, "overview_t20", 0 },
-  { "lane_change_heavy_fwd", TSV_CAM_FOLLOW, 10.0, "caption_t10", 0 },
-  { "lane_change_heavy_fwd", TSV_CAM_FOLLOW, 12.0, "charts_t12", 1 },
-  { "lane_change_light_fwd", TSV_CAM_FOLLOW, 7.0, "follow_t07", 0 },
-  { "lane_change_light_rwd", TSV_CAM_FOLLOW, 7.0, "follow_t07", 0 },
-  { "lane_change_heavy_rwd", TSV_CAM_FOLLOW, 7.0, "follow_t07", 0 },
-  { "takeoff_validation", TSV_CAM_FOLLOW, 15.0, "follow_t15", 0 },
-  { "takeoff_validation", TSV_CAM_OVERVIEW, 30.0, "overview_t30", 0 },
+  { "lane_change_heavy_fwd", TS_CAMERA_FOLLOW, 0.0, "follow_t00", 0 },
+  { "lane_change_heavy_fwd", TS_CAMERA_FOLLOW, 7.0, "follow_t07", 0 },
+  { "lane_change_heavy_fwd", TS_CAMERA_FOLLOW, 14.0, "follow_t14", 0 },
+  { "lane_change_heavy_fwd", TS_CAMERA_FOLLOW_NORTH, 7.0, "follow_north_t07", 0 },
+  { "lane_change_heavy_fwd", TS_CAMERA_OVERVIEW, 20.0, "overview_t20", 0 },
+  { "lane_change_heavy_fwd", TS_CAMERA_FOLLOW, 10.0, "caption_t10", 0 },
+  { "lane_change_heavy_fwd", TS_CAMERA_FOLLOW, 12.0, "charts_t12", 1 },
+  { "lane_change_light_fwd", TS_CAMERA_FOLLOW, 7.0, "follow_t07", 0 },
+  { "lane_change_light_rwd", TS_CAMERA_FOLLOW, 7.0, "follow_t07", 0 },
+  { "lane_change_heavy_rwd", TS_CAMERA_FOLLOW, 7.0, "follow_t07", 0 },
+  { "takeoff_validation", TS_CAMERA_FOLLOW, 15.0, "follow_t15", 0 },
+  { "takeoff_validation", TS_CAMERA_OVERVIEW, 30.0, "overview_t30", 0 },
 };
 
 static int updating(void) { return getenv("TAXISIM_UPDATE_GOLDENS") && strcmp(getenv("TAXISIM_UPDATE_GOLDENS"), "1") == 0; }
@@ -84,11 +82,26 @@ static tsc_scenario sc;   /* the scenario of the last render_case */
 static tsv_camera last_cam;
 static ts_sample last_sample;
 
-/* Renders one case into rgba (bottom-up), after `mutate` (may be NULL) changed the scenario;
- * returns the renderer description. */
+static char gl_info[256];
+static void keep_info(void *user, const char *gl)
+{
+  (void)user;
+  snprintf(gl_info, sizeof gl_info, "%s", gl);
+}
+
+static int keep_frame(void *user, const uint8_t *rgba, long index, double t)
+{
+  (void)index;
+  (void)t;
+  memcpy(user, rgba, (size_t)W * H * 4);
+  return 0;
+}
+
+/* Renders one case into rgba (bottom-up) through the pipeline `taxisim run` uses (a show of one
+ * frame at the case's time, into a sink that keeps it), after `mutate` (may be NULL) changed the
+ * scenario; returns the renderer description. */
 static const char *render_case_with(const golden_case *c, tsr_backend backend, uint8_t *rgba, mutator mutate)
 {
-  static char info[256];
   char rel[128], err[600];
   snprintf(rel, sizeof rel, "scenarios/%s.ini", c->scenario);
   tsc_error e;
@@ -98,37 +111,31 @@ static const char *render_case_with(const golden_case *c, tsr_backend backend, u
     mutate(&sc);
     ts_model_derive(&sc.model);
   }
-  ts_outline o;
-  if (tsc_outline_load(tt_source("assets/aircraft/a319_outline.ini"), &o, &e) != 0)
-    fail_msg("%s", e.msg);
+  sc.render.width = W;
+  sc.render.height = H;
+  sc.render.camera = c->camera;
+  if (c->charts) {
+    sc.render.ncharts = 3;
+    sc.render.charts[0] = TS_F_vx;
+    sc.render.charts[1] = TS_F_r;
+    sc.render.charts[2] = TS_F_delta;
+  }
   ts_trajectory tr = { 0 };
   assert_int_equal(ts_trajectory_simulate(&sc.model, &tr), 0);
-  tsv_view v = cli_view_of(&sc, W, H);
-  v.camera = c->camera;
-  if (c->charts) {
-    v.ncharts = 3;
-    v.charts[0] = TSV_CH_VX;
-    v.charts[1] = TSV_CH_R;
-    v.charts[2] = TSV_CH_DELTA;
-  }
+  tsp_show show = tsp_show_one(&sc, &tr, NULL);
+  show.timeline = (tsp_timeline){ c->t, c->t, sc.render.fps, 1.0 };
+  tso_sink *keep = tso_sink_callback(keep_frame, rgba);
+  const tsp_render_options ro = { .backend = backend, .info = keep_info };
+  if (tsp_render(&show, &ro, &keep, 1, err, sizeof err) != 0)
+    fail_msg("%s", err);
+  /* where the camera was, for the regression checks */
+  tsp_view view;
   tsv_frames f;
-  tsv_frames_init(&f, &sc.model, &o, &tr, &v);
-  tsv_scene scene;
-  tsv_scene_init(&scene);
-  assert_int_equal(tsv_frames_build(&f, c->t, &scene), 0);
-  last_cam = scene.cam;
+  tsp_frames_init(&f, &show, &view);
   ts_trajectory_at(&tr, c->t, &last_sample);
-  tsr_options ro = { W, H, backend, 0, 0 };
-  tsr_renderer *r = tsr_renderer_create(&ro, err, sizeof err);
-  if (!r)
-    fail_msg("%s", err);
-  if (tsr_renderer_draw(r, &scene, rgba, err, sizeof err) != 0)
-    fail_msg("%s", err);
-  snprintf(info, sizeof info, "%s", tsr_renderer_info(r));
-  tsr_renderer_destroy(r);
-  tsv_scene_free(&scene);
+  last_cam = tsv_frames_camera(&f, &last_sample);
   ts_trajectory_free(&tr);
-  return info;
+  return gl_info;
 }
 
 static const char *render_case(const golden_case *c, tsr_backend backend, uint8_t *rgba)
@@ -143,7 +150,7 @@ static long compare(const uint8_t *frame, const uint8_t *ref, uint8_t *diff_img,
   static uint8_t top[W * H * 4];
   for (int y = 0; y < H; y++)
     memcpy(top + (size_t)y * W * 4, frame + (size_t)(H - 1 - y) * W * 4, (size_t)W * 4);
-  const tsd_options o = { 0 };
+  const tsd_options o = tsd_options_defaults();
   tsd_compare(ref, top, W, H, &o, r, diff_img);
   return r->diff_pixels;
 }

@@ -16,11 +16,12 @@ static void tracks_peaks_and_stop(void **st)
   assert_true(s.t_stop < 0);
   ts_stats_add(&s, &c);
   assert_int_equal(s.samples, 3);
-  assert_near(s.peak_r, 0.2, 0.0);
-  assert_near(s.peak_vy, 0.3, 0.0);
-  assert_near(s.peak_psi, 0.5, 0.0);
-  assert_near(s.peak_alpha[0], 0.04, 0.0);
-  assert_near(s.peak_alpha[1], 0.05, 0.0);
+  assert_near(s.peak[TS_F_r], 0.2, 0.0);
+  assert_near(s.peak[TS_F_vy], 0.3, 0.0);
+  assert_near(s.peak[TS_F_psi], 0.5, 0.0);
+  assert_near(s.peak[TS_F_alpha_n], 0.04, 0.0);
+  assert_near(s.peak[TS_F_alpha_l], 0.05, 0.0);
+  assert_near(s.peak[TS_F_vx], 0.0, 0.0);   /* no summary key: no peak kept */
   assert_near(s.t_stop, 2.0, 0.0);
   assert_near(s.last.s.t, 2.0, 0.0);
 }

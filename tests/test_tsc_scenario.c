@@ -224,7 +224,7 @@ static void resource_limits(void **st)
   EXPECT(with_timing("duration = 3600\nsample_rate = 1000", ""), "limits.ini:4: [scenario] sample_rate = 1000:",
          "3600001 samples; at most 1000000");
   EXPECT(with_timing("duration = 3600\nsample_rate = 10", "[render]\nfps = 240\n"), "[render] fps = 240:",
-         "more than 216001 frames");
+         "864001 frames at 240 frames/s; at most 216001");
   EXPECT(with_timing("duration = 20\nsample_rate = 25", "[render]\nwidth = 7680\nheight = 7680\n"), "[render] width = 7680:",
          "more than 33177600 pixels");
   static char long_schedule[8000];

@@ -34,7 +34,7 @@ static void identical_is_zero(void **st)
 {
   (void)st;
   uint8_t *a = image(10, 120, 200);
-  tsd_options o = { 0 };
+  tsd_options o = tsd_options_defaults();
   tsd_result r;
   tsd_compare(a, a, W, H, &o, &r, NULL);
   assert_int_equal(r.diff_pixels, 0);
@@ -49,7 +49,7 @@ static void one_pixel(void **st)
   (void)st;
   uint8_t *a = image(255, 255, 255), *b = image(255, 255, 255);
   set(b, 7, 11, 0, 0, 0);
-  tsd_options o = { 0 };
+  tsd_options o = tsd_options_defaults();
   tsd_result r;
   uint8_t *d = malloc(W * H * 4);
   tsd_compare(a, b, W, H, &o, &r, d);
@@ -80,7 +80,7 @@ static void shifted_line(void **st)
     set(a, 10, y, 0, 0, 0);
     set(b, 12, y, 0, 0, 0);
   }
-  tsd_options o = { 0 };
+  tsd_options o = tsd_options_defaults();
   tsd_result r;
   tsd_compare(a, b, W, H, &o, &r, NULL);
   assert_int_equal(r.diff_pixels, 40);         /* the old and the new line */
@@ -96,7 +96,7 @@ static void colour_change_and_threshold(void **st)
 {
   (void)st;
   uint8_t *a = image(100, 100, 100), *small = image(104, 100, 100), *big = image(160, 100, 100);
-  tsd_options o = { 0 };
+  tsd_options o = tsd_options_defaults();
   tsd_result r;
   tsd_compare(a, small, W, H, &o, &r, NULL);   /* a 4/255 shift in red: under 0.1 */
   assert_int_equal(r.diff_pixels, 0);
@@ -105,7 +105,6 @@ static void colour_change_and_threshold(void **st)
   assert_int_equal(r.diff_pixels, W * H);
   assert_true(r.max_distance > 0.1);
   o.threshold = 0.5;
-  o.threshold_set = 1;
   tsd_compare(a, big, W, H, &o, &r, NULL);     /* a looser threshold accepts it */
   assert_int_equal(r.diff_pixels, 0);
   o.threshold = 0.0;
@@ -128,7 +127,7 @@ static void antialiased_edge(void **st)
     }
   for (int y = 10; y < 20; y++)
     set(b, 15, y, 128, 128, 128);
-  tsd_options o = { 0 };
+  tsd_options o = tsd_options_defaults();
   tsd_result r;
   tsd_compare(a, b, W, H, &o, &r, NULL);
   assert_int_equal(r.diff_pixels, 10);

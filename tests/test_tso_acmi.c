@@ -8,7 +8,6 @@
 #include <string.h>
 
 #include "ts_trajectory.h"
-#include "tsc_scenario.h"
 #include "tso_acmi.h"
 #include "tso_csv.h"
 
@@ -29,25 +28,20 @@ static void projection(void **st)
   assert_rel(dlon, 1000.0 / 68677.0, 1e-4);
 }
 
-static const char scenario[] =
-  "[scenario]\nname = acmi_test\nduration = 12\nsample_rate = 10\n"
-  "[aircraft]\ntype = a319\nmass = 60000\ncg = 25\n"
-  "[initial]\nvx = 10\n"
-  "[controls]\nthrust = 15\nsteering = 0:0, 2:10, 6:10, 8:-10, 10:0\n"
-  "[render]\nfps = 10\n"
-  "[location]\nlatitude = 52.3\nlongitude = 4.7\nheading = 183\n";
-
 static void file_follows_the_format_and_round_trips(void **st)
 {
   (void)st;
-  static tsc_scenario sc;
-  tsc_error e;
-  if (tsc_scenario_parse("acmi.ini", scenario, strlen(scenario), NULL, &sc, &e) != 0)
-    fail_msg("%s", e.msg);
-  assert_true(sc.has_location);
+  /* 60 t, CG 25 %, 15 % thrust, a lane change from 10 m/s: 12 s at 10 samples/s */
+  ts_model m;
+  tt_a319(&m, 60000, 25);
+  tt_throttle(&m, 0.15);
+  m.duration = 12;
+  m.sample_rate = 10;
+  m.initial.vx = 10;
+  m.ctl.steering = (ts_schedule){ 5, { 0, 2, 6, 8, 10 }, { 0, 10 * TT_DEG, 10 * TT_DEG, -10 * TT_DEG, 0 } };
   ts_trajectory tr = { 0 };
-  assert_int_equal(ts_trajectory_simulate(&sc.model, &tr), 0);
-  const tso_acmi_place place = { sc.latitude, sc.longitude, sc.location_heading, 25.0 };
+  assert_int_equal(ts_trajectory_simulate(&m, &tr), 0);
+  const tso_acmi_place place = { 52.3, 4.7, 183 * TT_DEG, 25.0 };
 
   char *acmi = NULL, *csv = NULL;
   size_t acmi_len = 0, csv_len = 0;

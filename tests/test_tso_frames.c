@@ -17,7 +17,9 @@ static void run(int threads, const char *sub)
   char dir[600], err[600];
   snprintf(dir, sizeof dir, "%s/%s", tt_tmpdir(), sub);
   mkdir(dir, 0755);
-  tso_frames_options o = { dir, "test", W, H, 1, threads, 0, NULL };
+  tso_frames_options o = { .width = W, .height = H, .threads = threads, .nsinks = 1 };
+  o.sinks[0] = tso_sink_png_folder(dir, "test", W, H, 1, err, sizeof err);
+  assert_non_null(o.sinks[0]);
   tso_frames *fp = tso_frames_start(&o, err, sizeof err);
   assert_non_null(fp);
   for (long k = 0; k < N; k++) {
@@ -31,7 +33,8 @@ static void run(int threads, const char *sub)
     }
     tso_frames_submit(fp, buf, k, k / 30.0);
   }
-  assert_int_equal(tso_frames_finish(fp, err, sizeof err), 0);
+  assert_int_equal(tso_frames_finish(fp, err, sizeof err, NULL), 0);
+  assert_int_equal(o.sinks[0]->finish(o.sinks[0], 1, err, sizeof err), 0);
   for (long k = 0; k < N; k++) {
     char path[700];
     snprintf(path, sizeof path, "%s/frame_%06ld.png", dir, k);
@@ -54,7 +57,8 @@ static void encoder_failure_is_reported(void **st)
 {
   (void)st;
   char err[600];
-  tso_frames_options o = { "/nonexistent-dir", "test", W, H, 1, 2, 0, NULL };
+  tso_frames_options o = { .width = W, .height = H, .threads = 2, .nsinks = 1 };
+  o.sinks[0] = tso_sink_png_folder("/nonexistent-dir", "test", W, H, 1, err, sizeof err);
   tso_frames *fp = tso_frames_start(&o, err, sizeof err);
   assert_non_null(fp);
   int acquired = 0;
@@ -66,9 +70,63 @@ static void encoder_failure_is_reported(void **st)
     memset(buf, 0, W * H * 4);
     tso_frames_submit(fp, buf, k, 0.0);
   }
-  assert_int_equal(tso_frames_finish(fp, err, sizeof err), -1);
+  int failed = -1;
+  assert_int_equal(tso_frames_finish(fp, err, sizeof err, &failed), -1);
+  assert_int_equal(failed, 0);
   assert_non_null(strstr(err, "/nonexistent-dir/frame_"));
+  tso_sink_abandon(o.sinks[0]);
   assert_true(acquired <= 4); /* no more than the pool (threads + 2) before the failure stops it */
+}
+
+/* Every sink sees every frame: an ordered sink in index order, a parallel one in any order. */
+typedef struct seen {
+  long order[64];
+  int n;
+} seen;
+
+static int record(void *user, const uint8_t *rgba, long index, double t)
+{
+  seen *s = user;
+  (void)t;
+  if (rgba[0] != (uint8_t)index || s->n >= 64)
+    return -1; /* the buffer must hold this frame's pixels */
+  s->order[s->n++] = index;
+  return 0;
+}
+
+static void every_sink_sees_every_frame(void **st)
+{
+  (void)st;
+  char err[600], dir[600];
+  snprintf(dir, sizeof dir, "%s/both", tt_tmpdir());
+  mkdir(dir, 0755);
+  seen a = { { 0 }, 0 }, b = { { 0 }, 0 };
+  tso_frames_options o = { .width = W, .height = H, .threads = 3, .nsinks = 3 };
+  o.sinks[0] = tso_sink_callback(record, &a);
+  o.sinks[1] = tso_sink_png_folder(dir, "test", W, H, 1, err, sizeof err);
+  o.sinks[2] = tso_sink_callback(record, &b);
+  tso_frames *fp = tso_frames_start(&o, err, sizeof err);
+  assert_non_null(fp);
+  for (long k = 0; k < 40; k++) {
+    uint8_t *buf = tso_frames_acquire(fp);
+    memset(buf, (int)k, W * H * 4);
+    tso_frames_submit(fp, buf, k, 0.0);
+  }
+  long done[TSO_FRAMES_MAX_SINKS];
+  assert_int_equal(tso_frames_finish(fp, err, sizeof err, NULL), 0);
+  for (int i = 0; i < 3; i++)
+    assert_int_equal(o.sinks[i]->finish(o.sinks[i], 1, err, sizeof err), 0);
+  (void)done;
+  assert_int_equal(a.n, 40);
+  assert_int_equal(b.n, 40);
+  for (int k = 0; k < 40; k++) {
+    assert_int_equal(a.order[k], k);
+    assert_int_equal(b.order[k], k);
+  }
+  char path[700];
+  snprintf(path, sizeof path, "%s/frame_000039.png", dir);
+  struct stat sb;
+  assert_int_equal(stat(path, &sb), 0);
 }
 
 int main(void)
@@ -77,6 +135,7 @@ int main(void)
     cmocka_unit_test(one_thread),
     cmocka_unit_test(three_threads),
     cmocka_unit_test(encoder_failure_is_reported),
+    cmocka_unit_test(every_sink_sees_every_frame),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

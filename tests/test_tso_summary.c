@@ -24,12 +24,15 @@ static double num(const cJSON *o, const char *path)
 static void summary_reports_peaks_and_resolved_model(void **st)
 {
   (void)st;
-  static tsc_scenario sc;
-  tsc_error err;
-  if (tsc_scenario_load(tt_source("scenarios/lane_change_light_fwd.ini"), NULL, &sc, &err) != 0)
-    fail_msg("%s", err.msg);
+  /* the paper's light, forward-CG lane change: 49 920 kg, CG 21 %, 14.6 % thrust, 30 s */
+  ts_model m;
+  tt_a319(&m, 49920, 21);
+  tt_throttle(&m, 0.146);
+  m.duration = 30;
+  m.initial.vx = 10;
+  m.ctl.steering = (ts_schedule){ 3, { 0, 2, 4 }, { 0, 0, 10 * TT_DEG } }; /* a turn, so that r has a peak */
   ts_sim sim;
-  ts_sim_init(&sim, &sc.model);
+  ts_sim_init(&sim, &m);
   ts_stats stats;
   ts_stats_init(&stats);
   ts_sample smp;
@@ -39,12 +42,15 @@ static void summary_reports_peaks_and_resolved_model(void **st)
     peak_r = fmax(peak_r, fabs(smp.s.r));
   }
   ts_sim_free(&sim);
-  char *txt = tso_summary_json(&sc, &stats);
+  const tso_summary_meta meta = { "lane_change_light_fwd", "", "a319", "Airbus A319-100", "CFM56-5B5/P" };
+  char *txt = tso_summary_json(&meta, &m, &stats);
   cJSON *j = cJSON_Parse(txt);
   assert_non_null(j);
   assert_string_equal(cJSON_GetObjectItem(j, "scenario")->valuestring, "lane_change_light_fwd");
   assert_near(num(j, "samples"), 1501, 0);
+  assert_true(peak_r > 0.1);
   assert_near(num(j, "peaks.abs_yaw_rate_degps"), peak_r * 180 / TS_PI, 1e-9);
+  assert_string_equal(cJSON_GetObjectItem(cJSON_GetObjectItem(j, "aircraft"), "engine")->valuestring, "CFM56-5B5/P");
   assert_near(num(j, "model.mass_kg"), 49920, 0);
   assert_near(num(j, "model.cg_pct_mac"), 21, 1e-12);
   assert_near(num(j, "model.lxm_m"), 2.52 - 0.21 * 4.1935, 1e-12);

@@ -5,7 +5,6 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "tsc_outline.h"
 #include "tsv_aircraft.h"
 
 static ts_model m;
@@ -23,6 +22,12 @@ static void known_state(void)
   s.fy[TS_GEAR_NOSE] = 20e3;
   s.fy[TS_GEAR_LEFT] = -50e3;
   s.fy[TS_GEAR_RIGHT] = 60e3;
+  /* the contact-point velocities the core puts in every sample: v_cg + r x p */
+  for (int g = 0; g < 3; g++) {
+    const double px = g == 0 ? m.lxn : -m.lxm, py = g == 0 ? 0 : g == 1 ? -m.lym : m.lym;
+    s.gear_u[g] = s.s.vx - s.s.r * py;
+    s.gear_v[g] = s.s.vy + s.s.r * px;
+  }
 }
 
 static void gears_sit_at_their_body_positions(void **st)
@@ -74,9 +79,7 @@ static void silhouette_is_to_scale(void **st)
 {
   (void)st;
   ts_outline o;
-  tsc_error err;
-  if (tsc_outline_load(tt_source("assets/aircraft/a319_outline.ini"), &o, &err) != 0)
-    fail_msg("%s", err.msg);
+  tt_outline(&o);
   double length, span;
   ts_outline_extent(&o, &length, &span);
   assert_near(length, 33.84, 1e-9);   /* paper Table I */

@@ -23,20 +23,24 @@ static void ramp(void)
 static void channels(void **st)
 {
   (void)st;
-  assert_int_equal(tsv_channel_from_name("alpha_n"), TSV_CH_ALPHA_N);
-  assert_int_equal(tsv_channel_from_name("speed"), -1);
   ts_sample s = { 0 };
   s.s.r = 0.1;
+  s.s.vx = TSV_KT;
   s.alpha[TS_GEAR_LEFT] = 0.05;
-  assert_near(tsv_channel_value(TSV_CH_R, &s), 0.1 * 180 / TS_PI, 1e-12);        /* deg/s */
-  assert_near(tsv_channel_value(TSV_CH_ALPHA_L, &s), 0.05 * 180 / TS_PI, 1e-12);  /* deg */
+  assert_near(tsv_channel_display(TS_F_r, &s, 0), 0.1 * 180 / TS_PI, 1e-12);        /* deg/s */
+  assert_near(tsv_channel_display(TS_F_alpha_l, &s, 0), 0.05 * 180 / TS_PI, 1e-12);  /* deg */
+  assert_near(tsv_channel_display(TS_F_vx, &s, 1), 1.0, 1e-12);                      /* 1 kt */
+  assert_near(tsv_channel_display(TS_F_r, &s, 1), 0.1 * 180 / TS_PI, 1e-12);         /* not a speed */
+  assert_string_equal(tsv_channel_unit(TS_F_vx, 1), "kt");
+  assert_string_equal(tsv_channel_unit(TS_F_vx, 0), "m/s");
+  assert_string_equal(tsv_channel_unit(TS_F_alpha_l, 1), "deg");
 }
 
 static void curves_fit_their_boxes(void **st)
 {
   (void)st;
   ramp();
-  const tsv_channel ch[2] = { TSV_CH_VX, TSV_CH_R };
+  const tsv_channel ch[2] = { TS_F_vx, TS_F_r };
   tsv_charts c;
   const ts_trajectory *trs[1] = { &tr };
   tsv_charts_init(&c, ch, 2, trs, 1, NULL, 0.0, 10.0, 0);

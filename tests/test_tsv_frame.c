@@ -4,7 +4,6 @@
 #include <math.h>
 #include <string.h>
 
-#include "tsc_outline.h"
 #include "tsv_frame.h"
 
 static ts_model m;
@@ -15,9 +14,7 @@ static int setup(void **st)
 {
   (void)st;
   tt_a319(&m, 62400, 21);
-  tsc_error err;
-  if (tsc_outline_load(tt_source("assets/aircraft/a319_outline.ini"), &o, &err) != 0)
-    return -1;
+  tt_outline(&o);
   tr = (ts_trajectory){ 0 };
   for (int i = 0; i <= 300; i++) {   /* a quarter circle of radius 100 m at 10 m/s */
     const double a = i * 0.005;
@@ -49,7 +46,7 @@ static void follow_centres_on_the_cg(void **st)
   assert_near(c.cy, s.s.y, 1e-12);
   assert_near(c.up, s.s.psi, 1e-12);        /* heading up */
   assert_near(c.mpp * c.w, 120.0, 1e-9);    /* metres across the frame */
-  v.camera = TSV_CAM_FOLLOW_NORTH;
+  v.camera = TS_CAMERA_FOLLOW_NORTH;
   tsv_frames_init(&f, &m, &o, &tr, &v);
   c = tsv_frames_camera(&f, &s);
   assert_near(c.up, 0.0, 0.0);
@@ -59,7 +56,7 @@ static void overview_frames_the_whole_path(void **st)
 {
   (void)st;
   tsv_view v = { 0 };
-  v.camera = TSV_CAM_OVERVIEW;
+  v.camera = TS_CAMERA_OVERVIEW;
   v.width = 640;
   v.height = 360;
   tsv_frames f;

@@ -24,7 +24,8 @@ static void hud_shows_values_with_units(void **st)
   tsv_scene sc;
   tsv_scene_init(&sc);
   sc.cam = (tsv_camera){ 0, 0, 0, 0.1, 1280, 720 };
-  tsv_hud_info in = { "lane_change", &m, &s, 0.182, 0.182, { 0.5, 10e3 }, 10.0, 0.5, 0 };
+  s.throttle_left = s.throttle_right = 0.182;
+  tsv_hud_info in = { "lane_change", &m, &s, { 0.5, 10e3 }, 10.0, 0.5, 0 };
   tsv_hud_draw(&sc, &in);
   const char *want[] = { "lane_change  0.5x", "12.50 s", "12.12 m/s", "-0.249 m/s", "9.66 deg/s", "28.4 deg",
                          "10.0 deg", "17.1 kN 18.2 %", "62400 kg", "21.0 % MAC", "travel in 0.5 s",

@@ -1,21 +1,23 @@
 /* cli.h: taxisim subcommands. Exit status: 0 success, 1 runtime failure, 2 bad usage or input,
- * 128+N after signal N. */
+ * 128+N after signal N. Each command is its option table (cli_opts.h) and a run function. */
 #ifndef CLI_H
 #define CLI_H
 
+#include "cli_opts.h"
+
 enum { CLI_OK = 0, CLI_RUNTIME = 1, CLI_USAGE = 2 };
 
-int cli_simulate(int argc, char **argv);
-void cli_simulate_help(void);
+extern const cli_command cli_run_command, cli_simulate_command, cli_diff_command, cli_plot_command;
 int cli_run(int argc, char **argv);
-void cli_run_help(void);
+int cli_simulate(int argc, char **argv);
 int cli_diff(int argc, char **argv);
-void cli_diff_help(void);
 int cli_plot(int argc, char **argv);
-void cli_plot_help(void);
 
 /* Set by SIGINT/SIGTERM; long loops poll it and clean up. */
 int cli_interrupted(void);
 void cli_install_signals(void);
+
+/* 0 when dir is an existing folder; else a message "taxisim CMD: --assets DIR: ..." and -1. */
+int cli_check_folder(const char *cmd, const char *option, const char *dir);
 
 #endif

@@ -1,987 +1,402 @@
-/* taxisim run: scenario -> trajectory (CSV, summary) -> scenes -> GL frames -> PNG files. */
-#include <dirent.h>
+/* taxisim run: the options and their checks; the work is the pipeline's (tsp_run). */
 #include <errno.h>
 #include <math.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "cli.h"
-#include "cli_view.h"
-#include "ts_sim.h"
-#include "ts_stats.h"
-#include "ts_trajectory.h"
-#include "tsc_assets.h"
-#include "tsc_outline.h"
-#include "tsc_scenario.h"
-#include "tso_acmi.h"
-#include "tso_csv.h"
-#include "tso_file.h"
-#include "tso_frames.h"
-#include "tso_summary.h"
-#include "tso_video.h"
-#include "tsr_renderer.h"
-#include "tsv_frame.h"
+#include "ts_alloc.h"
+#include "tsp_run.h"
 
 #define MAX_SCENARIOS 64
 
-void cli_run_help(void)
+typedef struct run_values {
+  const char *out, *assets;
+  const char *set[TSC_R_COUNT];  /* [render] settings given on the command line, as text */
+  double start, end, speed, png_level, msaa, threads, crf, jobs, title_card, end_card;
+  int units, codec, backend, preset;
+  int no_video, no_frames, acmi, compare, quiet, verbose;
+} run_values;
+
+#define V(m) offsetof(run_values, m)
+static const char *const units[] = { "si", "aviation", NULL };
+static const char *const codecs[] = { "h264", "vp9", NULL };
+static const char *const presets[] = { "ultrafast", "superfast", "veryfast", "faster", "fast", "medium",
+                                       "slow", "slower", "veryslow", NULL };
+
+static const cli_option options[] = {
+  { "--output", 'o', CLI_TEXT, "DIR", V(out), 0, 0, NULL, NULL, "output folder (default out)" },
+  { "--width", 0, CLI_TEXT, "W", V(set[TSC_R_WIDTH]), 0, 0, NULL, NULL, "frame width in pixels, 16-7680 ([render] width, default 1280)" },
+  { "--height", 0, CLI_TEXT, "H", V(set[TSC_R_HEIGHT]), 0, 0, NULL, NULL, "frame height in pixels, 16-7680 (default 720)" },
+  { "--fps", 0, CLI_TEXT, "F", V(set[TSC_R_FPS]), 0, 0, NULL, NULL, "frames per second, 1-240 (default 30)" },
+  { "--camera", 0, CLI_TEXT, "NAME", V(set[TSC_R_CAMERA]), 0, 0, NULL, NULL, "follow (heading up), follow_north or overview (default follow)" },
+  { "--view-width", 0, CLI_TEXT, "M", V(set[TSC_R_VIEW_WIDTH]), 0, 0, NULL, NULL, "metres across the frame for the follow cameras, 10-5000 (default 120)" },
+  { "--charts", 0, CLI_TEXT, "LIST", V(set[TSC_R_CHARTS]), 0, 0, NULL, NULL, "strip charts, e.g. vx,vy,r,psi,delta,alpha_n (also alpha_l, alpha_r)" },
+  { "--start", 0, CLI_NUMBER, "T", V(start), 0, 1e9, NULL, "the start time", "first frame at T seconds (default 0)" },
+  { "--end", 0, CLI_NUMBER, "T", V(end), 0, 1e9, NULL, "the end time", "last frame at or before T seconds (default: the duration)" },
+  { "--speed", 0, CLI_NUMBER, "S", V(speed), 0.05, 20, NULL, "the playback speed (0.05 is slow motion)", "playback speed: 0.5 = slow motion, twice the frames (default 1)" },
+  { "--units", 0, CLI_CHOICE, "NAME", V(units), 0, 0, units, "units", "display units: si (m/s, m; default) or aviation (kt, ft); the CSV stays SI" },
+  { "--title-card", 0, CLI_NUMBER, "S", V(title_card), 0, 60, NULL, "the title card (seconds of video)", "the scenario's set-up over the first S seconds of video (default 2, 0 = none)" },
+  { "--end-card", 0, CLI_NUMBER, "S", V(end_card), 0, 60, NULL, "the end card (seconds of video)", "the summary figures over the last S seconds of video (default 0 = none)" },
+  { "--png-level", 0, CLI_WHOLE, "N", V(png_level), 0, 9, NULL, "the PNG level", "zlib level 0-9: 0-2 fastest, 9 smallest (default 1)" },
+  { "--msaa", 0, CLI_WHOLE, "N", V(msaa), 0, 16, NULL, "the sample count", "multisampling, 0 or up to the GL limit (default 0: shader anti-aliasing)" },
+  { "--backend", 0, CLI_CHOICE, "NAME", V(backend), 0, 0, tsr_backend_names, "backend", "osmesa or egl (default osmesa, or $TAXISIM_GL_BACKEND)" },
+  { "--threads", 0, CLI_WHOLE, "N", V(threads), 1, 64, NULL, "the encoder thread count", "PNG encoder threads (default: the number of CPUs)" },
+  { "--no-video", 0, CLI_FLAG, NULL, V(no_video), 0, 0, NULL, NULL, "no video" },
+  { "--no-frames", 0, CLI_FLAG, NULL, V(no_frames), 0, 0, NULL, NULL, "no PNG files: frames go straight to ffmpeg (the fast path)" },
+  { "--codec", 0, CLI_CHOICE, "NAME", V(codec), 0, 0, codecs, "codec", "h264 (MP4, default) or vp9 (WebM)" },
+  { "--crf", 0, CLI_WHOLE, "N", V(crf), 0, 63, NULL, "the quality", "quality, lower is better: h264 0-51 (default 20), vp9 0-63 (default 32)" },
+  { "--preset", 0, CLI_CHOICE, "NAME", V(preset), 0, 0, presets, "preset", "x264 preset, ultrafast ... veryslow (default veryfast; h264 only)" },
+  { "--jobs", 'j', CLI_WHOLE, "N", V(jobs), 1, 16, NULL, "the number of parallel scenarios", "render N scenarios in parallel (default 1)" },
+  { "--compare", 0, CLI_FLAG, NULL, V(compare), 0, 0, NULL, NULL, "all the scenarios in one video, DIR/compare/compare.mp4, each aircraft\nin its colour (2 to 6 scenarios; the first one's [render] settings)" },
+  { "--acmi", 0, CLI_FLAG, NULL, V(acmi), 0, 0, NULL, NULL, "also write DIR/NAME/NAME.acmi for Tacview, at the frame times\n(needs the scenario's [location]: latitude, longitude, heading)" },
+  { "--assets", 0, CLI_TEXT, "DIR", V(assets), 0, 0, NULL, NULL, "look for aircraft files in DIR/aircraft/ first" },
+  { "--quiet", 'q', CLI_FLAG, NULL, V(quiet), 0, 0, NULL, NULL, "no progress line" },
+  { "--verbose", 'v', CLI_FLAG, NULL, V(verbose), 0, 0, NULL, NULL, "report the GL renderer and version" },
+};
+#undef V
+
+const cli_command cli_run_command = {
+  "run", "SCENARIO...", 1, MAX_SCENARIOS,
+  "Simulates each scenario, renders it to PNG frames and assembles them into a video:\n"
+  "  DIR/NAME/trajectory.csv, DIR/NAME/summary.json, DIR/NAME/frames/frame_000000.png ...,\n"
+  "  DIR/NAME/NAME.mp4 (H.264, yuv420p, BT.709, +faststart; made by the ffmpeg tool)",
+  options, (int)(sizeof options / sizeof options[0]),
+  "Frames: (end - start) x fps + 1, the first at the start time. Command-line values override the\n"
+  "scenario's [render] section, through the same checks. Everything, and whether ffmpeg is there\n"
+  "($TAXISIM_FFMPEG, then PATH), is checked before anything is written. A run first removes what\n"
+  "an earlier run made in DIR/NAME/. Video needs an even width and height.\n"
+  "Exit status: 0 ok, 1 runtime failure (one scenario or more), 2 bad usage or bad input,\n"
+  "130/143 interrupted (the PNG frames written so far are kept, the video removed)."
+};
+
+static int usage_error(const char *fmt, const char *a, const char *b)
 {
-  printf("usage: taxisim run SCENARIO... [options]\n"
-         "\n"
-         "Simulates each scenario, renders it to PNG frames and assembles them into a video:\n"
-         "  DIR/NAME/trajectory.csv, DIR/NAME/summary.json, DIR/NAME/frames/frame_000000.png ...,\n"
-         "  DIR/NAME/NAME.mp4 (H.264, yuv420p, BT.709, +faststart; made by the ffmpeg tool)\n"
-         "\n"
-         "  -o DIR            output folder (default out)\n"
-         "  --width W         frame width in pixels, 16-7680 ([render] width, default 1280)\n"
-         "  --height H        frame height in pixels, 16-7680 (default 720)\n"
-         "  --fps F           frames per second, 1-240 (default 30)\n"
-         "  --camera NAME     follow (heading up), follow_north or overview (default follow)\n"
-         "  --view-width M    metres across the frame for the follow cameras (default 120)\n"
-         "  --start T         first frame at T seconds (default 0)\n"
-         "  --speed S         playback speed: 0.5 = slow motion, twice the frames (default 1)\n"
-         "  --units NAME      display units: si (m/s, m; default) or aviation (kt, ft); the CSV stays SI\n"
-         "  --charts LIST     strip charts, e.g. vx,vy,r,psi,delta,alpha_n (also alpha_l, alpha_r)\n"
-         "  --title-card S    the scenario's set-up over the first S seconds of video (default 2, 0 = none)\n"
-         "  --end-card S      the summary figures over the last S seconds of video (default 0 = none)\n"
-         "  --end T           last frame at or before T seconds (default: the duration)\n"
-         "  --png-level N     zlib level 0-9: 0-2 fastest, 9 smallest (default 1)\n"
-         "  --msaa N          multisampling, 0 or up to the GL limit (default 0: shader anti-aliasing)\n"
-         "  --backend NAME    osmesa or egl (default osmesa, or $TAXISIM_GL_BACKEND)\n"
-         "  --threads N       PNG encoder threads (default: the number of CPUs)\n"
-         "  --no-video        no video\n"
-         "  --no-frames       no PNG files: frames go straight to ffmpeg (the fast path)\n"
-         "  --codec NAME      h264 (MP4, default) or vp9 (WebM)\n"
-         "  --crf N           quality, lower is better: h264 0-51 (default 20), vp9 0-63 (default 32)\n"
-         "  --preset NAME     x264 preset, ultrafast ... veryslow (default veryfast)\n"
-         "  -j N              render N scenarios in parallel (default 1)\n"
-         "  --compare         all the scenarios in one video, DIR/compare/compare.mp4, each aircraft\n"
-         "                    in its colour (2 to 6 scenarios; the first one's [render] settings)\n"
-         "  --acmi            also write DIR/NAME/NAME.acmi for Tacview, at the frame times\n"
-         "                    (needs the scenario's [location]: latitude, longitude, heading)\n"
-         "  --assets DIR      look for aircraft files in DIR/aircraft/ first\n"
-         "  --quiet           no progress line\n"
-         "  --verbose         report the GL renderer and version\n"
-         "\n"
-         "Frames: (end - start) x fps + 1, the first at the start time. Command-line values\n"
-         "override the scenario's [render] section. Settings are checked, and ffmpeg looked for\n"
-         "($TAXISIM_FFMPEG, then PATH), before anything is written. Video needs even sizes.\n"
-         "Exit status: 0 ok, 1 runtime failure (one scenario or more), 2 bad usage or bad\n"
-         "input, 130/143 interrupted (the PNG frames written so far are kept, the video removed).\n");
+  fprintf(stderr, "taxisim run: ");
+  fprintf(stderr, fmt, a, b);
+  fprintf(stderr, "\n");
+  return -1;
 }
 
-typedef struct run_args {
-  const char *scenario[MAX_SCENARIOS];
-  int nscenarios;
-  const char *out, *assets, *camera, *backend, *codec, *preset, *units, *charts;
-  double width, height, fps, view_width, start, end, png_level, msaa, threads, crf, jobs, speed, title_card, end_card;
-  int quiet, verbose, no_video, no_frames, acmi, compare;
-  tso_codec video_codec;
-  char ffmpeg[4096];
-} run_args;
-
-static int parse_number(const char *opt, const char *s, double *out)
+/* Options that cannot apply together: refused, never silently ignored. */
+static int check_combinations(const run_values *v, int nscenarios)
 {
-  char *end = NULL;
-  errno = 0;
-  double v = strtod(s, &end);
-  if (end == s || *end != '\0' || errno == ERANGE || !isfinite(v)) {
-    fprintf(stderr, "taxisim run: %s %s: not a number\n", opt, s);
+  if (v->compare && (nscenarios < 2 || nscenarios > TSP_MAX_CASES)) {
+    fprintf(stderr, "taxisim run: --compare takes 2 to %d scenarios (%d given)\n", TSP_MAX_CASES, nscenarios);
     return -1;
   }
-  *out = v;
-  return 0;
-}
-
-/* "vx,vy,r" -> channels; -1 with a message naming the bad one and the choices */
-static int parse_charts(const char *list, tsv_channel *out, int *n)
-{
-  char buf[256];
-  snprintf(buf, sizeof buf, "%s", list);
-  int k = 0;
-  for (char *save = NULL, *tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
-    const int c = tsv_channel_from_name(tok);
-    if (c < 0 || k == TSV_CHART_MAX) {
-      fprintf(stderr, "taxisim run: --charts %s: %s '%s'; channels: %s (at most %d)\n", list,
-              c < 0 ? "unknown channel" : "too many charts at", tok, tsv_channel_names(), TSV_CHART_MAX);
-      return -1;
-    }
-    if (out)
-      out[k] = (tsv_channel)c;
-    k++;
-  }
-  if (k == 0) {
-    fprintf(stderr, "taxisim run: --charts needs channels: %s\n", tsv_channel_names());
+  if (v->compare && v->acmi)
+    return usage_error("--acmi writes one file per scenario: run it without --compare%s%s", "", "");
+  if (v->compare && v->set[TSC_R_CAMERA])
+    return usage_error("--camera %s: --compare frames every case with the overview camera%s", v->set[TSC_R_CAMERA], "");
+  if (v->compare && v->set[TSC_R_VIEW_WIDTH])
+    return usage_error("--view-width %s: --compare frames every case with the overview camera%s",
+                       v->set[TSC_R_VIEW_WIDTH], "");
+  if (v->compare && !isnan(v->jobs))
+    return usage_error("-j: --compare renders one video of all the scenarios; drop -j%s%s", "", "");
+  if (v->compare && !isnan(v->end_card) && v->end_card > 0)
+    return usage_error("--end-card: the end card shows one run's figures; --compare has none%s%s", "", "");
+  const char *video_opt = v->codec >= 0 ? "--codec" : !isnan(v->crf) ? "--crf" : v->preset >= 0 ? "--preset" : NULL;
+  if (v->no_video && video_opt)
+    return usage_error("%s applies to the video, and --no-video makes none%s", video_opt, "");
+  if (v->no_frames && (!isnan(v->png_level) || !isnan(v->threads)))
+    return usage_error("%s applies to the PNG frames, and --no-frames makes none%s",
+                       !isnan(v->png_level) ? "--png-level" : "--threads", "");
+  if (v->preset >= 0 && v->codec == TSO_CODEC_VP9)
+    return usage_error("--preset %s is an x264 preset; the vp9 encoder has none%s", presets[v->preset], "");
+  const int crf_max = v->codec == TSO_CODEC_VP9 ? 63 : 51;
+  if (!isnan(v->crf) && v->crf > crf_max) {
+    fprintf(stderr, "taxisim run: --crf %g: the %s quality must be a whole number from 0 to %d\n", v->crf,
+            v->codec == TSO_CODEC_VP9 ? "vp9" : "h264", crf_max);
     return -1;
   }
-  if (n)
-    *n = k;
-  return 0;
-}
-
-static int parse_args(int argc, char **argv, run_args *a)
-{
-  memset(a, 0, sizeof *a);
-  a->out = "out";
-  a->width = a->height = a->fps = a->view_width = a->start = a->end = a->png_level = a->msaa = a->threads = NAN;
-  a->crf = a->jobs = a->speed = a->title_card = a->end_card = NAN;
-  for (int i = 1; i < argc; i++) {
-    const char *o = argv[i];
-    const char **str = NULL;
-    double *num = NULL;
-    if (strcmp(o, "-o") == 0 || strcmp(o, "--output") == 0) str = &a->out;
-    else if (strcmp(o, "--assets") == 0) str = &a->assets;
-    else if (strcmp(o, "--camera") == 0) str = &a->camera;
-    else if (strcmp(o, "--backend") == 0) str = &a->backend;
-    else if (strcmp(o, "--codec") == 0) str = &a->codec;
-    else if (strcmp(o, "--preset") == 0) str = &a->preset;
-    else if (strcmp(o, "--units") == 0) str = &a->units;
-    else if (strcmp(o, "--charts") == 0) str = &a->charts;
-    else if (strcmp(o, "--crf") == 0) num = &a->crf;
-    else if (strcmp(o, "--speed") == 0) num = &a->speed;
-    else if (strcmp(o, "--title-card") == 0) num = &a->title_card;
-    else if (strcmp(o, "--end-card") == 0) num = &a->end_card;
-    else if (strcmp(o, "-j") == 0 || strcmp(o, "--jobs") == 0) num = &a->jobs;
-    else if (strcmp(o, "--no-video") == 0) { a->no_video = 1; continue; }
-    else if (strcmp(o, "--no-frames") == 0) { a->no_frames = 1; continue; }
-    else if (strcmp(o, "--acmi") == 0) { a->acmi = 1; continue; }
-    else if (strcmp(o, "--compare") == 0) { a->compare = 1; continue; }
-    else if (strcmp(o, "--width") == 0) num = &a->width;
-    else if (strcmp(o, "--height") == 0) num = &a->height;
-    else if (strcmp(o, "--fps") == 0) num = &a->fps;
-    else if (strcmp(o, "--view-width") == 0) num = &a->view_width;
-    else if (strcmp(o, "--start") == 0) num = &a->start;
-    else if (strcmp(o, "--end") == 0) num = &a->end;
-    else if (strcmp(o, "--png-level") == 0) num = &a->png_level;
-    else if (strcmp(o, "--msaa") == 0) num = &a->msaa;
-    else if (strcmp(o, "--threads") == 0) num = &a->threads;
-    else if (strcmp(o, "--quiet") == 0 || strcmp(o, "-q") == 0) { a->quiet = 1; continue; }
-    else if (strcmp(o, "--verbose") == 0 || strcmp(o, "-v") == 0) { a->verbose = 1; continue; }
-    else if (strcmp(o, "-h") == 0 || strcmp(o, "--help") == 0) { cli_run_help(); exit(CLI_OK); }
-    else if (o[0] == '-' && o[1] != '\0') {
-      fprintf(stderr, "taxisim run: unknown option '%s'; see 'taxisim help run'\n", o);
-      return -1;
-    } else {
-      if (a->nscenarios == MAX_SCENARIOS) {
-        fprintf(stderr, "taxisim run: at most %d scenarios at a time\n", MAX_SCENARIOS);
-        return -1;
-      }
-      a->scenario[a->nscenarios++] = o;
-      continue;
-    }
-    if (i + 1 >= argc) {
-      fprintf(stderr, "taxisim run: option '%s' needs a value\n", o);
-      return -1;
-    }
-    const char *v = argv[++i];
-    if (str)
-      *str = v;
-    else if (parse_number(o, v, num) != 0)
-      return -1;
-  }
-  if (a->nscenarios == 0) {
-    fprintf(stderr, "usage: taxisim run SCENARIO... [-o DIR] [--width W --height H --fps F] [--camera NAME]\n");
-    return -1;
-  }
-  if (a->units && strcmp(a->units, "si") != 0 && strcmp(a->units, "aviation") != 0) {
-    fprintf(stderr, "taxisim run: --units %s: unknown units; use si (m/s, m) or aviation (kt, ft)\n", a->units);
-    return -1;
-  }
-  if (a->charts && parse_charts(a->charts, NULL, NULL) != 0)
-    return -1;
-  if (a->compare && (a->nscenarios < 2 || a->nscenarios > TSV_CHART_CASES)) {
-    fprintf(stderr, "taxisim run: --compare takes 2 to %d scenarios (%d given)\n", TSV_CHART_CASES, a->nscenarios);
-    return -1;
-  }
-  if (a->compare && a->acmi) {
-    fprintf(stderr, "taxisim run: --acmi writes one file per scenario: run it without --compare\n");
-    return -1;
-  }
-  a->video_codec = TSO_CODEC_H264;
-  if (a->codec) {
-    if (strcmp(a->codec, "vp9") == 0)
-      a->video_codec = TSO_CODEC_VP9;
-    else if (strcmp(a->codec, "h264") != 0) {
-      fprintf(stderr, "taxisim run: --codec %s: unknown codec; use h264 or vp9\n", a->codec);
-      return -1;
-    }
-  }
-  static const char *const presets[] = { "ultrafast", "superfast", "veryfast", "faster", "fast", "medium",
-                                          "slow", "slower", "veryslow", NULL };
-  if (a->preset) {
-    int known = 0;
-    for (int i = 0; presets[i]; i++)
-      known |= strcmp(a->preset, presets[i]) == 0;
-    if (!known) {
-      fprintf(stderr, "taxisim run: --preset %s: unknown preset; use ultrafast, superfast, veryfast, faster, fast, "
-                      "medium, slow, slower or veryslow\n", a->preset);
-      return -1;
-    }
-  }
-  const int crf_max = a->video_codec == TSO_CODEC_VP9 ? 63 : 51;
-  if (!isnan(a->crf) && (a->crf != floor(a->crf) || a->crf < 0 || a->crf > crf_max)) {
-    fprintf(stderr, "taxisim run: --crf %g: the %s quality must be a whole number from 0 to %d\n", a->crf,
-            a->video_codec == TSO_CODEC_VP9 ? "vp9" : "h264", crf_max);
-    return -1;
-  }
-  if ((!isnan(a->title_card) && (a->title_card < 0 || a->title_card > 60))
-      || (!isnan(a->end_card) && (a->end_card < 0 || a->end_card > 60))) {
-    fprintf(stderr, "taxisim run: --title-card and --end-card take 0 (none) to 60 seconds of video\n");
-    return -1;
-  }
-  if (!isnan(a->speed) && (a->speed < 0.05 || a->speed > 20)) {
-    fprintf(stderr, "taxisim run: --speed %g: the playback speed must be from 0.05 (slow motion) to 20\n", a->speed);
-    return -1;
-  }
-  if (!isnan(a->jobs) && (a->jobs != floor(a->jobs) || a->jobs < 1 || a->jobs > 16)) {
-    fprintf(stderr, "taxisim run: -j %g: the number of parallel scenarios must be from 1 to 16\n", a->jobs);
+  struct stat st;
+  if (v->assets && (stat(v->assets, &st) != 0 || !S_ISDIR(st.st_mode))) {
+    fprintf(stderr, "taxisim run: --assets %s: %s\n", v->assets,
+            errno == ENOENT ? "no such folder" : "not a folder");
     return -1;
   }
   return 0;
 }
 
-/* Frames of a run: from start to end of simulated time, fps video frames per second of playback,
- * playback `speed` times the simulated time. Frame k shows t = start + k speed / fps. */
-static double run_speed(const run_args *a) { return isnan(a->speed) ? 1.0 : a->speed; }
-static double run_start(const run_args *a) { return isnan(a->start) ? 0.0 : a->start; }
-static double run_end(const run_args *a, const tsc_scenario *sc) { return isnan(a->end) ? sc->model.duration : a->end; }
-static double frame_count(const run_args *a, const tsc_scenario *sc)
+/* Where a [render] setting came from, for messages: "FILE:LINE: [render] key" or "--option". */
+static void origin(const tsc_scenario *sc, const char *path, tsc_render_key k, char *buf, size_t cap)
 {
-  return floor((run_end(a, sc) - run_start(a)) / run_speed(a) * sc->render.fps + 1e-9) + 1;
-}
-static double frame_time(const run_args *a, const tsc_scenario *sc, long k)
-{
-  return run_start(a) + (double)k * run_speed(a) / sc->render.fps;
-}
-
-/* Applies command-line overrides and checks them with the same limits as the scenario file. */
-static int check_int(const char *opt, double v, double lo, double hi, const char *what)
-{
-  if (isnan(v))
-    return 0;
-  if (v != floor(v) || v < lo || v > hi) {
-    fprintf(stderr, "taxisim run: %s %g: %s must be a whole number from %g to %g\n", opt, v, what, lo, hi);
-    return -1;
-  }
-  return 0;
+  static const char *const flag[TSC_R_COUNT] = { "--width", "--height", "--fps", "--camera", "--view-width", NULL,
+                                                 NULL, NULL, NULL, "--charts" };
+  const int line = sc->render.line[k];
+  if (line < 0)
+    snprintf(buf, cap, "%s", flag[k] ? flag[k] : tsc_render_keys[k]);
+  else if (line > 0)
+    snprintf(buf, cap, "%s:%d: [render] %s", path, line, tsc_render_keys[k]);
+  else
+    snprintf(buf, cap, "the default %s", tsc_render_keys[k]);
 }
 
-static int apply_overrides(const run_args *a, const char *path, tsc_scenario *sc)
+/* The command line's settings applied to one scenario, through the scenario's own validators;
+ * then what must hold for this run. */
+static int apply_overrides(const run_values *v, const tsp_run_options *o, const char *path, tsc_scenario *sc)
 {
   tsc_render *r = &sc->render;
-  if (check_int("--width", a->width, TSC_RENDER_MIN_SIZE, TSC_RENDER_MAX_SIZE, "the frame width in pixels") != 0
-      || check_int("--height", a->height, TSC_RENDER_MIN_SIZE, TSC_RENDER_MAX_SIZE, "the frame height in pixels") != 0
-      || check_int("--png-level", a->png_level, 0, 9, "the PNG level") != 0
-      || check_int("--msaa", a->msaa, 0, 16, "the sample count") != 0
-      || check_int("--threads", a->threads, 1, 64, "the encoder thread count") != 0)
-    return -1;
-  if (!isnan(a->width)) r->width = (int)a->width;
-  if (!isnan(a->height)) r->height = (int)a->height;
-  if (!isnan(a->fps)) {
-    if (a->fps < TSC_RENDER_MIN_FPS || a->fps > TSC_RENDER_MAX_FPS) {
-      fprintf(stderr, "taxisim run: --fps %g: frames per second must be from 1 to 240\n", a->fps);
+  static const char *const flag[TSC_R_COUNT] = { "--width", "--height", "--fps", "--camera", "--view-width", NULL,
+                                                 NULL, NULL, NULL, "--charts" };
+  char why[600], where[1200];
+  for (int k = 0; k < TSC_R_COUNT; k++) {
+    if (!v->set[k])
+      continue;
+    if (tsc_render_set(r, (tsc_render_key)k, v->set[k], why, sizeof why) != 0) {
+      fprintf(stderr, "taxisim run: %s %s: %s\n", flag[k], v->set[k], why);
       return -1;
     }
-    r->fps = a->fps;
+    r->line[k] = -1;
   }
-  if (!isnan(a->view_width)) {
-    if (a->view_width < 10 || a->view_width > 5000) {
-      fprintf(stderr, "taxisim run: --view-width %g: the view width must be from 10 to 5000 m\n", a->view_width);
-      return -1;
-    }
-    r->view_width = a->view_width;
-  }
-  if (a->camera) {
-    int c = tsc_camera_from_name(a->camera);
-    if (c < 0) {
-      fprintf(stderr, "taxisim run: --camera %s: unknown camera; use follow, follow_north or overview\n", a->camera);
-      return -1;
-    }
-    r->camera = (tsc_camera)c;
-  }
-  if ((long)r->width * r->height > TSC_RENDER_MAX_PIXELS) {
-    fprintf(stderr, "taxisim run: %s: %dx%d: a frame may have at most %ld pixels (7680x4320)\n", sc->name, r->width,
-            r->height, TSC_RENDER_MAX_PIXELS);
+  if (v->compare)
+    r->camera = TS_CAMERA_OVERVIEW;
+  if (v->set[TSC_R_VIEW_WIDTH] && r->camera == TS_CAMERA_OVERVIEW) {
+    origin(sc, path, TSC_R_CAMERA, where, sizeof where);
+    fprintf(stderr, "taxisim run: --view-width %s: the overview camera (%s) frames the whole run; the view width "
+                    "applies to the follow cameras\n", v->set[TSC_R_VIEW_WIDTH], where);
     return -1;
   }
-  if (!a->charts && r->charts[0] && parse_charts(r->charts, NULL, NULL) != 0) {
-    fprintf(stderr, "taxisim: %s:%d: [render] charts = %s: see the channels above\n", path, r->charts_line, r->charts);
-    return -1;
-  }
-  if (!a->no_video && (r->width % 2 || r->height % 2)) {
-    fprintf(stderr, "taxisim run: %s: %dx%d: the video needs an even width and height (yuv420p); choose an even "
-                    "size or use --no-video\n", sc->name, r->width, r->height);
-    return -1;
-  }
+  const tsp_timeline tl = tsp_run_timeline(sc, o);
   const double dur = sc->model.duration;
-  const double start = isnan(a->start) ? 0.0 : a->start, end = isnan(a->end) ? dur : a->end;
-  if (start < 0 || start > dur || end < start || end > dur) {
-    fprintf(stderr, "taxisim run: %s: --start %g --end %g: need 0 <= start <= end <= %g s (the duration)\n",
-            sc->name, start, end, dur);
+  if (tl.start < 0 || tl.start > dur || tl.end < tl.start || tl.end > dur) {
+    fprintf(stderr, "taxisim run: %s: --start %g --end %g: need 0 <= start <= end <= %g s (the duration)\n", path,
+            tl.start, tl.end, dur);
     return -1;
   }
-  if (a->acmi && !sc->has_location) {
+  tsc_render_key blame;
+  if (tsc_render_check(r, (double)tsp_timeline_frames(&tl), why, sizeof why, &blame) != 0) {
+    origin(sc, path, blame, where, sizeof where);
+    fprintf(stderr, "taxisim run: %s: %s (%s)\n", path, why, where);
+    return -1;
+  }
+  if (!v->no_video && (r->width % 2 || r->height % 2)) {
+    origin(sc, path, r->width % 2 ? TSC_R_WIDTH : TSC_R_HEIGHT, where, sizeof where);
+    fprintf(stderr, "taxisim run: %s: %dx%d (%s): the video needs an even width and height (yuv420p); choose an "
+                    "even size or use --no-video\n", path, r->width, r->height, where);
+    return -1;
+  }
+  if (v->acmi && !sc->has_location) {
     fprintf(stderr, "taxisim run: %s: --acmi needs a [location] section in the scenario (latitude, longitude, heading "
-                    "of its X axis in degrees; docs/scenarios.md)\n", sc->name);
-    return -1;
-  }
-  const double frames = frame_count(a, sc);
-  if (frames > TSC_RENDER_MAX_FRAMES) {
-    fprintf(stderr, "taxisim run: %s: %.0f frames (%g s at %g frames/s, speed %g); at most %ld: lower --fps or use "
-                    "--start/--end\n", sc->name, frames, end - start, r->fps, run_speed(a), TSC_RENDER_MAX_FRAMES);
+                    "of its X axis in degrees; docs/scenarios.md)\n", path);
     return -1;
   }
   return 0;
 }
 
-/* mkdir -p for one or two levels under an existing root */
-static int make_dir(const char *path, char *err, size_t cap)
-{
-  char buf[4096];
-  snprintf(buf, sizeof buf, "%s", path);
-  for (char *p = buf + 1; *p; p++)
-    if (*p == '/') {
-      *p = '\0';
-      if (mkdir(buf, 0777) != 0 && errno != EEXIST) {
-        snprintf(err, cap, "%s: cannot create the folder: %s", buf, strerror(errno));
-        return -1;
-      }
-      *p = '/';
-    }
-  if (mkdir(buf, 0777) != 0 && errno != EEXIST) {
-    snprintf(err, cap, "%s: cannot create the folder: %s", buf, strerror(errno));
-    return -1;
-  }
-  return 0;
-}
-
-/* frame_NNNNNN.png, or the temporary of one (.frame_NNNNNN.png.tmp.XXXXXX) */
-static int is_frame_file(const char *n)
-{
-  const char *p = n[0] == '.' ? n + 1 : n;
-  if (strncmp(p, "frame_", 6) != 0)
-    return 0;
-  p += 6;
-  const size_t digits = strspn(p, "0123456789");
-  if (digits < 6 || strncmp(p + digits, ".png", 4) != 0)
-    return 0;
-  return n[0] == '.' ? strncmp(p + digits + 4, ".tmp.", 5) == 0 : p[digits + 4] == '\0';
-}
-
-/* What an earlier run left in dir (frames, videos of either codec, the ACMI file, ffmpeg's log,
- * partial videos): it would stand beside this run's outputs as if it were theirs. Files that
- * taxisim never makes are left alone. */
-static void remove_earlier_outputs(const char *dir, const char *name)
-{
-  static const char *const made[] = { "%s/%s.mp4", "%s/%s.webm", "%s/%s.acmi", "%s/.%s.mp4.partial",
-                                      "%s/.%s.webm.partial", NULL };
-  char path[4720];
-  for (int i = 0; made[i]; i++) {
-    snprintf(path, sizeof path, made[i], dir, name);
-    unlink(path);
-  }
-  snprintf(path, sizeof path, "%s/ffmpeg.log", dir);
-  unlink(path);
-  char frames[4400];
-  snprintf(frames, sizeof frames, "%s/frames", dir);
-  DIR *d = opendir(frames);
-  if (!d)
-    return;
-  struct dirent *e;
-  while ((e = readdir(d)))
-    if (is_frame_file(e->d_name)) {
-      snprintf(path, sizeof path, "%s/%s", frames, e->d_name);
-      unlink(path);
-    }
-  closedir(d);
-  rmdir(frames); /* only if nothing else is in it */
-}
-
-/* The trajectory and summary of an earlier run, when this run could not write its own. */
-static void remove_earlier_results(const char *dir)
-{
-  char path[4608];
-  snprintf(path, sizeof path, "%s/trajectory.csv", dir);
-  unlink(path);
-  snprintf(path, sizeof path, "%s/summary.json", dir);
-  unlink(path);
-}
-
-/* dir/name into buf; -1 (with a message) when it does not fit */
-static int join_path(char *buf, size_t cap, const char *dir, const char *name, char *err, size_t ecap)
-{
-  int n = snprintf(buf, cap, "%s/%s", dir, name);
-  if (n < 0 || (size_t)n >= cap) {
-    snprintf(err, ecap, "%.200s...: path too long", dir);
-    return -1;
-  }
-  return 0;
-}
-
-static double now_s(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-static int write_text_file(const char *path, const char *text, char *err, size_t cap)
-{
-  tso_file f;
-  if (tso_file_open(&f, path, err, cap) != 0)
-    return -1;
-  if (fputs(text, f.f) < 0) {
-    const int saved = errno;
-    tso_file_abort(&f);
-    snprintf(err, cap, "%s: write failed: %s", path, strerror(saved));
-    return -1;
-  }
-  return tso_file_commit(&f, err, cap);
-}
-
-/* Simulates into tr, writing the CSV and summary as it goes. */
-static int simulate(const tsc_scenario *sc, const char *dir, ts_trajectory *tr, ts_stats *stats, char *err, size_t cap)
-{
-  char path[4200];
-  ts_sim sim;
-  if (ts_sim_init(&sim, &sc->model) != 0) {
-    snprintf(err, cap, "cannot allocate the integrator");
-    return -1;
-  }
-  tso_file csv;
-  if (join_path(path, sizeof path, dir, "trajectory.csv", err, cap) != 0 || tso_file_open(&csv, path, err, cap) != 0) {
-    ts_sim_free(&sim);
-    return -1;
-  }
-  ts_stats st;
-  ts_stats_init(&st);
-  int io = tso_csv_header(csv.f), rc = 0, io_errno = io < 0 ? errno : 0;
-  ts_sample smp;
-  ts_sim_status s;
-  while ((s = ts_sim_next(&sim, &smp)) == TS_SIM_SAMPLE && io >= 0) {
-    ts_stats_add(&st, &smp);
-    io = tso_csv_row(csv.f, &smp);
-    if (io < 0)
-      io_errno = errno;
-    if (ts_trajectory_push(tr, &smp) != 0) {
-      snprintf(err, cap, "out of memory holding the trajectory");
-      rc = -1;
-      break;
-    }
-  }
-  if (rc == 0 && s == TS_SIM_ERROR) {
-    snprintf(err, cap, "integration failed at t = %.3f s: %s", sim.state.t, ts_sim_error(&sim));
-    rc = -1;
-  }
-  if (rc == 0 && io < 0) {
-    snprintf(err, cap, "%s: write failed: %s", path, strerror(io_errno));
-    rc = -1;
-  }
-  ts_sim_free(&sim);
-  if (rc != 0) {
-    tso_file_abort(&csv);
-    return -1;
-  }
-  if (tso_file_commit(&csv, err, cap) != 0)
-    return -1;
-  *stats = st;
-  char *json = tso_summary_json(sc, &st);
-  if (!json) {
-    snprintf(err, cap, "out of memory writing the summary");
-    return -1;
-  }
-  rc = join_path(path, sizeof path, dir, "summary.json", err, cap);
-  if (rc == 0)
-    rc = write_text_file(path, json, err, cap);
-  free(json);
-  return rc;
-}
+typedef struct progress_state {
+  const char *name;
+  int show, verbose;
+} progress_state;
 
 /* rendered / total, then what each output has written; the slowest output sets the pace */
-static void progress(const char *name, long rendered, long png, long video, long total, int with_png, int with_video,
-                     double t0, int final)
+static void show_progress(void *user, const tsp_progress *p)
 {
-  const long done = with_png && with_video ? (png < video ? png : video) : with_png ? png : with_video ? video : rendered;
-  const double dt = now_s() - t0;
-  const double fps = dt > 0 ? done / dt : 0.0;
-  const double left = fps > 0 ? (total - done) / fps : 0.0;
-  char outs[64] = "";
-  if (with_png)
-    snprintf(outs, sizeof outs, ", %ld PNG", png);
-  if (with_video)
-    snprintf(outs + strlen(outs), sizeof outs - strlen(outs), ", %ld video", video);
-  fprintf(stderr, "\r%s: rendered %ld/%ld%s  %.1f frames/s  %.0f s left   %s", name, rendered, total, outs, fps, left,
-          final ? "\n" : "");
+  progress_state *ps = user;
+  if (!ps->show)
+    return;
+  long slowest = p->nsinks ? p->done[0] : p->rendered;
+  char outs[160] = "";
+  for (int i = 0; i < p->nsinks; i++) {
+    if (p->done[i] < slowest)
+      slowest = p->done[i];
+    const size_t n = strlen(outs);
+    snprintf(outs + n, sizeof outs - n, ", %ld %s", p->done[i], p->sink_name[i]);
+  }
+  const double fps = p->elapsed_s > 0 ? slowest / p->elapsed_s : 0.0;
+  const double left = fps > 0 ? (p->total - slowest) / fps : 0.0;
+  fprintf(stderr, "\r%s: rendered %ld/%ld%s  %.1f frames/s  %.0f s left   %s", ps->name, p->rendered, p->total, outs,
+          fps, left, p->final ? "\n" : "");
   fflush(stderr);
 }
 
-/* The title card: the scenario's set-up. */
-static int title_lines(const tsc_scenario *sc, char (*l)[96])
+static void show_info(void *user, const char *gl)
 {
-  const ts_model *m = &sc->model;
-  int n = 0;
-  snprintf(l[n++], 96, "%.60s", sc->name);
-  if (sc->description[0])
-    snprintf(l[n++], 96, "%.90s", sc->description);
-  snprintf(l[n++], 96, "%.50s, %.40s", sc->aircraft.name, sc->aircraft.engine);
-  snprintf(l[n++], 96, "mass %.0f kg   CG %.1f %% MAC   flaps %s", m->mass, 100 * m->cg,
-           m->flaps == TS_FLAPS_CONF1F ? "1+F" : "clean");
-  const ts_schedule *tl = &m->ctl.throttle_left, *trr = &m->ctl.throttle_right;
-  if (tl->n == 1 && trr->n == 1)
-    snprintf(l[n++], 96, "thrust %.1f %% left, %.1f %% right (of maximum)", 100 * tl->v[0], 100 * trr->v[0]);
-  else
-    snprintf(l[n++], 96, "thrust: a schedule (%d and %d points)", tl->n, trr->n);
-  char steer[96] = "steering (s:deg)";
-  for (int i = 0; i < m->ctl.steering.n; i++) {
-    char pt[32];
-    snprintf(pt, sizeof pt, "%s %g:%g", i ? "," : "", m->ctl.steering.t[i], m->ctl.steering.v[i] * 180.0 / TS_PI);
-    if (strlen(steer) + strlen(pt) + 4 >= sizeof steer) {
-      strcat(steer, " ...");
-      break;
-    }
-    strcat(steer, pt);
-  }
-  snprintf(l[n++], 96, "%s", steer);
-  snprintf(l[n++], 96, "from %.1f m/s, %g s", m->initial.vx, m->duration);
-  return n;
+  progress_state *ps = user;
+  if (ps->verbose)
+    fprintf(stderr, "taxisim: %s%sOpenGL %s\n", ps->name ? ps->name : "", ps->name ? ": " : "", gl);
 }
 
-/* The end card: the run's key figures. */
-static int end_lines(const ts_stats *st, char (*l)[96])
+static int interrupted(void *user)
 {
-  const double d = 180.0 / TS_PI;
-  const ts_state *s = &st->last.s;
-  int n = 0;
-  snprintf(l[n++], 96, "summary");
-  snprintf(l[n++], 96, "peak yaw rate %.2f deg/s   peak |Vy| %.3f m/s", st->peak_r * d, st->peak_vy);
-  snprintf(l[n++], 96, "peak heading change %.1f deg", st->peak_psi * d);
-  snprintf(l[n++], 96, "slip peaks: nose %.1f, left %.1f, right %.1f deg", st->peak_alpha[0] * d,
-           st->peak_alpha[1] * d, st->peak_alpha[2] * d);
-  snprintf(l[n++], 96, "at %.1f s: x %.1f m, y %.1f m, heading %.1f deg, Vx %.2f m/s", s->t, s->x, s->y, s->psi * d,
-           s->vx);
-  if (st->t_stop >= 0)
-    snprintf(l[n++], 96, "came to rest at %.1f s", st->t_stop);
-  return n;
+  (void)user;
+  return cli_interrupted();
 }
 
-/* The cases of a --compare run, for render(). */
-typedef struct compare_set {
-  int n;
-  const ts_trajectory *traj[TSV_CHART_CASES];
-  const ts_model *model[TSV_CHART_CASES];
-  const ts_outline *outline[TSV_CHART_CASES];
-  const char *name[TSV_CHART_CASES];
-} compare_set;
-
-static int render(const run_args *a, const tsc_scenario *sc, const ts_outline *outline, const ts_trajectory *tr,
-                  const ts_stats *stats, const compare_set *cmp, const char *dir, tsr_backend backend, char *err,
-                  size_t cap)
+static void say_done(const tsp_run_options *o, const run_values *v, const tsc_scenario *sc)
 {
-  const tsc_render *rs = &sc->render;
-  char frames_dir[4200];
-  const int with_png = !a->no_frames, with_video = !a->no_video;
-  if (join_path(frames_dir, sizeof frames_dir, dir, "frames", err, cap) != 0)
-    return -1;
-  if (with_png && make_dir(frames_dir, err, cap) != 0)
-    return -1;
-
-  tsr_options ro = { rs->width, rs->height, backend, isnan(a->msaa) ? 0 : (int)a->msaa, 0 };
-  tsr_renderer *r = tsr_renderer_create(&ro, err, cap);
-  if (!r)
-    return -1;
-  if (a->verbose)
-    fprintf(stderr, "taxisim: %s: OpenGL %s\n", sc->name, tsr_renderer_info(r));
-
-  tsv_view view = cli_view_of(sc, rs->width, rs->height);
-  view.speed = run_speed(a);
-  view.aviation_units = a->units && strcmp(a->units, "aviation") == 0;
-  const char *charts = a->charts ? a->charts : rs->charts[0] ? rs->charts : NULL;
-  if (charts) {
-    parse_charts(charts, view.charts, &view.ncharts);
-    view.chart_t0 = run_start(a);
-    view.chart_t1 = run_end(a, sc);
-  }
-  char title[8][96], ending[8][96];
-  const double title_s = isnan(a->title_card) ? 2.0 : a->title_card, end_s = isnan(a->end_card) ? 0.0 : a->end_card;
-  if (cmp) {
-    view.ncompare = cmp->n;
-    view.compare_traj = cmp->traj;
-    view.compare_model = cmp->model;
-    view.compare_outline = cmp->outline;
-    view.compare_name = cmp->name;
-  }
-  if (title_s > 0 && cmp) {
-    view.ntitle = 0;
-    snprintf(title[view.ntitle++], 96, "compare: %d cases", cmp->n);
-    for (int j = 0; j < cmp->n && view.ntitle < 8; j++)
-      snprintf(title[view.ntitle++], 96, "%.40s: %.0f kg, CG %.1f %% MAC", cmp->name[j], cmp->model[j]->mass,
-               100 * cmp->model[j]->cg);
-    view.title_lines = (const char (*)[96])title;
-    view.title_until = run_start(a) + title_s * run_speed(a);
-  } else if (title_s > 0) {
-    view.ntitle = title_lines(sc, title);
-    view.title_lines = (const char (*)[96])title;
-    view.title_until = run_start(a) + title_s * run_speed(a);   /* video seconds -> simulated */
-  }
-  if (end_s > 0 && !cmp) {
-    view.nend = end_lines(stats, ending);
-    view.end_lines = (const char (*)[96])ending;
-    view.end_from = run_end(a, sc) - end_s * run_speed(a);
-  }
-  tsv_frames fb;
-  tsv_frames_init(&fb, &sc->model, outline, tr, &view);
-
-  tso_video *video = NULL;
-  if (with_video) {
-    char vpath[4400], vname[128], lpath[4400];
-    snprintf(vname, sizeof vname, "%s.%s", sc->name, a->video_codec == TSO_CODEC_VP9 ? "webm" : "mp4");
-    if (join_path(vpath, sizeof vpath, dir, vname, err, cap) != 0 || join_path(lpath, sizeof lpath, dir, "ffmpeg.log", err, cap) != 0) {
-      tsr_renderer_destroy(r);
-      return -1;
-    }
-    tso_video_options vo = { a->ffmpeg, vpath, lpath, rs->width, rs->height, rs->fps, a->video_codec,
-                             isnan(a->crf) ? -1 : (int)a->crf, a->preset, 0 };
-    video = tso_video_start(&vo, err, cap);
-    if (!video) {
-      tsr_renderer_destroy(r);
-      return -1;
-    }
-  }
-  tso_frames_options fo = { with_png ? frames_dir : NULL, sc->name, rs->width, rs->height,
-                            isnan(a->png_level) ? 1 : (int)a->png_level, isnan(a->threads) ? 0 : (int)a->threads, 0,
-                            video };
-  tso_frames *fp = tso_frames_start(&fo, err, cap);
-  if (!fp) {
-    if (video) {
-      tso_video_kill(video);
-      char verr[1200];
-      tso_video_finish(video, verr, sizeof verr);
-    }
-    tsr_renderer_destroy(r);
-    return -1;
-  }
-  err[0] = '\0';
-  const long total = (long)frame_count(a, sc);
-  const int show = !a->quiet && isatty(STDERR_FILENO);
-  tsv_scene scene;
-  tsv_scene_init(&scene);
-  int rc = 0;
-  const double t0 = now_s();
-  double last_shown = 0;
-  for (long k = 0; k < total && rc == 0; k++) {
-    if (cli_interrupted()) {
-      snprintf(err, cap, "interrupted after %ld frames", k);
-      rc = -2;
-      break;
-    }
-    const double t = frame_time(a, sc, k);
-    uint8_t *buf = tso_frames_acquire(fp);
-    if (!buf) {
-      rc = -1; /* a consumer failed; its message comes below */
-      break;
-    }
-    if (tsv_frames_build(&fb, t, &scene) != 0) {
-      snprintf(err, cap, "out of memory building frame %ld", k);
-      rc = -1;
-      break;
-    }
-    if (tsr_renderer_draw(r, &scene, buf, err, cap) != 0) {
-      rc = -1;
-      break;
-    }
-    tso_frames_submit(fp, buf, k, t);
-    if (show && now_s() - last_shown > 0.25) {
-      long png, vid;
-      last_shown = now_s();
-      tso_frames_progress(fp, &png, &vid);
-      progress(sc->name, k + 1, png, vid, total, with_png, with_video, t0, 0);
-    }
-  }
-  /* the writers always drain (ffmpeg reads until it exits), so join them first */
-  char ferr[600] = "";
-  const int frc = tso_frames_finish(fp, ferr, sizeof ferr);
-  if (frc != 0 && rc == 0)
-    rc = -1;
-  if (frc != 0 && !err[0])
-    snprintf(err, cap, "%s", ferr);
-  if (video) {
-    if (rc != 0)
-      tso_video_kill(video); /* a partial video is never kept */
-    char verr[1200];
-    const int vrc = tso_video_finish(video, verr, sizeof verr);
-    if (vrc == -1 && rc != -2) { /* ffmpeg failed by itself: its own words beat ours */
-      snprintf(err, cap, "%s", verr);
-      rc = -1;
-    }
-  }
-  if (show && rc == 0)
-    progress(sc->name, total, total, total, total, with_png, with_video, t0, 1);
-  tsv_scene_free(&scene);
-  tsr_renderer_destroy(r);
-  return rc;
+  char dir[4400], err[300];
+  if (v->quiet || tsp_run_folder(o, sc->name, dir, sizeof dir, err, sizeof err) != 0)
+    return;
+  printf("%s: %s/ (trajectory.csv, summary.json%s", sc->name, dir, v->no_frames ? "" : ", frames/");
+  if (!v->no_video)
+    printf(", %s.%s", sc->name, v->codec == TSO_CODEC_VP9 ? "webm" : "mp4");
+  if (v->acmi)
+    printf(", %s.acmi", sc->name);
+  printf(")\n");
+  fflush(stdout);
 }
 
-/* The Tacview file, at the frame times of the video (start + k / fps). */
-static int write_acmi(const run_args *a, const tsc_scenario *sc, const ts_trajectory *tr, const char *dir, char *err,
-                      size_t cap)
+typedef struct parallel_ctx {
+  const tsc_scenario *sc;
+  const tsp_run_options *o;
+  const run_values *v;
+} parallel_ctx;
+
+/* in a child of tsp_run_parallel, after its scenario ran */
+static void child_done(void *user, int i, int rc, const char *err)
 {
-  char name[128], path[4400];
-  snprintf(name, sizeof name, "%s.acmi", sc->name);
-  if (join_path(path, sizeof path, dir, name, err, cap) != 0)
-    return -1;
-  const long n = (long)frame_count(a, sc);
-  const tso_acmi_place place = { sc->latitude, sc->longitude, sc->location_heading, sc->model.env.elevation };
-  tso_file f;
-  if (tso_file_open(&f, path, err, cap) != 0)
-    return -1;
-  /* one ACMI frame per video frame, stamped with the video's clock (so slow motion stays in step) */
-  if (tso_acmi_write(f.f, &place, sc->name, sc->aircraft.name, tr, run_start(a), run_speed(a) / sc->render.fps,
-                     1.0 / sc->render.fps, n) < 0) {
-    const int saved = errno;
-    tso_file_abort(&f);
-    snprintf(err, cap, "%s: write failed: %s", path, strerror(saved));
-    return -1;
-  }
-  return tso_file_commit(&f, err, cap);
+  const parallel_ctx *c = user;
+  if (rc == 0 && !c->v->quiet)
+    printf("%s: done\n", c->sc[i].name);
+  else if (rc == -2)
+    fprintf(stderr, "taxisim: %s: interrupted\n", c->sc[i].name);
+  else if (rc != 0)
+    fprintf(stderr, "taxisim: %s: %s\n", c->sc[i].name, err);
 }
 
-/* One scenario: simulate, render, encode. 0 ok, -1 failed (message printed), -2 interrupted. */
-static int run_one(const run_args *a, const tsc_scenario *sc, const ts_outline *outline, tsr_backend backend)
+static int report_failure(const char *name, int r, const char *err)
 {
-  char dir[4200], err[4600] = "";
-  ts_trajectory tr = { 0 };
-  ts_stats stats;
-  int r = join_path(dir, sizeof dir, a->out, sc->name, err, sizeof err);
-  if (r == 0)
-    r = make_dir(dir, err, sizeof err);
-  if (r == 0) {
-    remove_earlier_outputs(dir, sc->name);
-    r = simulate(sc, dir, &tr, &stats, err, sizeof err);
-    if (r != 0)
-      remove_earlier_results(dir);
-  }
-  if (r == 0)
-    r = render(a, sc, outline, &tr, &stats, NULL, dir, backend, err, sizeof err);
-  if (r == 0 && a->acmi)
-    r = write_acmi(a, sc, &tr, dir, err, sizeof err);
-  ts_trajectory_free(&tr);
   if (r == -2 || cli_interrupted()) {
-    fprintf(stderr, "\ntaxisim: %s: %s; the PNG frames written so far are complete, the video was removed\n",
-            sc->name, err[0] ? err : "interrupted");
-    return -2;
-  }
-  if (r != 0) {
-    fprintf(stderr, "taxisim: %s: %s\n", sc->name, err);
-    return -1;
-  }
-  if (!a->quiet) {
-    printf("%s: %s/ (trajectory.csv, summary.json%s", sc->name, dir, a->no_frames ? "" : ", frames/");
-    if (!a->no_video)
-      printf(", %s.%s", sc->name, a->video_codec == TSO_CODEC_VP9 ? "webm" : "mp4");
-    if (a->acmi)
-      printf(", %s.acmi", sc->name);
-    printf(")\n");
-    fflush(stdout);
-  }
-  return 0;
-}
-
-/* --compare: every case simulated into its own folder, then one rendering of them all. */
-static int run_compare(const run_args *a, const tsc_scenario *sc, const ts_outline *outline, tsr_backend backend)
-{
-  static ts_trajectory tr[TSV_CHART_CASES];
-  static tsc_scenario combined;
-  compare_set cmp = { .n = a->nscenarios };
-  char dir[4200], err[4600] = "";
-  int r = 0;
-  combined = sc[0];
-  for (int i = 0; i < a->nscenarios && r == 0; i++) {
-    ts_stats stats;
-    tr[i] = (ts_trajectory){ 0 };
-    r = join_path(dir, sizeof dir, a->out, sc[i].name, err, sizeof err);
-    if (r == 0)
-      r = make_dir(dir, err, sizeof err);
-    if (r == 0) {
-      remove_earlier_outputs(dir, sc[i].name);
-      r = simulate(&sc[i], dir, &tr[i], &stats, err, sizeof err);
-      if (r != 0)
-        remove_earlier_results(dir);
-    }
-    cmp.traj[i] = &tr[i];
-    cmp.model[i] = &sc[i].model;
-    cmp.outline[i] = &outline[i];
-    cmp.name[i] = sc[i].name;
-    if (sc[i].model.duration > combined.model.duration)
-      combined.model.duration = sc[i].model.duration; /* the longest case sets the frame count */
-  }
-  snprintf(combined.name, sizeof combined.name, "compare");
-  if (r == 0)
-    r = join_path(dir, sizeof dir, a->out, "compare", err, sizeof err);
-  if (r == 0)
-    r = make_dir(dir, err, sizeof err);
-  if (r == 0)
-    remove_earlier_outputs(dir, "compare");
-  if (r == 0)
-    r = render(a, &combined, &outline[0], &tr[0], NULL, &cmp, dir, backend, err, sizeof err);
-  for (int i = 0; i < a->nscenarios; i++)
-    ts_trajectory_free(&tr[i]);
-  if (r == -2 || cli_interrupted()) {
-    fprintf(stderr, "\ntaxisim: compare: %s\n", err[0] ? err : "interrupted");
+    fprintf(stderr, "\ntaxisim: %s: %s; the PNG frames written so far are complete, the video was removed\n", name,
+            err[0] ? err : "interrupted");
     return 128 + (cli_interrupted() ? cli_interrupted() : 2);
   }
-  if (r != 0) {
-    fprintf(stderr, "taxisim: compare: %s\n", err);
-    return CLI_RUNTIME;
-  }
-  if (!a->quiet)
-    printf("compare: %s/ (frames/%s)\n", dir, a->no_video ? "" : ", compare.mp4");
-  return CLI_OK;
-}
-
-/* Scenarios in up to `jobs` child processes at once (each with its own GL context). */
-static int run_parallel(const run_args *a, const tsc_scenario *sc, const ts_outline *outline, tsr_backend backend,
-                        int jobs, int *failures)
-{
-  pid_t pid[MAX_SCENARIOS] = { 0 }; /* live children only; 0 = none (never signalled) */
-  int next = 0, running = 0, interrupted = 0;
-  run_args child_args = *a;
-  child_args.quiet = 1; /* one progress line per child would garble the terminal */
-  fflush(stdout);
-  fflush(stderr);
-  while (next < a->nscenarios || running > 0) {
-    while (!interrupted && running < jobs && next < a->nscenarios) {
-      const pid_t p = fork();
-      if (p == 0) {
-        const int r = run_one(&child_args, &sc[next], &outline[next], backend);
-        if (r == 0 && !a->quiet)
-          printf("%s: done\n", sc[next].name);
-        fflush(stdout);
-        _exit(r == 0 ? 0 : r == -2 ? 128 + (cli_interrupted() ? cli_interrupted() : 2) : 1);
-      }
-      if (p < 0) {
-        fprintf(stderr, "taxisim: %s: cannot start a process: %s\n", sc[next].name, strerror(errno));
-        (*failures)++;
-        pid[next] = 0;
-      } else {
-        pid[next] = p;
-        running++;
-      }
-      next++;
-    }
-    if (cli_interrupted() && !interrupted) {
-      interrupted = cli_interrupted();
-      for (int i = 0; i < next; i++)
-        if (pid[i] > 0)
-          kill(pid[i], SIGTERM);
-    }
-    int status;
-    const pid_t done = waitpid(-1, &status, WNOHANG);
-    if (done > 0) {
-      running--;
-      for (int i = 0; i < next; i++)
-        if (pid[i] == done)
-          pid[i] = 0;
-      if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-        (*failures)++;
-    } else {
-      const struct timespec pause = { 0, 20 * 1000 * 1000 };
-      nanosleep(&pause, NULL);
-    }
-  }
-  return interrupted ? 128 + interrupted : CLI_OK;
+  fprintf(stderr, "taxisim: %s: %s\n", name, err);
+  return CLI_RUNTIME;
 }
 
 int cli_run(int argc, char **argv)
 {
-  run_args a;
-  if (parse_args(argc, argv, &a) != 0)
+  run_values v = { .start = NAN, .end = NAN, .speed = NAN, .png_level = NAN, .msaa = NAN, .threads = NAN,
+                   .crf = NAN, .jobs = NAN, .title_card = NAN, .end_card = NAN, .units = -1, .codec = -1,
+                   .backend = -1, .preset = -1 };
+  const char *paths[MAX_SCENARIOS];
+  int n = 0;
+  const int pr = cli_parse(&cli_run_command, argc, argv, &v, paths, &n);
+  if (pr != 0)
+    return pr > 0 ? CLI_OK : CLI_USAGE;
+  if (check_combinations(&v, n) != 0)
     return CLI_USAGE;
   char err[4600];
-  tsr_backend backend;
-  if (a.backend) {
-    int b = tsr_backend_from_name(a.backend);
-    if (b < 0) {
-      fprintf(stderr, "taxisim run: --backend %s: unknown backend; use osmesa or egl\n", a.backend);
-      return CLI_USAGE;
-    }
-    backend = (tsr_backend)b;
-  } else if (tsr_backend_default(&backend, err, sizeof err) != 0) {
+  tsr_backend backend = (tsr_backend)v.backend;
+  if (v.backend < 0 && tsr_backend_default(&backend, err, sizeof err) != 0) {
     fprintf(stderr, "taxisim run: %s\n", err);
     return CLI_USAGE;
   }
+  progress_state ps = { NULL, !v.quiet && isatty(STDERR_FILENO), v.verbose };
+  tsp_run_options o = tsp_run_defaults();
+  if (v.out)
+    o.out_dir = v.out;
+  o.no_frames = v.no_frames;
+  o.no_video = v.no_video;
+  o.acmi = v.acmi;
+  if (!isnan(v.png_level))
+    o.png_level = (int)v.png_level;
+  if (!isnan(v.start))
+    o.start = v.start;
+  o.end = v.end;
+  if (!isnan(v.speed))
+    o.speed = v.speed;
+  o.look.aviation_units = v.units == 1;
+  if (!isnan(v.title_card))
+    o.look.title_card_s = v.title_card;
+  if (!isnan(v.end_card))
+    o.look.end_card_s = v.end_card;
+  if (v.codec == 1)
+    o.codec = TSO_CODEC_VP9;
+  if (!isnan(v.crf))
+    o.crf = (int)v.crf;
+  if (v.preset >= 0)
+    o.preset = presets[v.preset];
+  o.render = (tsp_render_options){ .backend = backend, .msaa = isnan(v.msaa) ? 0 : (int)v.msaa,
+                                   .threads = isnan(v.threads) ? 0 : (int)v.threads, .progress = show_progress,
+                                   .interrupted = interrupted, .info = show_info, .user = &ps };
 
   /* every scenario and every setting is checked before anything is written */
-  tsc_scenario *sc = calloc((size_t)a.nscenarios, sizeof *sc);
-  ts_outline *outline = calloc((size_t)a.nscenarios, sizeof *outline);
-  if (!sc || !outline) {
+  tsc_scenario *sc = ts_calloc((size_t)n, sizeof *sc);
+  if (!sc) {
     fprintf(stderr, "taxisim: out of memory\n");
-    free(sc);
-    free(outline);
     return CLI_RUNTIME;
   }
   int rc = CLI_OK;
-  for (int i = 0; i < a.nscenarios && rc == CLI_OK; i++) {
+  for (int i = 0; i < n && rc == CLI_OK; i++) {
     tsc_error e;
-    char name[64], path[1024];
-    if (tsc_scenario_load(a.scenario[i], a.assets, &sc[i], &e) != 0) {
+    if (tsc_scenario_load(paths[i], v.assets, &sc[i], &e) != 0) {
       fprintf(stderr, "taxisim: %s\n", e.msg);
       rc = CLI_USAGE;
-    } else if (apply_overrides(&a, a.scenario[i], &sc[i]) != 0) {
+    } else if (apply_overrides(&v, &o, paths[i], &sc[i]) != 0) {
       rc = CLI_USAGE;
-    } else {
-      snprintf(name, sizeof name, "%.40s_outline", sc[i].aircraft_type);
-      if (tsc_assets_aircraft(a.assets, name, path, sizeof path, &e) != 0
-          || tsc_outline_load(path, &outline[i], &e) != 0) {
-        fprintf(stderr, "taxisim: %s: the aircraft's silhouette: %s\n", a.scenario[i], e.msg);
-        rc = CLI_USAGE;
-      }
     }
   }
   /* two runs into one folder would mix their frames and clobber each other's files */
-  for (int i = 0; i < a.nscenarios && rc == CLI_OK; i++) {
+  for (int i = 0; i < n && rc == CLI_OK; i++) {
     for (int j = 0; j < i && rc == CLI_OK; j++)
       if (strcmp(sc[i].name, sc[j].name) == 0) {
         fprintf(stderr, "taxisim run: %s:%d and %s:%d: both scenarios are named '%s', so both would write to %s/%s/; "
-                        "give each its own [scenario] name\n", a.scenario[j], sc[j].name_line, a.scenario[i],
-                sc[i].name_line, sc[i].name, a.out, sc[i].name);
+                        "give each its own [scenario] name\n", paths[j], sc[j].name_line, paths[i],
+                sc[i].name_line, sc[i].name, o.out_dir, sc[i].name);
         rc = CLI_USAGE;
       }
-    if (rc == CLI_OK && a.compare && strcmp(sc[i].name, "compare") == 0) {
+    if (rc == CLI_OK && v.compare && strcmp(sc[i].name, "compare") == 0) {
       fprintf(stderr, "taxisim run: %s:%d: [scenario] name = compare: --compare writes the combined video to %s/compare/; "
-                      "rename the scenario\n", a.scenario[i], sc[i].name_line, a.out);
+                      "rename the scenario\n", paths[i], sc[i].name_line, o.out_dir);
       rc = CLI_USAGE;
     }
   }
-  if (rc == CLI_OK && !a.no_video && tso_video_find_ffmpeg(a.ffmpeg, sizeof a.ffmpeg, err, sizeof err) != 0) {
-    fprintf(stderr, "taxisim: %s\n", err);
-    rc = CLI_RUNTIME;
+  static char ffmpeg[4096];
+  if (rc == CLI_OK && !v.no_video) {
+    if (tso_video_find_ffmpeg(ffmpeg, sizeof ffmpeg, err, sizeof err) != 0) {
+      fprintf(stderr, "taxisim: %s\n", err);
+      rc = CLI_RUNTIME;
+    }
+    o.ffmpeg = ffmpeg;
   }
   cli_install_signals();
-  int failures = 0;
-  const int jobs = isnan(a.jobs) ? 1 : (int)a.jobs;
-  if (rc == CLI_OK && a.compare) {
-    rc = run_compare(&a, sc, outline, backend);
+  const int jobs = isnan(v.jobs) ? 1 : (int)v.jobs;
+  if (rc == CLI_OK && v.compare) {
+    ps.name = "compare";
+    err[0] = '\0';
+    const int r = tsp_run_compare(sc, n, &o, err, sizeof err);
+    if (r != 0) {
+      rc = report_failure("compare", r, err);
+    } else if (!v.quiet) {
+      char dir[4400];
+      if (tsp_run_folder(&o, "compare", dir, sizeof dir, err, sizeof err) == 0)
+        printf("compare: %s/ (%s%s)\n", dir, v.no_frames ? "" : "frames/", v.no_video ? "" : ", compare.mp4");
+    }
   } else if (rc == CLI_OK && jobs <= 1) {
-    for (int i = 0; i < a.nscenarios; i++) {
-      const int r = run_one(&a, &sc[i], &outline[i], backend);
-      if (r == -2 || cli_interrupted()) {
-        rc = 128 + (cli_interrupted() ? cli_interrupted() : 2);
+    int failures = 0;
+    for (int i = 0; i < n; i++) {
+      ps.name = sc[i].name;
+      err[0] = '\0';
+      const int r = tsp_run_one(&sc[i], &o, err, sizeof err);
+      if (r == 0) {
+        say_done(&o, &v, &sc[i]);
+        continue;
+      }
+      const int status = report_failure(sc[i].name, r, err);
+      if (status != CLI_RUNTIME) {
+        rc = status;
         break;
       }
-      failures += r != 0;
+      failures++;
     }
+    if (rc == CLI_OK && failures)
+      rc = CLI_RUNTIME;
   } else if (rc == CLI_OK) {
-    rc = run_parallel(&a, sc, outline, backend, jobs, &failures);
+    ps.show = 0; /* one progress line per child would garble the terminal */
+    const parallel_ctx ctx = { sc, &o, &v };
+    const int failures = tsp_run_parallel(sc, n, jobs, &o, child_done, (void *)&ctx);
+    if (failures < 0)
+      rc = 128 + (cli_interrupted() ? cli_interrupted() : 2);
+    else if (failures > 0)
+      rc = CLI_RUNTIME;
   }
-  if (rc == CLI_OK && failures)
-    rc = CLI_RUNTIME;
-  free(sc);
-  free(outline);
+  ts_free(sc);
   return rc;
 }

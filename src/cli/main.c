@@ -1,7 +1,9 @@
 /* taxisim: aircraft ground-dynamics simulator (Georgieva & Serbezov 3-DOF model, Airbus A319). */
+#include <errno.h>
 #include <signal.h>
 #include <stdio.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include <gsl/gsl_errno.h>
 
@@ -29,43 +31,50 @@ void cli_install_signals(void)
   signal(SIGPIPE, SIG_IGN); /* a dead ffmpeg shows as EPIPE on write, not as our death */
 }
 
-static void usage(FILE *f)
+int cli_check_folder(const char *cmd, const char *option, const char *dir)
 {
-  fprintf(f,
-          "usage: taxisim COMMAND [ARGS]\n"
-          "\n"
-          "Simulates an airliner on the ground (3-DOF model of Georgieva & Serbezov, ICMT 2017).\n"
-          "\n"
-          "commands:\n"
-          "  run SCENARIO... [-o DIR] [--width W --height H --fps F]  simulate and render to PNG frames\n"
-          "  simulate SCENARIO [-o FILE.csv] [--summary FILE.json]   trajectory as CSV\n"
-          "  diff A B [--threshold T] [--max-diff-pixels N]          compare images, frame folders, videos\n"
-          "  plot SCENARIO... -o DIR                                 figures like the paper's (PNG)\n"
-          "  help [COMMAND]                                          this text, or a command's\n"
-          "\n"
-          "options:\n"
-          "  --version    print the version\n"
-          "\n"
-          "Exit status: 0 success, 1 runtime failure (diff: different), 2 bad usage or bad input.\n");
+  struct stat st;
+  if (!dir || (stat(dir, &st) == 0 && S_ISDIR(st.st_mode)))
+    return 0;
+  fprintf(stderr, "taxisim %s: %s %s: %s\n", cmd, option, dir, errno == ENOENT ? "no such folder" : "not a folder");
+  return -1;
 }
 
 typedef struct command {
-  const char *name;
+  const cli_command *spec;
   int (*run)(int argc, char **argv);
-  void (*help)(void);
 } command;
 
 static const command commands[] = {
-  { "run", cli_run, cli_run_help },
-  { "simulate", cli_simulate, cli_simulate_help },
-  { "diff", cli_diff, cli_diff_help },
-  { "plot", cli_plot, cli_plot_help },
+  { &cli_run_command, cli_run },
+  { &cli_simulate_command, cli_simulate },
+  { &cli_diff_command, cli_diff },
+  { &cli_plot_command, cli_plot },
 };
+enum { NCOMMANDS = sizeof commands / sizeof commands[0] };
+
+static void usage(FILE *f)
+{
+  fprintf(f, "usage: taxisim COMMAND [ARGS]\n"
+             "\n"
+             "Simulates an airliner on the ground (3-DOF model of Georgieva & Serbezov, ICMT 2017).\n"
+             "\n"
+             "commands:\n");
+  for (int i = 0; i < NCOMMANDS; i++) {
+    const cli_command *c = commands[i].spec;
+    char head[64];
+    snprintf(head, sizeof head, "%s %s", c->name, c->operands);
+    fprintf(f, "  %-24s %.*s\n", head, (int)strcspn(c->summary, ":\n"), c->summary);
+  }
+  fprintf(f, "  %-24s %s\n", "help [COMMAND]", "this text, or a command's options");
+  fprintf(f, "\noptions:\n  --version    print the version\n\n"
+             "Exit status: 0 success, 1 runtime failure (diff: different), 2 bad usage or bad input.\n");
+}
 
 static const command *find(const char *name)
 {
-  for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
-    if (strcmp(name, commands[i].name) == 0)
+  for (int i = 0; i < NCOMMANDS; i++)
+    if (strcmp(name, commands[i].spec->name) == 0)
       return &commands[i];
   return NULL;
 }
@@ -76,12 +85,23 @@ static int help(int argc, char **argv)
     usage(stdout);
     return CLI_OK;
   }
-  const command *c = find(argv[1]);
-  if (c) {
-    c->help();
+  if (argc > 2) {
+    fprintf(stderr, "taxisim help: one command at a time ('%s' is extra)\n", argv[2]);
+    return CLI_USAGE;
+  }
+  if (strcmp(argv[1], "help") == 0) {
+    printf("usage: taxisim help [COMMAND]\n\nWithout a command: the commands. With one: its usage and every option.\n");
     return CLI_OK;
   }
-  fprintf(stderr, "taxisim help: unknown command '%s'; commands: run, simulate, diff, plot, help\n", argv[1]);
+  const command *c = find(argv[1]);
+  if (c) {
+    cli_help(c->spec, stdout);
+    return CLI_OK;
+  }
+  fprintf(stderr, "taxisim help: unknown command '%s'; commands:", argv[1]);
+  for (int i = 0; i < NCOMMANDS; i++)
+    fprintf(stderr, " %s,", commands[i].spec->name);
+  fprintf(stderr, " help\n");
   return CLI_USAGE;
 }
 

@@ -3,6 +3,8 @@
 #include <string.h>
 
 #include "ts_atmosphere.h"
+#include "ts_gear.h"
+#include "ts_tyre.h"
 
 void ts_model_defaults(ts_model *m)
 {
@@ -40,5 +42,13 @@ int ts_model_derive(ts_model *m)
   m->sound_speed = a.sound_speed;
   m->cl = m->ac.cl[m->flaps];
   m->cd = m->ac.cd[m->flaps];
-  return (m->lxm > 0.0 && m->lxn > 0.0) ? 0 : -1;
+  if (!(m->lxm > 0.0 && m->lxn > 0.0))
+    return -1;
+  ts_gear_loads(m, 0.0, m->static_load);
+  for (int g = 0; g < TS_GEAR_COUNT; g++) {
+    const int nose = g == TS_GEAR_NOSE, n = nose ? m->ac.nose_tyres : m->ac.main_tyres;
+    m->cornering_stiffness[g] = n > 0 ? n * ts_tyre_stiffness(nose ? &m->ac.nose_fit : &m->ac.main_fit,
+                                                              m->static_load[g] / n) : 0.0;
+  }
+  return 0;
 }

@@ -7,6 +7,7 @@
 #ifndef TS_MODEL_H
 #define TS_MODEL_H
 
+#include "ts_fields.h"
 #include "ts_schedule.h"
 
 #define TS_G0 9.80665 /* standard gravity [m/s^2] */
@@ -82,17 +83,23 @@ typedef struct ts_state {
   double r;                     /* [rad/s] yaw rate */
 } ts_state;
 
-/* Everything the renderer and the CSV need at one output time. Gear forces are in wheel axes:
- * fx along the wheel's heading (rolling resistance), fy across it (cornering), fz the normal load. */
+/* Everything the renderer and the CSV need at one output time: the state and every derived
+ * quantity worth showing, one member per line of TS_SAMPLE_FIELDS (ts_fields.h), so that nothing
+ * downstream calls back into the physics. Gear forces are in wheel axes: fx along the wheel's
+ * heading (rolling resistance), fy across it (cornering), fz the normal load. */
+#define TS_SAMPLE_MEMBER_STATE(m)
+#define TS_SAMPLE_MEMBER_VALUE(m) double m;
+#define TS_SAMPLE_MEMBER_GEAR(m) double m[TS_GEAR_COUNT];
+#define TS_SAMPLE_MEMBER(kind, m, ...) TS_SAMPLE_MEMBER_##kind(m)
 typedef struct ts_sample {
   ts_state s;
-  double delta;                 /* [rad] nose-wheel steering angle */
-  double alpha[TS_GEAR_COUNT];  /* [rad] slip angle per gear, + = force to the wheel's right */
-  double fx[TS_GEAR_COUNT], fy[TS_GEAR_COUNT], fz[TS_GEAR_COUNT]; /* [N] per gear */
-  double drag, lift;            /* [N] */
-  double thrust_left, thrust_right; /* [N] */
+  TS_SAMPLE_FIELDS(TS_SAMPLE_MEMBER)
   int at_rest;                  /* 1 once the aircraft has stopped and is held by static friction */
 } ts_sample;
+#undef TS_SAMPLE_MEMBER
+#undef TS_SAMPLE_MEMBER_STATE
+#undef TS_SAMPLE_MEMBER_VALUE
+#undef TS_SAMPLE_MEMBER_GEAR
 
 typedef struct ts_model {
   ts_aircraft ac;
@@ -113,6 +120,8 @@ typedef struct ts_model {
   double izz;                   /* [kg m^2] */
   double rho, pressure, temperature, sound_speed; /* airport atmosphere, SI */
   double cl, cd;                /* coefficients of the selected configuration */
+  double static_load[TS_GEAR_COUNT]; /* [N] normal loads at rest (no lift) */
+  double cornering_stiffness[TS_GEAR_COUNT]; /* [N/rad] dFy/dalpha of each gear at its static load */
 } ts_model;
 
 /* Defaults for the parts a scenario may leave out (environment, solver). Zeroes everything else. */

@@ -7,7 +7,9 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
 
+#include "ts_alloc.h"
 #include "ts_dynamics.h"
+#include "ts_gear.h"
 #include "ts_thrust.h"
 
 enum { NY = 6 };
@@ -71,7 +73,7 @@ int ts_sim_init(ts_sim *sim, const ts_model *m)
 {
   memset(sim, 0, sizeof *sim);
   sim->m = m;
-  gsl_odeiv2_system *sys = malloc(sizeof *sys);
+  gsl_odeiv2_system *sys = ts_malloc(sizeof *sys);
   if (!sys)
     return -1;
   sys->function = rhs;
@@ -81,7 +83,7 @@ int ts_sim_init(ts_sim *sim, const ts_model *m)
   gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_y_new(sys, gsl_odeiv2_step_rk8pd, 1e-3,
                                                        m->solver.abs_tol, m->solver.rel_tol);
   if (!d) {
-    free(sys);
+    ts_free(sys);
     return -1;
   }
   sim->system = sys;
@@ -96,7 +98,7 @@ void ts_sim_free(ts_sim *sim)
 {
   if (sim->driver)
     gsl_odeiv2_driver_free(sim->driver);
-  free(sim->system);
+  ts_free(sim->system);
   sim->driver = NULL;
   sim->system = NULL;
 }
@@ -170,10 +172,13 @@ void ts_sim_sample_at(const ts_model *m, const ts_state *s, int at_rest, ts_samp
     out->fx[g] = f.fx[g];
     out->fy[g] = f.fy[g];
     out->fz[g] = f.fz[g];
+    ts_gear_velocity(m, (ts_gear_id)g, s, &out->gear_u[g], &out->gear_v[g]);
   }
   out->drag = f.aero.drag;
   out->lift = f.aero.lift;
   out->thrust_left = f.thrust_left;
   out->thrust_right = f.thrust_right;
+  out->throttle_left = ts_schedule_eval(&m->ctl.throttle_left, s->t);
+  out->throttle_right = ts_schedule_eval(&m->ctl.throttle_right, s->t);
   out->at_rest = at_rest;
 }

@@ -12,11 +12,9 @@ void ts_stats_init(ts_stats *st)
 void ts_stats_add(ts_stats *st, const ts_sample *smp)
 {
   st->samples++;
-  st->peak_r = fmax(st->peak_r, fabs(smp->s.r));
-  st->peak_vy = fmax(st->peak_vy, fabs(smp->s.vy));
-  st->peak_psi = fmax(st->peak_psi, fabs(smp->s.psi));
-  for (int g = 0; g < TS_GEAR_COUNT; g++)
-    st->peak_alpha[g] = fmax(st->peak_alpha[g], fabs(smp->alpha[g]));
+  for (int f = 0; f < TS_FIELD_COUNT; f++)
+    if (ts_fields[f].peak)
+      st->peak[f] = fmax(st->peak[f], fabs(TS_FIELD_VALUE(smp, f)));
   if (smp->at_rest && st->t_stop < 0.0)
     st->t_stop = smp->s.t;
   st->last = *smp;

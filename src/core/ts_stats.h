@@ -1,4 +1,5 @@
-/* ts_stats.h: running key figures of a trajectory (peaks, final state), fed one sample at a time. */
+/* ts_stats.h: running key figures of a trajectory (peaks, final state), fed one sample at a time.
+ * The peaks are those of the fields with a summary key in TS_SAMPLE_FIELDS (ts_fields.h). */
 #ifndef TS_STATS_H
 #define TS_STATS_H
 
@@ -8,10 +9,7 @@
 
 typedef struct ts_stats {
   size_t samples;
-  double peak_r;                    /* [rad/s] max |r| */
-  double peak_vy;                   /* [m/s] max |vy| */
-  double peak_psi;                  /* [rad] max |psi| */
-  double peak_alpha[TS_GEAR_COUNT]; /* [rad] max |alpha| per gear */
+  double peak[TS_FIELD_COUNT];      /* max |value| per field row (SI); 0 for rows without a peak */
   double t_stop;                    /* [s] time the aircraft came to rest, < 0 if it did not */
   ts_sample last;
 } ts_stats;

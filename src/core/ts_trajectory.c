@@ -2,6 +2,9 @@
 
 #include <stdlib.h>
 
+#include "ts_alloc.h"
+#include "ts_fields.h"
+
 #include "ts_sim.h"
 
 int ts_trajectory_simulate(const ts_model *m, ts_trajectory *tr)
@@ -28,7 +31,7 @@ int ts_trajectory_push(ts_trajectory *tr, const ts_sample *smp)
 {
   if (tr->n == tr->cap) {
     size_t cap = tr->cap ? 2 * tr->cap : 1024;
-    ts_sample *s = realloc(tr->s, cap * sizeof *s);
+    ts_sample *s = ts_realloc(tr->s, cap * sizeof *s);
     if (!s)
       return -1;
     tr->s = s;
@@ -40,7 +43,7 @@ int ts_trajectory_push(ts_trajectory *tr, const ts_sample *smp)
 
 void ts_trajectory_free(ts_trajectory *tr)
 {
-  free(tr->s);
+  ts_free(tr->s);
   tr->s = NULL;
   tr->n = tr->cap = 0;
 }
@@ -74,24 +77,11 @@ void ts_trajectory_at(const ts_trajectory *tr, double t, ts_sample *out)
   const ts_sample *a = &tr->s[i], *b = &tr->s[i + 1];
   const double w = (t - a->s.t) / (b->s.t - a->s.t);
   *out = *a;
-  out->s.t = t;
-  out->s.x = lerp(a->s.x, b->s.x, w);
-  out->s.y = lerp(a->s.y, b->s.y, w);
-  out->s.psi = lerp(a->s.psi, b->s.psi, w);
-  out->s.vx = lerp(a->s.vx, b->s.vx, w);
-  out->s.vy = lerp(a->s.vy, b->s.vy, w);
-  out->s.r = lerp(a->s.r, b->s.r, w);
-  out->delta = lerp(a->delta, b->delta, w);
-  for (int g = 0; g < TS_GEAR_COUNT; g++) {
-    out->alpha[g] = lerp(a->alpha[g], b->alpha[g], w);
-    out->fx[g] = lerp(a->fx[g], b->fx[g], w);
-    out->fy[g] = lerp(a->fy[g], b->fy[g], w);
-    out->fz[g] = lerp(a->fz[g], b->fz[g], w);
+  for (int f = 0; f < TS_FIELD_COUNT; f++) {
+    double *v = (double *)((char *)out + ts_fields[f].offset);
+    *v = lerp(TS_FIELD_VALUE(a, f), TS_FIELD_VALUE(b, f), w);
   }
-  out->drag = lerp(a->drag, b->drag, w);
-  out->lift = lerp(a->lift, b->lift, w);
-  out->thrust_left = lerp(a->thrust_left, b->thrust_left, w);
-  out->thrust_right = lerp(a->thrust_right, b->thrust_right, w);
+  out->s.t = t;
   out->at_rest = a->at_rest && b->at_rest;
 }
 

@@ -108,10 +108,12 @@ static void gray(const uint8_t *img, uint8_t *out, size_t k)
   put(out, k, c, c, c);
 }
 
+tsd_options tsd_options_defaults(void) { return (tsd_options){ .threshold = 0.1 }; }
+
 void tsd_compare(const uint8_t *a, const uint8_t *b, int w, int h, const tsd_options *o, tsd_result *r,
                  uint8_t *diff)
 {
-  const double threshold = o->threshold_set || o->threshold > 0 ? o->threshold : 0.1;
+  const double threshold = o->threshold;
   const double max_delta = MAX_YIQ * threshold * threshold;
   memset(r, 0, sizeof *r);
   r->x0 = r->y0 = r->x1 = r->y1 = -1;

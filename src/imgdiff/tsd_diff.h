@@ -9,10 +9,12 @@
 #include <stdint.h>
 
 typedef struct tsd_options {
-  double threshold;         /* 0..1 of the largest YIQ distance; zero-initialised means 0.1 */
-  int threshold_set;        /* 1: use threshold as given, even 0 */
+  double threshold;         /* 0..1 of the largest YIQ distance (0 = exact colours); default 0.1 */
   int ignore_aa;            /* anti-aliased pixels do not count as differences */
 } tsd_options;
+
+/* The defaults: threshold 0.1 (pixelmatch's), anti-aliasing counted. */
+tsd_options tsd_options_defaults(void);
 
 typedef struct tsd_result {
   long diff_pixels;         /* pixels over the threshold (and not anti-aliasing, with ignore_aa) */

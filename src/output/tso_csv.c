@@ -1,21 +1,31 @@
 #include "tso_csv.h"
 
-#define DEG (180.0 / TS_PI)
+#include "ts_fields.h"
 
 /* + 0.0 turns -0.0 into 0.0, so that a symmetric run prints "0", never "-0" */
 static double z(double v) { return v + 0.0; }
 
-int tso_csv_header(FILE *f) { return fprintf(f, "%s\n", TSO_CSV_HEADER); }
+int tso_csv_header(FILE *f)
+{
+  char name[64];
+  int first = 1;
+  for (int k = 0; k < TS_FIELD_COUNT; k++)
+    if (ts_fields[k].csv) {
+      if (fprintf(f, "%s%s", first ? "" : ",", ts_field_csv_name(k, name, sizeof name)) < 0)
+        return -1;
+      first = 0;
+    }
+  return fputc('\n', f) == EOF ? -1 : 0;
+}
 
 int tso_csv_row(FILE *f, const ts_sample *p)
 {
-  const ts_state *s = &p->s;
-  return fprintf(f,
-                 "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,"
-                 "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g\n",
-                 z(s->t), z(s->x), z(s->y), z(s->psi * DEG), z(s->vx), z(s->vy), z(s->r * DEG), z(p->delta * DEG),
-                 z(p->alpha[0] * DEG), z(p->alpha[1] * DEG), z(p->alpha[2] * DEG),
-                 z(p->fx[0]), z(p->fx[1]), z(p->fx[2]), z(p->fy[0]), z(p->fy[1]), z(p->fy[2]),
-                 z(p->fz[0]), z(p->fz[1]), z(p->fz[2]), z(p->drag), z(p->lift),
-                 z(p->thrust_left), z(p->thrust_right));
+  int first = 1;
+  for (int k = 0; k < TS_FIELD_COUNT; k++)
+    if (ts_fields[k].csv) {
+      if (fprintf(f, first ? "%.10g" : ",%.10g", z(TS_FIELD_VALUE(p, k) * ts_fields[k].scale)) < 0)
+        return -1;
+      first = 0;
+    }
+  return fputc('\n', f) == EOF ? -1 : 0;
 }

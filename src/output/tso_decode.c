@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "ts_alloc.h"
 #include "tso_spawn.h"
 
 struct tso_decoder {
@@ -64,7 +65,7 @@ tso_decoder *tso_decode_open(const char *path, int *width, int *height, char *er
     snprintf(err, cap, "%s: not a video ffprobe can read", path);
     return NULL;
   }
-  tso_decoder *d = calloc(1, sizeof *d);
+  tso_decoder *d = ts_calloc(1, sizeof *d);
   if (!d) {
     snprintf(err, cap, "out of memory");
     return NULL;
@@ -77,7 +78,7 @@ tso_decoder *tso_decode_open(const char *path, int *width, int *height, char *er
     unlink(errname);
   if (pipe(p) != 0) {
     snprintf(err, cap, "cannot create a pipe: %s", strerror(errno));
-    free(d);
+    ts_free(d);
     return NULL;
   }
   fcntl(p[0], F_SETFD, FD_CLOEXEC);
@@ -90,7 +91,7 @@ tso_decoder *tso_decode_open(const char *path, int *width, int *height, char *er
     close(p[0]);
     if (d->errfd >= 0)
       close(d->errfd);
-    free(d);
+    ts_free(d);
     return NULL;
   }
   d->fd = p[0];
@@ -136,6 +137,6 @@ int tso_decode_close(tso_decoder *d, char *err, size_t cap)
   }
   if (d->errfd >= 0)
     close(d->errfd);
-  free(d);
+  ts_free(d);
   return rc;
 }

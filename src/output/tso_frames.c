@@ -6,7 +6,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "tso_png.h"
+#include "ts_alloc.h"
 
 #define MAX_THREADS 64
 
@@ -14,154 +14,180 @@ typedef struct slot {
   uint8_t *rgba;
   long index;
   double t;
-  int pending;                  /* consumers still to see this frame */
+  int pending;                  /* sinks still to take this frame */
 } slot;
 
-typedef struct fifo {
-  int *k, head, len;
-} fifo;
+/* a ring of (slot, sink) jobs; capacity slots * sinks */
+typedef struct queue {
+  int *slot, *sink, head, len, cap;
+} queue;
 
 struct tso_frames {
   tso_frames_options opt;
   pthread_mutex_t mu;
-  pthread_cond_t cv_free, cv_png, cv_video;
+  pthread_cond_t cv_free, cv_work;
   slot *slots;
   int nslots;
   int *free_list, nfree;
-  fifo png, video;
-  int stopping, failed;
-  long png_done, video_done;
+  queue parallel;               /* jobs of the parallel sinks, for the worker pool */
+  queue ordered[TSO_FRAMES_MAX_SINKS]; /* per ordered sink, in submission order */
+  pthread_cond_t cv_ordered[TSO_FRAMES_MAX_SINKS];
+  int stopping, failed, failed_sink;
+  long done[TSO_FRAMES_MAX_SINKS];
   char err[600];
-  pthread_t th[MAX_THREADS + 1];
+  pthread_t th[MAX_THREADS + TSO_FRAMES_MAX_SINKS];
   int nthreads;
 };
 
-static void fifo_push(tso_frames *fp, fifo *q, int k)
+typedef struct writer_arg {
+  tso_frames *fp;
+  int sink;
+} writer_arg;
+
+static void push(queue *q, int k, int sink)
 {
-  q->k[(q->head + q->len) % fp->nslots] = k;
+  const int at = (q->head + q->len) % q->cap;
+  q->slot[at] = k;
+  q->sink[at] = sink;
   q->len++;
 }
 
-static int fifo_pop(tso_frames *fp, fifo *q)
+static void pop(queue *q, int *k, int *sink)
 {
-  const int k = q->k[q->head];
-  q->head = (q->head + 1) % fp->nslots;
+  *k = q->slot[q->head];
+  *sink = q->sink[q->head];
+  q->head = (q->head + 1) % q->cap;
   q->len--;
-  return k;
 }
 
-/* Called with the lock held once a consumer is done with slot k. */
-static void release(tso_frames *fp, int k, int rc, const char *err)
+static int queue_init(queue *q, int cap)
+{
+  q->cap = cap;
+  q->slot = ts_calloc((size_t)cap, sizeof(int));
+  q->sink = ts_calloc((size_t)cap, sizeof(int));
+  return q->slot && q->sink;
+}
+
+static void queue_free(queue *q)
+{
+  ts_free(q->slot);
+  ts_free(q->sink);
+}
+
+/* Called with the lock held once sink `sink` is done with slot k (written: it took the frame). */
+static void release(tso_frames *fp, int k, int sink, int rc, int written, const char *err)
 {
   if (rc != 0 && !fp->failed) {
     fp->failed = 1;
+    fp->failed_sink = sink;
     snprintf(fp->err, sizeof fp->err, "%s", err);
   }
+  if (written)
+    fp->done[sink]++;
   if (--fp->slots[k].pending == 0) {
     fp->free_list[fp->nfree++] = k;
     pthread_cond_broadcast(&fp->cv_free);
   }
 }
 
-static void *png_worker(void *arg)
+/* Takes a job from q (waiting on cv), runs it, releases the slot; returns when stopped and empty. */
+static void serve(tso_frames *fp, queue *q, pthread_cond_t *cv)
 {
-  tso_frames *fp = arg;
-  char path[4096], tval[32], err[600];
+  char err[600];
   for (;;) {
     pthread_mutex_lock(&fp->mu);
-    while (fp->png.len == 0 && !fp->stopping)
-      pthread_cond_wait(&fp->cv_png, &fp->mu);
-    if (fp->png.len == 0) {
+    while (q->len == 0 && !fp->stopping)
+      pthread_cond_wait(cv, &fp->mu);
+    if (q->len == 0) {
       pthread_mutex_unlock(&fp->mu);
-      return NULL;
+      return;
     }
-    const int k = fifo_pop(fp, &fp->png);
-    const int skip = fp->failed;
+    int k, sink;
+    pop(q, &k, &sink);
+    const int skip = fp->failed; /* after a failure the rest is drained, not written */
     pthread_mutex_unlock(&fp->mu);
-
     int rc = 0;
+    err[0] = '\0';
     if (!skip) {
-      slot *s = &fp->slots[k];
-      snprintf(path, sizeof path, "%s/frame_%06ld.png", fp->opt.dir, s->index);
-      snprintf(tval, sizeof tval, "%.6f", s->t);
-      const tso_png_text text[3] = { { "Software", "taxisim" }, { "Scenario", fp->opt.scenario },
-                                     { "Time_s", tval } };
-      rc = tso_png_write(path, s->rgba, fp->opt.width, fp->opt.height, fp->opt.png_level, text, 3, err, sizeof err);
+      tso_sink *s = fp->opt.sinks[sink];
+      rc = s->write(s, fp->slots[k].rgba, fp->slots[k].index, fp->slots[k].t, err, sizeof err);
     }
     pthread_mutex_lock(&fp->mu);
-    if (rc == 0 && !skip)
-      fp->png_done++;
-    release(fp, k, rc, err);
+    release(fp, k, sink, rc, !skip && rc == 0, err);
     pthread_mutex_unlock(&fp->mu);
   }
 }
 
-/* One thread, frames in submission order: the video stream needs them in sequence. */
-static void *video_writer(void *arg)
+static void *worker(void *arg)
 {
   tso_frames *fp = arg;
-  for (;;) {
-    pthread_mutex_lock(&fp->mu);
-    while (fp->video.len == 0 && !fp->stopping)
-      pthread_cond_wait(&fp->cv_video, &fp->mu);
-    if (fp->video.len == 0) {
-      pthread_mutex_unlock(&fp->mu);
-      return NULL;
-    }
-    const int k = fifo_pop(fp, &fp->video);
-    const int skip = fp->failed;
-    pthread_mutex_unlock(&fp->mu);
-    const int rc = skip ? 0 : tso_video_write(fp->opt.video, fp->slots[k].rgba);
-    pthread_mutex_lock(&fp->mu);
-    if (rc == 0 && !skip)
-      fp->video_done++;
-    release(fp, k, rc, "ffmpeg stopped reading frames");
-    pthread_mutex_unlock(&fp->mu);
-  }
+  serve(fp, &fp->parallel, &fp->cv_work);
+  return NULL;
+}
+
+static void *writer(void *arg)
+{
+  writer_arg *w = arg;
+  tso_frames *fp = w->fp;
+  const int sink = w->sink;
+  ts_free(w);
+  serve(fp, &fp->ordered[sink], &fp->cv_ordered[sink]);
+  return NULL;
 }
 
 tso_frames *tso_frames_start(const tso_frames_options *opt, char *err, size_t cap)
 {
-  tso_frames *fp = calloc(1, sizeof *fp);
+  tso_frames *fp = ts_calloc(1, sizeof *fp);
   if (!fp) {
     snprintf(err, cap, "out of memory");
     return NULL;
   }
   fp->opt = *opt;
+  int nparallel = 0, nordered = 0;
+  for (int i = 0; i < opt->nsinks; i++)
+    opt->sinks[i]->ordered ? nordered++ : nparallel++;
   int threads = 0;
-  if (opt->dir) {
+  if (nparallel) {
     threads = opt->threads > 0 ? opt->threads : (int)sysconf(_SC_NPROCESSORS_ONLN);
-    if (threads < 1)
-      threads = 1;
-    if (threads > MAX_THREADS)
-      threads = MAX_THREADS;
+    threads = threads < 1 ? 1 : threads > MAX_THREADS ? MAX_THREADS : threads;
   }
-  fp->nslots = opt->slots > 0 ? opt->slots : threads + 2 + (opt->video ? 1 : 0);
-  fp->slots = calloc((size_t)fp->nslots, sizeof *fp->slots);
-  fp->free_list = calloc((size_t)fp->nslots, sizeof *fp->free_list);
-  fp->png.k = calloc((size_t)fp->nslots, sizeof(int));
-  fp->video.k = calloc((size_t)fp->nslots, sizeof(int));
-  int ok = fp->slots && fp->free_list && fp->png.k && fp->video.k;
+  fp->nslots = opt->slots > 0 ? opt->slots : threads + 2 + nordered;
+  const int jobs = fp->nslots * (opt->nsinks > 0 ? opt->nsinks : 1);
+  fp->slots = ts_calloc((size_t)fp->nslots, sizeof *fp->slots);
+  fp->free_list = ts_calloc((size_t)fp->nslots, sizeof *fp->free_list);
+  int ok = fp->slots && fp->free_list && queue_init(&fp->parallel, jobs);
+  for (int i = 0; i < opt->nsinks; i++)
+    ok = ok && queue_init(&fp->ordered[i], fp->nslots);
   for (int i = 0; ok && i < fp->nslots; i++) {
-    fp->slots[i].rgba = malloc((size_t)opt->width * (size_t)opt->height * 4);
+    fp->slots[i].rgba = ts_malloc((size_t)opt->width * (size_t)opt->height * 4);
     ok = fp->slots[i].rgba != NULL;
     fp->free_list[fp->nfree++] = i;
   }
   pthread_mutex_init(&fp->mu, NULL);
   pthread_cond_init(&fp->cv_free, NULL);
-  pthread_cond_init(&fp->cv_png, NULL);
-  pthread_cond_init(&fp->cv_video, NULL);
+  pthread_cond_init(&fp->cv_work, NULL);
+  for (int i = 0; i < TSO_FRAMES_MAX_SINKS; i++)
+    pthread_cond_init(&fp->cv_ordered[i], NULL);
   for (int i = 0; ok && i < threads; i++) {
-    ok = pthread_create(&fp->th[fp->nthreads], NULL, png_worker, fp) == 0;
+    ok = pthread_create(&fp->th[fp->nthreads], NULL, worker, fp) == 0;
     fp->nthreads += ok;
   }
-  if (ok && opt->video) {
-    ok = pthread_create(&fp->th[fp->nthreads], NULL, video_writer, fp) == 0;
+  for (int i = 0; ok && i < opt->nsinks; i++) {
+    if (!opt->sinks[i]->ordered)
+      continue;
+    writer_arg *w = ts_malloc(sizeof *w);
+    ok = w != NULL;
+    if (ok) {
+      *w = (writer_arg){ fp, i };
+      ok = pthread_create(&fp->th[fp->nthreads], NULL, writer, w) == 0;
+      if (!ok)
+        ts_free(w);
+    }
     fp->nthreads += ok;
   }
   if (!ok) {
     snprintf(err, cap, "cannot start the frame encoders (out of memory or threads)");
-    tso_frames_finish(fp, NULL, 0);
+    tso_frames_finish(fp, NULL, 0, NULL);
     return NULL;
   }
   return fp;
@@ -188,50 +214,56 @@ void tso_frames_submit(tso_frames *fp, uint8_t *buf, long index, double t)
   slot *s = &fp->slots[k];
   s->index = index;
   s->t = t;
-  s->pending = (fp->opt.dir ? 1 : 0) + (fp->opt.video ? 1 : 0);
+  s->pending = fp->opt.nsinks;
   if (s->pending == 0)
     fp->free_list[fp->nfree++] = k;
-  if (fp->opt.dir) {
-    fifo_push(fp, &fp->png, k);
-    pthread_cond_signal(&fp->cv_png);
-  }
-  if (fp->opt.video) {
-    fifo_push(fp, &fp->video, k);
-    pthread_cond_signal(&fp->cv_video);
+  for (int i = 0; i < fp->opt.nsinks; i++) {
+    if (fp->opt.sinks[i]->ordered) {
+      push(&fp->ordered[i], k, i);
+      pthread_cond_signal(&fp->cv_ordered[i]);
+    } else {
+      push(&fp->parallel, k, i);
+      pthread_cond_signal(&fp->cv_work);
+    }
   }
   pthread_mutex_unlock(&fp->mu);
 }
 
-void tso_frames_progress(tso_frames *fp, long *png_done, long *video_done)
+void tso_frames_progress(tso_frames *fp, long *done)
 {
   pthread_mutex_lock(&fp->mu);
-  *png_done = fp->png_done;
-  *video_done = fp->video_done;
+  for (int i = 0; i < fp->opt.nsinks; i++)
+    done[i] = fp->done[i];
   pthread_mutex_unlock(&fp->mu);
 }
 
-int tso_frames_finish(tso_frames *fp, char *err, size_t cap)
+int tso_frames_finish(tso_frames *fp, char *err, size_t cap, int *failed_sink)
 {
   pthread_mutex_lock(&fp->mu);
   fp->stopping = 1;
-  pthread_cond_broadcast(&fp->cv_png);
-  pthread_cond_broadcast(&fp->cv_video);
+  pthread_cond_broadcast(&fp->cv_work);
+  for (int i = 0; i < TSO_FRAMES_MAX_SINKS; i++)
+    pthread_cond_broadcast(&fp->cv_ordered[i]);
   pthread_mutex_unlock(&fp->mu);
   for (int i = 0; i < fp->nthreads; i++)
     pthread_join(fp->th[i], NULL);
   const int failed = fp->failed;
   if (failed && err)
     snprintf(err, cap, "%s", fp->err);
+  if (failed && failed_sink)
+    *failed_sink = fp->failed_sink;
   for (int i = 0; fp->slots && i < fp->nslots; i++)
-    free(fp->slots[i].rgba);
-  free(fp->slots);
-  free(fp->free_list);
-  free(fp->png.k);
-  free(fp->video.k);
+    ts_free(fp->slots[i].rgba);
+  ts_free(fp->slots);
+  ts_free(fp->free_list);
+  queue_free(&fp->parallel);
+  for (int i = 0; i < TSO_FRAMES_MAX_SINKS; i++) {
+    queue_free(&fp->ordered[i]);
+    pthread_cond_destroy(&fp->cv_ordered[i]);
+  }
   pthread_mutex_destroy(&fp->mu);
   pthread_cond_destroy(&fp->cv_free);
-  pthread_cond_destroy(&fp->cv_png);
-  pthread_cond_destroy(&fp->cv_video);
-  free(fp);
+  pthread_cond_destroy(&fp->cv_work);
+  ts_free(fp);
   return failed ? -1 : 0;
 }

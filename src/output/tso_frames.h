@@ -1,23 +1,24 @@
-/* tso_frames.h: the frame pipeline. The renderer fills buffers from a fixed pool; encoder threads
- * write them to DIR/frame_NNNNNN.png and, in frame order, a writer thread streams them to the
- * video encoder, while the next frames render. One rendering feeds both; memory stays at `slots`
- * frames whatever the length of the run. */
+/* tso_frames.h: the frame pool. The renderer fills buffers from a fixed pool; every buffer goes to
+ * every sink: parallel sinks (PNG files) are served by a pool of worker threads, each ordered sink
+ * (a video stream) by a writer thread of its own that takes the frames in index order, while the
+ * next frames render. One rendering feeds all; memory stays at `slots` frames whatever the length
+ * of the run. The sinks stay the caller's (finish them after tso_frames_finish). */
 #ifndef TSO_FRAMES_H
 #define TSO_FRAMES_H
 
 #include <stddef.h>
 #include <stdint.h>
 
-#include "tso_video.h"
+#include "tso_sink.h"
+
+#define TSO_FRAMES_MAX_SINKS 8
 
 typedef struct tso_frames_options {
-  const char *dir;          /* folder for the PNG files (must exist); NULL = no PNG files */
-  const char *scenario;     /* written into each PNG's tEXt */
   int width, height;
-  int png_level;            /* 0..9 */
-  int threads;              /* PNG encoder threads; 0 = the number of online CPUs */
-  int slots;                /* frame buffers; 0 = threads + 2 */
-  tso_video *video;         /* stream every frame to this video too; NULL = none */
+  int threads;              /* worker threads for the parallel sinks; 0 = the number of online CPUs */
+  int slots;                /* frame buffers; 0 = threads + 2, + 1 per ordered sink */
+  int nsinks;
+  tso_sink *sinks[TSO_FRAMES_MAX_SINKS];
 } tso_frames_options;
 
 typedef struct tso_frames tso_frames;
@@ -25,17 +26,17 @@ typedef struct tso_frames tso_frames;
 tso_frames *tso_frames_start(const tso_frames_options *opt, char *err, size_t cap);
 
 /* A free buffer of width*height*4 bytes to render into; waits while all are busy. NULL once a
- * consumer has failed (see tso_frames_finish). */
+ * sink has failed (see tso_frames_finish). */
 uint8_t *tso_frames_acquire(tso_frames *fp);
 
 /* Queues the buffer as frame `index` at time t [s]. Frames must be submitted in index order. */
 void tso_frames_submit(tso_frames *fp, uint8_t *buf, long index, double t);
 
-/* Waits for every queued frame, stops the threads and frees everything (not the video). Returns
- * 0, or -1 with the first error in err. */
-int tso_frames_finish(tso_frames *fp, char *err, size_t cap);
+/* Waits for every queued frame, stops the threads and frees the pool (not the sinks). Returns 0,
+ * or -1 with the first failure in err and *failed_sink set to its index (when not NULL). */
+int tso_frames_finish(tso_frames *fp, char *err, size_t cap, int *failed_sink);
 
-/* Frames written as PNG and to the video so far (thread-safe). */
-void tso_frames_progress(tso_frames *fp, long *png_done, long *video_done);
+/* Frames each sink has taken so far (thread-safe); done[] has nsinks entries. */
+void tso_frames_progress(tso_frames *fp, long *done);
 
 #endif

@@ -9,10 +9,12 @@
 #include <png.h>
 #include <sys/mman.h>
 
+#include "ts_alloc.h"
 #include "tso_file.h"
 
 typedef struct png_err {
   jmp_buf jmp;
+  int out_of_memory;       /* an allocation of libpng's failed: its message may not say so */
   char msg[200];
   FILE *out;               /* writing: the file, for our own write callback */
 } png_err;
@@ -29,10 +31,29 @@ static void write_data(png_structp png, png_bytep data, size_t n)
 
 static void flush_data(png_structp png) { (void)png; }
 
+/* libpng's allocations go through ts_alloc too, so that fault injection reaches them */
+static png_voidp png_alloc(png_structp png, png_alloc_size_t n)
+{
+  png_voidp p = ts_malloc(n);
+  png_err *e = png_get_mem_ptr(png);
+  if (!p && e)
+    e->out_of_memory = 1;
+  return p;
+}
+
+static void png_release(png_structp png, png_voidp p)
+{
+  (void)png;
+  ts_free(p);
+}
+
 static void on_error(png_structp png, png_const_charp msg)
 {
   png_err *e = png_get_error_ptr(png);
-  snprintf(e->msg, sizeof e->msg, "%s", msg);
+  if (e->out_of_memory) /* libpng reports a failed allocation as e.g. "too many text chunks" */
+    snprintf(e->msg, sizeof e->msg, "out of memory (libpng: %s)", msg);
+  else
+    snprintf(e->msg, sizeof e->msg, "%s", msg);
   longjmp(e->jmp, 1);
 }
 
@@ -48,10 +69,11 @@ static int write_png(const char *path, const uint8_t *rgba, int w, int h, int le
   tso_file out;
   if (tso_file_open(&out, path, err, cap) != 0)
     return -1;
-  png_bytep *rows = malloc((size_t)h * sizeof *rows);
-  png_text *txt = calloc((size_t)(ntext > 0 ? ntext : 1), sizeof *txt);
+  png_bytep *rows = ts_malloc((size_t)h * sizeof *rows);
+  png_text *txt = ts_calloc((size_t)(ntext > 0 ? ntext : 1), sizeof *txt);
   png_err pe = { .msg = "" };
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &pe, on_error, on_warning);
+  png_structp png = png_create_write_struct_2(PNG_LIBPNG_VER_STRING, &pe, on_error, on_warning, &pe, png_alloc,
+                                              png_release);
   png_infop info = png ? png_create_info_struct(png) : NULL;
   if (!rows || !txt || !png || !info) {
     snprintf(err, cap, "%s: out of memory", path);
@@ -81,15 +103,15 @@ static int write_png(const char *path, const uint8_t *rgba, int w, int h, int le
   png_write_image(png, rows);
   png_write_end(png, info);
   png_destroy_write_struct(&png, &info);
-  free(rows);
-  free(txt);
+  ts_free(rows);
+  ts_free(txt);
   return tso_file_commit(&out, err, cap);
 
 fail:
   if (png)
     png_destroy_write_struct(&png, info ? &info : NULL);
-  free(rows);
-  free(txt);
+  ts_free(rows);
+  ts_free(txt);
   tso_file_abort(&out);
   return -1;
 }
@@ -117,7 +139,7 @@ static uint8_t *frame_alloc(size_t n)
     return p;
   }
 #endif
-  p = malloc(n);
+  p = ts_malloc(n);
   return p;
 }
 
@@ -135,11 +157,15 @@ static void read_mem(png_structp png, png_bytep out, size_t n)
   m->pos += n;
 }
 
-/* Decodes from a FILE (f) or from memory (m), after the 8 signature bytes were checked. */
-static int decode(const char *path, FILE *f, mem_in *m, uint8_t **rgba, int *w, int *h, char *err, size_t cap)
+/* Decodes from a FILE (f) or from memory (m), after the 8 signature bytes were checked. With
+ * reuse_cap not NULL, *rgba is a buffer of *reuse_cap bytes to decode into, replaced by a larger
+ * one when the image needs it; otherwise a new buffer is returned in *rgba. */
+static int decode(const char *path, FILE *f, mem_in *m, uint8_t **rgba, size_t *reuse_cap, int *w, int *h, char *err,
+                  size_t cap)
 {
   png_err pe = { .msg = "" };
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &pe, on_error, on_warning);
+  png_structp png = png_create_read_struct_2(PNG_LIBPNG_VER_STRING, &pe, on_error, on_warning, &pe, png_alloc,
+                                             png_release);
   png_infop info = png ? png_create_info_struct(png) : NULL;
   uint8_t *volatile buf = NULL;
   png_bytep *volatile rows = NULL;
@@ -170,8 +196,18 @@ static int decode(const char *path, FILE *f, mem_in *m, uint8_t **rgba, int *w, 
   png_set_filler(png, 0xff, PNG_FILLER_AFTER);
   png_set_interlace_handling(png);
   png_read_update_info(png, info);
-  buf = frame_alloc((size_t)width * height * 4);
-  rows = malloc((size_t)height * sizeof *rows);
+  const size_t need = (size_t)width * height * 4;
+  if (reuse_cap && *reuse_cap >= need) {
+    buf = *rgba;
+  } else {
+    buf = frame_alloc(need);
+    if (buf && reuse_cap) {
+      ts_free(*rgba);
+      *rgba = buf;
+      *reuse_cap = need;
+    }
+  }
+  rows = ts_malloc((size_t)height * sizeof *rows);
   if (!buf || !rows) {
     snprintf(err, cap, "%s: out of memory", path);
     goto fail;
@@ -181,7 +217,7 @@ static int decode(const char *path, FILE *f, mem_in *m, uint8_t **rgba, int *w, 
   png_read_image(png, rows);
   png_read_end(png, NULL);
   png_destroy_read_struct(&png, &info, NULL);
-  free(rows);
+  ts_free(rows);
   *w = (int)width;
   *h = (int)height;
   *rgba = buf;
@@ -190,14 +226,14 @@ static int decode(const char *path, FILE *f, mem_in *m, uint8_t **rgba, int *w, 
 fail:
   if (png)
     png_destroy_read_struct(&png, info ? &info : NULL, NULL);
-  free(rows);
-  free(buf);
+  ts_free(rows);
+  if (!reuse_cap)
+    ts_free(buf); /* a reused buffer stays the caller's */
   return -1;
 }
 
-int tso_png_read(const char *path, uint8_t **rgba, int *w, int *h, char *err, size_t cap)
+static int read_file(const char *path, uint8_t **rgba, size_t *reuse_cap, int *w, int *h, char *err, size_t cap)
 {
-  *rgba = NULL;
   FILE *f = fopen(path, "rb");
   if (!f) {
     snprintf(err, cap, "%s: %s", path, strerror(errno));
@@ -209,9 +245,20 @@ int tso_png_read(const char *path, uint8_t **rgba, int *w, int *h, char *err, si
     snprintf(err, cap, "%s: not a PNG file", path);
     return -1;
   }
-  const int rc = decode(path, f, NULL, rgba, w, h, err, cap);
+  const int rc = decode(path, f, NULL, rgba, reuse_cap, w, h, err, cap);
   fclose(f);
   return rc;
+}
+
+int tso_png_read(const char *path, uint8_t **rgba, int *w, int *h, char *err, size_t cap)
+{
+  *rgba = NULL;
+  return read_file(path, rgba, NULL, w, h, err, cap);
+}
+
+int tso_png_read_into(const char *path, uint8_t **buf, size_t *buf_cap, int *w, int *h, char *err, size_t cap)
+{
+  return read_file(path, buf, buf_cap, w, h, err, cap);
 }
 
 int tso_png_read_mem(const char *name, const uint8_t *data, size_t len, uint8_t **rgba, int *w, int *h, char *err,
@@ -223,5 +270,5 @@ int tso_png_read_mem(const char *name, const uint8_t *data, size_t len, uint8_t 
     return -1;
   }
   mem_in m = { data, len, 8 };
-  return decode(name, NULL, &m, rgba, w, h, err, cap);
+  return decode(name, NULL, &m, rgba, NULL, w, h, err, cap);
 }

@@ -22,6 +22,11 @@ int tso_png_write_topdown(const char *path, const uint8_t *rgba, int w, int h, i
 /* Reads a PNG as RGBA, rows top-down, into a malloc'd buffer. Returns 0, or -1 with err. */
 int tso_png_read(const char *path, uint8_t **rgba, int *w, int *h, char *err, size_t cap);
 
+/* The same into *buf (*buf_cap bytes, may be NULL and 0), which is replaced by a larger buffer
+ * when the image needs one: for readers of many frames (taxisim diff), so that megabyte buffers
+ * are reused rather than faulted in afresh. *buf stays the caller's to free. */
+int tso_png_read_into(const char *path, uint8_t **buf, size_t *buf_cap, int *w, int *h, char *err, size_t cap);
+
 /* The same for a PNG held in memory; `name` stands for the file in messages. */
 int tso_png_read_mem(const char *name, const uint8_t *data, size_t len, uint8_t **rgba, int *w, int *h, char *err,
                      size_t cap);

@@ -5,8 +5,7 @@
 
 #include <cjson/cJSON.h>
 
-#include "ts_gear.h"
-#include "ts_tyre.h"
+#include "ts_alloc.h"
 
 #define DEG (180.0 / TS_PI)
 
@@ -19,16 +18,9 @@ static cJSON *gear_triplet(const double v[TS_GEAR_COUNT], double scale)
   return o;
 }
 
-static cJSON *model_json(const tsc_scenario *sc)
+static cJSON *model_json(const ts_model *m)
 {
-  const ts_model *m = &sc->model;
   const ts_aircraft *ac = &m->ac;
-  double fz[TS_GEAR_COUNT], c[TS_GEAR_COUNT];
-  ts_gear_loads(m, 0.0, fz);
-  c[TS_GEAR_NOSE] = ac->nose_tyres * ts_tyre_stiffness(&ac->nose_fit, fz[TS_GEAR_NOSE] / ac->nose_tyres);
-  c[TS_GEAR_LEFT] = ac->main_tyres * ts_tyre_stiffness(&ac->main_fit, fz[TS_GEAR_LEFT] / ac->main_tyres);
-  c[TS_GEAR_RIGHT] = c[TS_GEAR_LEFT];
-
   cJSON *o = cJSON_CreateObject();
   cJSON_AddNumberToObject(o, "mass_kg", m->mass);
   cJSON_AddNumberToObject(o, "cg_pct_mac", m->cg * 100.0);
@@ -40,9 +32,9 @@ static cJSON *model_json(const tsc_scenario *sc)
   cJSON_AddNumberToObject(o, "wheelbase_m", m->lxn + m->lxm);
   cJSON_AddNumberToObject(o, "izz_kgm2", m->izz);
   cJSON_AddBoolToObject(o, "izz_overridden", m->izz_override > 0.0);
-  cJSON_AddItemToObject(o, "static_load_N", gear_triplet(fz, 1.0));
+  cJSON_AddItemToObject(o, "static_load_N", gear_triplet(m->static_load, 1.0));
   cJSON_AddStringToObject(o, "tyre_law", ac->tyre_law == TS_TYRE_RANKIN ? "rankin" : "linear");
-  cJSON_AddItemToObject(o, "cornering_stiffness_Nprad", gear_triplet(c, 1.0));
+  cJSON_AddItemToObject(o, "cornering_stiffness_Nprad", gear_triplet(m->cornering_stiffness, 1.0));
   cJSON_AddNumberToObject(o, "max_thrust_per_engine_N", ac->max_thrust);
   cJSON_AddStringToObject(o, "thrust_lapse", ac->lapse == TS_LAPSE_BARTEL_YOUNG ? "bartel_young" : "none");
   cJSON_AddNumberToObject(o, "cl", m->cl);
@@ -54,27 +46,35 @@ static cJSON *model_json(const tsc_scenario *sc)
   return o;
 }
 
-char *tso_summary_json(const tsc_scenario *sc, const ts_stats *st)
+/* The peak of every field the table gives a summary key, in the field's unit (ts_fields.h). */
+static void add_peaks(cJSON *pk, const ts_stats *st)
 {
-  const ts_model *m = &sc->model;
+  for (int f = 0; f < TS_FIELD_COUNT; f++) {
+    const ts_field *d = &ts_fields[f];
+    if (!d->peak || d->gear > 0)
+      continue;
+    if (d->gear == 0)
+      cJSON_AddItemToObject(pk, d->peak, gear_triplet(&st->peak[f], d->scale));
+    else
+      cJSON_AddNumberToObject(pk, d->peak, st->peak[f] * d->scale);
+  }
+}
+
+char *tso_summary_json(const tso_summary_meta *meta, const ts_model *m, const ts_stats *st)
+{
   cJSON *root = cJSON_CreateObject();
   if (!root)
     return NULL;
-  cJSON_AddStringToObject(root, "scenario", sc->name);
-  cJSON_AddStringToObject(root, "description", sc->description);
+  cJSON_AddStringToObject(root, "scenario", meta->scenario);
+  cJSON_AddStringToObject(root, "description", meta->description ? meta->description : "");
   cJSON *ac = cJSON_AddObjectToObject(root, "aircraft");
-  cJSON_AddStringToObject(ac, "type", sc->aircraft_type);
-  cJSON_AddStringToObject(ac, "name", sc->aircraft.name);
-  cJSON_AddStringToObject(ac, "engine", sc->aircraft.engine);
+  cJSON_AddStringToObject(ac, "type", meta->aircraft_type);
+  cJSON_AddStringToObject(ac, "name", meta->aircraft_name);
+  cJSON_AddStringToObject(ac, "engine", meta->engine);
   cJSON_AddNumberToObject(root, "duration_s", m->duration);
   cJSON_AddNumberToObject(root, "sample_rate_hz", m->sample_rate);
   cJSON_AddNumberToObject(root, "samples", (double)st->samples);
-
-  cJSON *pk = cJSON_AddObjectToObject(root, "peaks");
-  cJSON_AddNumberToObject(pk, "abs_yaw_rate_degps", st->peak_r * DEG);
-  cJSON_AddNumberToObject(pk, "abs_vy_mps", st->peak_vy);
-  cJSON_AddNumberToObject(pk, "abs_psi_deg", st->peak_psi * DEG);
-  cJSON_AddItemToObject(pk, "abs_slip_deg", gear_triplet(st->peak_alpha, DEG));
+  add_peaks(cJSON_AddObjectToObject(root, "peaks"), st);
 
   const ts_state *s = &st->last.s;
   cJSON *fin = cJSON_AddObjectToObject(root, "final");
@@ -90,14 +90,14 @@ char *tso_summary_json(const tsc_scenario *sc, const ts_stats *st)
     cJSON_AddNumberToObject(root, "stopped_at_s", st->t_stop);
   else
     cJSON_AddNullToObject(root, "stopped_at_s");
-  cJSON_AddItemToObject(root, "model", model_json(sc));
+  cJSON_AddItemToObject(root, "model", model_json(m));
 
   char *txt = cJSON_Print(root);
   cJSON_Delete(root);
   if (!txt)
     return NULL;
   size_t n = strlen(txt);
-  char *out = malloc(n + 2);
+  char *out = ts_malloc(n + 2);
   if (out) {
     memcpy(out, txt, n);
     out[n] = '\n';

@@ -1,12 +1,21 @@
 /* tso_summary.h: key figures of a run as JSON (cJSON): peaks, final state and the resolved model
- * parameters, so that others can check the physics. Degrees and deg/s, labelled in each key. */
+ * parameters, so that others can check the physics. Degrees and deg/s, labelled in each key.
+ * Takes the model and plain metadata, not the scenario: output does not depend on its reader. */
 #ifndef TSO_SUMMARY_H
 #define TSO_SUMMARY_H
 
 #include "ts_stats.h"
-#include "tsc_scenario.h"
+
+/* What the summary names besides the numbers. */
+typedef struct tso_summary_meta {
+  const char *scenario;       /* the scenario's name */
+  const char *description;
+  const char *aircraft_type;  /* "a319" */
+  const char *aircraft_name;  /* "Airbus A319-100" */
+  const char *engine;         /* "CFM56-5B5/P" */
+} tso_summary_meta;
 
 /* A newly allocated, formatted JSON text ending in a newline, or NULL when out of memory. */
-char *tso_summary_json(const tsc_scenario *sc, const ts_stats *st);
+char *tso_summary_json(const tso_summary_meta *meta, const ts_model *m, const ts_stats *st);
 
 #endif

@@ -1,5 +1,6 @@
 #include "tso_video.h"
 
+#include "ts_alloc.h"
 #include "tso_spawn.h"
 
 #include <errno.h>
@@ -88,7 +89,7 @@ int tso_video_args(const tso_video_options *o, const char *output, char *buf, si
 
 tso_video *tso_video_start(const tso_video_options *o, char *err, size_t cap)
 {
-  tso_video *v = calloc(1, sizeof *v);
+  tso_video *v = ts_calloc(1, sizeof *v);
   if (!v) {
     snprintf(err, cap, "out of memory");
     return NULL;
@@ -108,13 +109,13 @@ tso_video *tso_video_start(const tso_video_options *o, char *err, size_t cap)
   int logfd = open(v->log, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
   if (logfd < 0) {
     snprintf(err, cap, "%s: cannot create: %s", v->log, strerror(errno));
-    free(v);
+    ts_free(v);
     return NULL;
   }
   if (pipe(pipefd) != 0 || fcntl(pipefd[1], F_SETFD, FD_CLOEXEC) != 0 || fcntl(pipefd[0], F_SETFD, FD_CLOEXEC) != 0) {
     snprintf(err, cap, "cannot create a pipe to ffmpeg: %s", strerror(errno));
     close(logfd);
-    free(v);
+    ts_free(v);
     return NULL;
   }
   char buf[8192];
@@ -124,7 +125,7 @@ tso_video *tso_video_start(const tso_video_options *o, char *err, size_t cap)
     close(logfd);
     close(pipefd[0]);
     close(pipefd[1]);
-    free(v);
+    ts_free(v);
     return NULL;
   }
   v->pid = tso_spawn(argv, pipefd[0], -1, logfd, err, cap);
@@ -133,7 +134,7 @@ tso_video *tso_video_start(const tso_video_options *o, char *err, size_t cap)
   if (v->pid < 0) {
     close(pipefd[1]);
     unlink(v->log);
-    free(v);
+    ts_free(v);
     return NULL;
   }
   v->fd = pipefd[1];
@@ -232,6 +233,46 @@ int tso_video_finish(tso_video *v, char *err, size_t cap)
     }
     rc = v->killed ? -2 : -1;
   }
-  free(v);
+  ts_free(v);
   return rc;
+}
+
+typedef struct video_sink {
+  tso_sink base;
+  tso_video *v;
+} video_sink;
+
+static int sink_write(tso_sink *s, const uint8_t *rgba, long index, double t, char *err, size_t cap)
+{
+  (void)index;
+  (void)t;
+  if (tso_video_write(((video_sink *)s)->v, rgba) == 0)
+    return 0;
+  snprintf(err, cap, "ffmpeg stopped reading frames");
+  return -1;
+}
+
+static int sink_finish(tso_sink *s, int ok, char *err, size_t cap)
+{
+  video_sink *vs = (video_sink *)s;
+  if (!ok)
+    tso_video_kill(vs->v); /* a partial video is never kept */
+  const int rc = tso_video_finish(vs->v, err, cap);
+  ts_free(vs);
+  return rc;
+}
+
+tso_sink *tso_video_sink(const tso_video_options *o, char *err, size_t cap)
+{
+  video_sink *vs = ts_calloc(1, sizeof *vs);
+  if (!vs) {
+    snprintf(err, cap, "out of memory");
+    return NULL;
+  }
+  vs->base = (tso_sink){ "video", 1, sink_write, sink_finish };
+  if (!(vs->v = tso_video_start(o, err, cap))) {
+    ts_free(vs);
+    return NULL;
+  }
+  return &vs->base;
 }

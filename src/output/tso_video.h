@@ -8,6 +8,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "tso_sink.h"
+
 typedef enum tso_codec { TSO_CODEC_H264 = 0, TSO_CODEC_VP9 = 1 } tso_codec;
 
 typedef struct tso_video_options {
@@ -45,5 +47,9 @@ void tso_video_kill(tso_video *v);
  * removes the partial video and returns -1 when ffmpeg failed (its last stderr lines in err), or
  * -2 when it was stopped by tso_video_kill. Frees v. */
 int tso_video_finish(tso_video *v, char *err, size_t cap);
+
+/* The video as a frame sink (tso_sink.h): starts ffmpeg now; finish(ok) is tso_video_finish, after
+ * tso_video_kill when ok = 0. */
+tso_sink *tso_video_sink(const tso_video_options *o, char *err, size_t cap);
 
 #endif

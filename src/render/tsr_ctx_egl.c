@@ -8,6 +8,8 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
+#include "ts_alloc.h"
+
 #include "tsr_context.h"
 
 /* POSIX: a function pointer from dlsym is assigned through its object representation */
@@ -48,7 +50,7 @@ static int fail(egl_ctx *c, char *err, size_t cap, const char *what)
 
 tsr_context *tsr_egl_create(tsr_gl *gl, char *err, size_t cap)
 {
-  egl_ctx *c = calloc(1, sizeof *c);
+  egl_ctx *c = ts_calloc(1, sizeof *c);
   if (!c) {
     snprintf(err, cap, "backend egl: out of memory");
     return NULL;
@@ -59,7 +61,7 @@ tsr_context *tsr_egl_create(tsr_gl *gl, char *err, size_t cap)
   c->lib = dlopen("libEGL.so.1", RTLD_NOW | RTLD_LOCAL);
   if (!c->lib) {
     snprintf(err, cap, "backend egl: cannot load libEGL.so.1 (%s); install libegl1 and libegl-mesa0", dlerror());
-    free(c);
+    ts_free(c);
     return NULL;
   }
   egl_api *a = &c->api;
@@ -142,5 +144,5 @@ void tsr_egl_destroy(tsr_context *base)
     /* no eglTerminate: it unloads Mesa's driver, whose per-process state then shows as leaks of
      * an unknown module; the display is cheap to keep, like the OSMesa library */
   }
-  free(c);
+  ts_free(c);
 }

@@ -7,6 +7,8 @@
 
 #include <GL/osmesa.h>
 
+#include "ts_alloc.h"
+
 #include "tsr_context.h"
 
 /* POSIX: a function pointer from dlsym is assigned through its object representation */
@@ -31,7 +33,7 @@ static tsr_gl_proc load(const char *name) { return (tsr_gl_proc)g_get_proc(name)
 
 tsr_context *tsr_osmesa_create(tsr_gl *gl, char *err, size_t cap)
 {
-  osmesa_ctx *c = calloc(1, sizeof *c);
+  osmesa_ctx *c = ts_calloc(1, sizeof *c);
   if (!c) {
     snprintf(err, cap, "backend osmesa: out of memory");
     return NULL;
@@ -43,7 +45,7 @@ tsr_context *tsr_osmesa_create(tsr_gl *gl, char *err, size_t cap)
   if (!c->lib) {
     snprintf(err, cap, "backend osmesa: cannot load libOSMesa.so.8 (%s); install libosmesa6, or try --backend egl",
              dlerror());
-    free(c);
+    ts_free(c);
     return NULL;
   }
   create_attribs_fn create;
@@ -56,7 +58,7 @@ tsr_context *tsr_osmesa_create(tsr_gl *gl, char *err, size_t cap)
   if (!create || !make_current || !c->destroy || !get_proc) {
     snprintf(err, cap, "backend osmesa: libOSMesa lacks OSMesaCreateContextAttribs (Mesa older than 11.2?)");
     dlclose(c->lib);
-    free(c);
+    ts_free(c);
     return NULL;
   }
   const int attribs[] = { OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0, OSMESA_STENCIL_BITS, 0,
@@ -66,14 +68,14 @@ tsr_context *tsr_osmesa_create(tsr_gl *gl, char *err, size_t cap)
   if (!c->ctx) {
     snprintf(err, cap, "backend osmesa: OSMesaCreateContextAttribs refused an OpenGL 3.3 core context");
     dlclose(c->lib);
-    free(c);
+    ts_free(c);
     return NULL;
   }
   if (!make_current(c->ctx, c->buffer, GL_UNSIGNED_BYTE, 16, 16)) {
     snprintf(err, cap, "backend osmesa: OSMesaMakeCurrent failed");
     c->destroy(c->ctx);
     dlclose(c->lib);
-    free(c);
+    ts_free(c);
     return NULL;
   }
   g_get_proc = get_proc;
@@ -92,5 +94,5 @@ void tsr_osmesa_destroy(tsr_context *base)
   if (c->ctx)
     c->destroy(c->ctx);
   /* libOSMesa stays loaded: Mesa keeps per-process state that does not survive an unload */
-  free(c);
+  ts_free(c);
 }

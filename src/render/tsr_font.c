@@ -7,6 +7,8 @@
 
 #include <fontconfig/fontconfig.h>
 #include <ft2build.h>
+
+#include "ts_alloc.h"
 #include FT_FREETYPE_H
 
 static int find_font(const char *family, char *file, size_t cap, char *err, size_t ecap)
@@ -62,7 +64,7 @@ int tsr_font_load(tsr_font *f, const char *family, int px, char *err, size_t cap
   f->aw = 1024;
   f->ah = 64;
   int x = 1, y = 1, shelf = 0;
-  f->pixels = calloc((size_t)f->aw * f->ah, 1);
+  f->pixels = ts_calloc((size_t)f->aw * f->ah, 1);
   for (int c = 32; c < 256 && f->pixels; c++) {
     if (c >= 127 && c < 160)
       continue;
@@ -76,9 +78,9 @@ int tsr_font_load(tsr_font *f, const char *family, int px, char *err, size_t cap
       shelf = 0;
     }
     while (y + h + 1 > f->ah) {
-      uint8_t *p = realloc(f->pixels, (size_t)f->aw * f->ah * 2);
+      uint8_t *p = ts_realloc(f->pixels, (size_t)f->aw * f->ah * 2);
       if (!p) {
-        free(f->pixels);
+        ts_free(f->pixels);
         f->pixels = NULL;
         break;
       }
@@ -121,6 +123,6 @@ int tsr_font_load(tsr_font *f, const char *family, int px, char *err, size_t cap
 
 void tsr_font_free(tsr_font *f)
 {
-  free(f->pixels);
+  ts_free(f->pixels);
   f->pixels = NULL;
 }

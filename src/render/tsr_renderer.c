@@ -6,6 +6,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "ts_alloc.h"
 #include "tsr_font.h"
 #include "tsv_hud.h"
 
@@ -193,7 +194,7 @@ static int make_framebuffers(tsr_renderer *r, char *err, size_t cap)
 
 tsr_renderer *tsr_renderer_create(const tsr_options *opt, char *err, size_t cap)
 {
-  tsr_renderer *r = calloc(1, sizeof *r);
+  tsr_renderer *r = ts_calloc(1, sizeof *r);
   if (!r) {
     snprintf(err, cap, "out of memory");
     return NULL;
@@ -203,7 +204,7 @@ tsr_renderer *tsr_renderer_create(const tsr_options *opt, char *err, size_t cap)
   char why[512];
   r->ctx = tsr_context_create(opt->backend, &r->gl, err, cap);
   if (!r->ctx) {
-    free(r);
+    ts_free(r);
     return NULL;
   }
   if (make_program(r, why, sizeof why) != 0 || make_fonts(r, why, sizeof why) != 0
@@ -245,9 +246,9 @@ void tsr_renderer_destroy(tsr_renderer *r)
   }
   tsr_font_free(&r->font[0]);
   tsr_font_free(&r->font[1]);
-  free(r->text[0].v);
-  free(r->text[1].v);
-  free(r);
+  ts_free(r->text[0].v);
+  ts_free(r->text[1].v);
+  ts_free(r);
 }
 
 const char *tsr_renderer_info(const tsr_renderer *r) { return r->info; }
@@ -288,7 +289,7 @@ static void layout_text(tsr_renderer *r, const tsv_scene *sc, const tsv_text *t)
       static const int idx[6] = { 0, 1, 2, 0, 2, 3 };
       if (l->n + 6 > l->cap) {
         size_t cap = l->cap ? 2 * l->cap : 1024;
-        tsv_vertex *v = realloc(l->v, cap * sizeof *v);
+        tsv_vertex *v = ts_realloc(l->v, cap * sizeof *v);
         if (!v) {
           l->failed = 1;
           return;

@@ -8,6 +8,8 @@
 
 #include <ini.h>
 
+#include "ts_alloc.h"
+
 typedef struct reader {
   const char *buf;
   size_t len, pos;
@@ -53,7 +55,7 @@ static void note_section(reader *rd, const char *p, size_t n)
     }
   if (ini->nsections == ini->section_cap) {
     int cap = ini->section_cap ? 2 * ini->section_cap : 8;
-    tsc_section *s = realloc(ini->sections, (size_t)cap * sizeof *s);
+    tsc_section *s = ts_realloc(ini->sections, (size_t)cap * sizeof *s);
     if (!s) { rd->alloc_failed = 1; return; }
     ini->sections = s;
     ini->section_cap = cap;
@@ -114,7 +116,7 @@ static int on_value(void *user, const char *section, const char *key, const char
     if (a + 1 + b > TSC_INI_MAX_VALUE)
       return handler_fail(rd, "%s:%d: [%s] %s: value longer than %d characters", ini->path,
                           rd->line, section, key, TSC_INI_MAX_VALUE);
-    char *v = realloc(last->value, a + b + 2);
+    char *v = ts_realloc(last->value, a + b + 2);
     if (!v) { rd->alloc_failed = 1; return 0; }
     v[a] = ' ';
     memcpy(v + a + 1, value, b + 1);
@@ -132,7 +134,7 @@ static int on_value(void *user, const char *section, const char *key, const char
                         section, key);
   if (ini->count == ini->cap) {
     int cap = ini->cap ? 2 * ini->cap : 32;
-    tsc_entry *e = realloc(ini->entries, (size_t)cap * sizeof *e);
+    tsc_entry *e = ts_realloc(ini->entries, (size_t)cap * sizeof *e);
     if (!e) { rd->alloc_failed = 1; return 0; }
     ini->entries = e;
     ini->cap = cap;
@@ -141,7 +143,7 @@ static int on_value(void *user, const char *section, const char *key, const char
   memset(e, 0, sizeof *e);
   copy_name(e->section, sizeof e->section, section, strlen(section));
   copy_name(e->key, sizeof e->key, key, strlen(key));
-  e->value = malloc(strlen(value) + 1);
+  e->value = ts_malloc(strlen(value) + 1);
   if (!e->value) { rd->alloc_failed = 1; return 0; }
   strcpy(e->value, value);
   e->line = rd->line;
@@ -156,7 +158,7 @@ static char *read_file(const char *path, size_t *len, tsc_error *err)
     tsc_fail(err, "%s: cannot open: %s", path, strerror(errno));
     return NULL;
   }
-  char *buf = malloc(TSC_INI_MAX_BYTES + 1);
+  char *buf = ts_malloc(TSC_INI_MAX_BYTES + 1);
   if (!buf) {
     fclose(f);
     tsc_fail(err, "%s: out of memory reading the file", path);
@@ -167,12 +169,12 @@ static char *read_file(const char *path, size_t *len, tsc_error *err)
   int saved = errno;
   fclose(f);
   if (failed) {
-    free(buf);
+    ts_free(buf);
     tsc_fail(err, "%s: cannot read: %s", path, strerror(saved));
     return NULL;
   }
   if (n > TSC_INI_MAX_BYTES) {
-    free(buf);
+    ts_free(buf);
     tsc_fail(err, "%s: file larger than %d bytes; is this a scenario file?", path, TSC_INI_MAX_BYTES);
     return NULL;
   }
@@ -225,16 +227,16 @@ int tsc_ini_load(tsc_ini *ini, const char *path, tsc_error *err)
   if (!buf)
     return -1;
   const int rc = tsc_ini_parse(ini, path, buf, len, err);
-  free(buf);
+  ts_free(buf);
   return rc;
 }
 
 void tsc_ini_free(tsc_ini *ini)
 {
   for (int i = 0; i < ini->count; i++)
-    free(ini->entries[i].value);
-  free(ini->entries);
-  free(ini->sections);
+    ts_free(ini->entries[i].value);
+  ts_free(ini->entries);
+  ts_free(ini->sections);
   ini->entries = NULL;
   ini->sections = NULL;
   ini->count = ini->nsections = 0;
@@ -343,38 +345,21 @@ int tsc_ini_fail_missing(const tsc_ini *ini, const char *section, const char *ke
                   ini->last_line, section, key, section, what);
 }
 
-/* "35400 to 75500 kg" or "more than 0 and at most 3600 s" */
-static void tsc_range_text(tsc_range r, char *out, size_t cap)
-{
-  const char *sp = r.unit && r.unit[0] ? " " : "";
-  const char *u = r.unit ? r.unit : "";
-  if (r.lo_open)
-    snprintf(out, cap, "more than %g and at most %g%s%s", r.lo, r.hi, sp, u);
-  else
-    snprintf(out, cap, "%g to %g%s%s", r.lo, r.hi, sp, u);
-}
-
-#include "tsc_value.h"
-
 int tsc_ini_number(tsc_ini *ini, const char *section, const char *key, int required, tsc_range r,
                    double *out, tsc_error *err)
 {
-  char allowed[128], what[256];
-  tsc_range_text(r, allowed, sizeof allowed);
   tsc_entry *e = tsc_ini_find(ini, section, key);
   if (!e) {
     if (!required)
       return 0;
+    char allowed[128], what[256];
+    tsc_range_text(r, allowed, sizeof allowed);
     snprintf(what, sizeof what, "%s, %s", r.what, allowed);
     return tsc_ini_fail_missing(ini, section, key, what, err);
   }
-  double v;
-  char why[160];
-  if (tsc_parse_number(e->value, &v, why, sizeof why) != 0)
-    return tsc_ini_fail(ini, e, err, "%s; %s must be a number, %s", why, r.what, allowed);
-  if (v > r.hi || (r.lo_open ? v <= r.lo : v < r.lo))
-    return tsc_ini_fail(ini, e, err, "%s out of range; allowed %s", r.what, allowed);
-  *out = v;
+  char why[320];
+  if (tsc_parse_ranged(e->value, r, out, why, sizeof why) != 0)
+    return tsc_ini_fail(ini, e, err, "%s", why);
   return 1;
 }
 

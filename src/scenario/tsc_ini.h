@@ -11,6 +11,7 @@
 #include <stddef.h>
 
 #include "tsc_error.h"
+#include "tsc_value.h"
 
 #define TSC_INI_MAX_BYTES (1 << 20)
 #define TSC_INI_MAX_LINE 199
@@ -70,25 +71,13 @@ int tsc_ini_fail(const tsc_ini *ini, const tsc_entry *e, tsc_error *err, const c
 int tsc_ini_fail_missing(const tsc_ini *ini, const char *section, const char *key, const char *what,
                          tsc_error *err);
 
-#endif
-
-#ifndef TSC_INI_RANGE
-#define TSC_INI_RANGE
-/* Allowed values of a number: lo..hi (lo excluded when lo_open), with its unit and meaning. */
-typedef struct tsc_range {
-  double lo, hi;
-  int lo_open;
-  const char *unit;    /* "kg", "% MAC", "" */
-  const char *what;    /* "aircraft mass" */
-} tsc_range;
-
 /* Looks up a number and checks its range. Returns 1 when found and valid, 0 when absent and not
  * required (*out untouched), -1 on error (err filled). */
 int tsc_ini_number(tsc_ini *ini, const char *section, const char *key, int required, tsc_range range,
                    double *out, tsc_error *err);
 
-#endif
-
 /* Looks up a word among choices (NULL-terminated); *out is its index. Returns like tsc_ini_number. */
 int tsc_ini_choice(tsc_ini *ini, const char *section, const char *key, int required,
                    const char *const *choices, const char *what, int *out, tsc_error *err);
+
+#endif

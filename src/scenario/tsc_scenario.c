@@ -7,77 +7,30 @@
 #include "ts_sim.h"
 #include "tsc_assets.h"
 #include "tsc_ini.h"
+#include "tsc_outline.h"
 #include "tsc_value.h"
 
 #define DEG (TS_PI / 180.0)
 
-const char *const tsc_camera_names[] = { "follow", "follow_north", "overview", NULL };
-
-int tsc_camera_from_name(const char *name)
-{
-  for (int i = 0; tsc_camera_names[i]; i++)
-    if (strcmp(name, tsc_camera_names[i]) == 0)
-      return i;
-  return -1;
-}
-
+/* [render]: each key through its validator (tsc_render_set), the line kept for later messages */
 static int read_render(tsc_ini *ini, tsc_scenario *sc, tsc_error *err)
 {
-  static const char *const surround[] = { "grass", "apron", NULL };
   tsc_render *r = &sc->render;
-  r->width = 1280;
-  r->height = 720;
-  r->fps = 30;
-  r->camera = TSC_CAMERA_FOLLOW;
-  r->view_width = 120;
-  r->surroundings = TSC_SURROUND_GRASS;
-  r->runway_length = 3000;
-  r->runway_heading = sc->model.initial.psi;
-  r->threshold_behind = 100;
-  const tsc_range size = { TSC_RENDER_MIN_SIZE, TSC_RENDER_MAX_SIZE, 0, "px", "frame size" };
-  double w = r->width, h = r->height, heading = r->runway_heading / DEG;
-  int cam = (int)r->camera, sur = (int)r->surroundings;
-  if (tsc_ini_number(ini, "render", "width", 0, size, &w, err) < 0
-      || tsc_ini_number(ini, "render", "height", 0, size, &h, err) < 0
-      || tsc_ini_number(ini, "render", "fps", 0, (tsc_range){ TSC_RENDER_MIN_FPS, TSC_RENDER_MAX_FPS, 0, "frames/s", "frame rate" },
-                        &r->fps, err) < 0
-      || tsc_ini_choice(ini, "render", "camera", 0, tsc_camera_names, "camera", &cam, err) < 0
-      || tsc_ini_number(ini, "render", "view_width", 0, (tsc_range){ 10, 5000, 0, "m", "view width" }, &r->view_width, err) < 0
-      || tsc_ini_choice(ini, "render", "surroundings", 0, surround, "surroundings", &sur, err) < 0
-      || tsc_ini_number(ini, "render", "runway_length", 0, (tsc_range){ 500, 6000, 0, "m", "runway length" },
-                        &r->runway_length, err) < 0
-      || tsc_ini_number(ini, "render", "runway_heading", 0, (tsc_range){ -360, 360, 0, "deg", "runway heading" }, &heading, err) < 0
-      || tsc_ini_number(ini, "render", "threshold_behind", 0, (tsc_range){ 0, 5000, 0, "m", "threshold distance" },
-                        &r->threshold_behind, err) < 0)
-    return -1;
-  tsc_entry *e;
-  if ((e = tsc_ini_find(ini, "render", "width")) && w != (int)w)
-    return tsc_ini_fail(ini, e, err, "frame width must be a whole number of pixels");
-  if ((e = tsc_ini_find(ini, "render", "height")) && h != (int)h)
-    return tsc_ini_fail(ini, e, err, "frame height must be a whole number of pixels");
-  if ((long)w * (long)h > TSC_RENDER_MAX_PIXELS) {
-    tsc_entry *we = tsc_ini_find(ini, "render", "width");
-    return tsc_ini_fail(ini, we ? we : tsc_ini_find(ini, "render", "height"), err,
-                        "a %gx%g frame has more than %ld pixels (7680x4320)", w, h, TSC_RENDER_MAX_PIXELS);
+  tsc_render_defaults(r, sc->model.initial.psi);
+  char why[512];
+  for (int k = 0; k < TSC_R_COUNT; k++) {
+    tsc_entry *e = tsc_ini_find(ini, "render", tsc_render_keys[k]);
+    if (!e)
+      continue;
+    if (tsc_render_set(r, (tsc_render_key)k, e->value, why, sizeof why) != 0)
+      return tsc_ini_fail(ini, e, err, "%s", why);
+    r->line[k] = e->line;
   }
-  if (floor(sc->model.duration * r->fps + 1e-9) + 1 > TSC_RENDER_MAX_FRAMES) {
-    tsc_entry *fe = tsc_ini_find(ini, "render", "fps");
-    if (fe)
-      return tsc_ini_fail(ini, fe, err, "%g s at %g frames/s is more than %ld frames", sc->model.duration, r->fps,
-                          TSC_RENDER_MAX_FRAMES);
-  }
-  tsc_entry *ce = tsc_ini_find(ini, "render", "charts");
-  if (ce) {
-    if (strlen(ce->value) >= sizeof r->charts)
-      return tsc_ini_fail(ini, ce, err, "at most %zu characters", sizeof r->charts - 1);
-    strcpy(r->charts, ce->value);
-    r->charts_line = ce->line;
-  }
-  r->width = (int)w;
-  r->height = (int)h;
-  r->camera = (tsc_camera)cam;
-  r->surroundings = (tsc_surroundings)sur;
-  r->runway_heading = heading * DEG;
+  tsc_render_key blame;
+  /* the frame count is checked here only for a rate the file sets; run checks its own window */
+  const double frames = r->line[TSC_R_FPS] ? floor(sc->model.duration * r->fps + 1e-9) + 1 : 0;
+  if (tsc_render_check(r, frames, why, sizeof why, &blame) != 0)
+    return tsc_ini_fail(ini, tsc_ini_find(ini, "render", tsc_render_keys[blame]), err, "%s", why);
   return 0;
 }
 
@@ -176,6 +129,12 @@ static int read_aircraft(tsc_ini *ini, const char *assets_dir, tsc_scenario *sc,
     return tsc_ini_fail(ini, e, err, "%s", strlen(e->value) >= sizeof sc->aircraft_type ? "name too long" : why.msg);
   strcpy(sc->aircraft_type, e->value);
   if (tsc_aircraft_load(sc->aircraft_path, &m->ac, &sc->aircraft, err) != 0)
+    return -1;
+  char outline[64];
+  snprintf(outline, sizeof outline, "%s_outline", sc->aircraft_type);
+  if (tsc_assets_aircraft(assets_dir, outline, sc->outline_path, sizeof sc->outline_path, &why) != 0)
+    return tsc_ini_fail(ini, e, err, "the aircraft's silhouette: %s", why.msg);
+  if (tsc_outline_load(sc->outline_path, &sc->outline, err) != 0)
     return -1;
 
   const ts_aircraft *ac = &m->ac;
@@ -286,14 +245,13 @@ static int build(tsc_ini *ini_p, int rc, const char *path, const char *assets_di
   static const char *const k_initial[] = { "vx", "vy", "yaw_rate", "x", "y", "heading", NULL };
   static const char *const k_controls[] = { "thrust", "thrust_left", "thrust_right", "steering", NULL };
   static const char *const k_environment[] = { "elevation", "isa_deviation", "rolling_resistance", NULL };
-  static const char *const k_render[] = { "width", "height", "fps", "camera", "view_width", "surroundings",
-                                          "runway_length", "runway_heading", "threshold_behind", "charts", NULL };
+
   static const char *const k_location[] = { "latitude", "longitude", "heading", NULL };
   static const char *const m_scenario[] = { "description", NULL };
   static const char *const m_controls[] = { "thrust", "thrust_left", "thrust_right", "steering", NULL };
   static const tsc_schema schema[] = { { "scenario", k_scenario, m_scenario }, { "aircraft", k_aircraft, NULL },
                                        { "initial", k_initial, NULL }, { "controls", k_controls, m_controls },
-                                       { "environment", k_environment, NULL }, { "render", k_render, NULL },
+                                       { "environment", k_environment, NULL }, { "render", tsc_render_keys, NULL },
                                        { "location", k_location, NULL }, { "captions", NULL, NULL } };
   memset(sc, 0, sizeof *sc);
   ts_model *m = &sc->model;

@@ -7,39 +7,14 @@
 #include <stddef.h>
 
 #include "ts_model.h"
+#include "ts_outline.h"
 #include "tsc_aircraft.h"
 #include "tsc_error.h"
+#include "tsc_render.h"
 
-typedef enum tsc_camera { TSC_CAMERA_FOLLOW = 0, TSC_CAMERA_FOLLOW_NORTH = 1, TSC_CAMERA_OVERVIEW = 2 } tsc_camera;
-typedef enum tsc_surroundings { TSC_SURROUND_GRASS = 0, TSC_SURROUND_APRON = 1 } tsc_surroundings;
-
-/* [render] settings; every key optional. Limits are also enforced on command-line overrides. */
-typedef struct tsc_render {
-  int width, height;          /* [px] 16..7680 */
-  double fps;                 /* [1/s] 1..240 */
-  tsc_camera camera;
-  double view_width;          /* [m] width of the follow camera's view, 10..5000 */
-  tsc_surroundings surroundings;
-  double runway_length;       /* [m] drawn from the threshold, 500..6000 */
-  double runway_heading;      /* [rad] runway direction; default the initial heading */
-  double threshold_behind;    /* [m] threshold this far behind the initial position, 0..5000 */
-  char charts[128];           /* strip chart channels, e.g. "vx,r,psi"; checked by the renderer's user */
-  int charts_line;            /* its line in the file, for messages */
-} tsc_render;
-
-#define TSC_RENDER_MIN_SIZE 16
-#define TSC_RENDER_MAX_SIZE 7680
-#define TSC_RENDER_MIN_FPS 1.0
-#define TSC_RENDER_MAX_FPS 240.0
-#define TSC_RENDER_MAX_PIXELS (7680L * 4320L) /* a frame buffer is at most 133 MB (8K UHD) */
-#define TSC_RENDER_MAX_FRAMES 216001L         /* an hour at 60 frames/s */
 #define TSC_MAX_SAMPLES 1000000L              /* the trajectory of a run is held in memory: 240 MB */
 #define TSC_MAX_CAPTIONS 64
 #define TSC_CAPTION_SECONDS 3.0               /* [s] of simulated time a caption stays up */
-
-/* Names of the cameras, indexed by tsc_camera, and the lookup; -1 for an unknown name. */
-extern const char *const tsc_camera_names[];
-int tsc_camera_from_name(const char *name);
 
 typedef struct tsc_scenario {
   char name[64];              /* [scenario] name: letters, digits, '_', '-', '.' */
@@ -49,6 +24,8 @@ typedef struct tsc_scenario {
   char aircraft_path[1024];   /* the aircraft file that was used */
   tsc_aircraft_info aircraft;
   ts_model model;             /* derived, ready for ts_sim */
+  char outline_path[1024];    /* the aircraft's silhouette file (<type>_outline.ini beside it) */
+  ts_outline outline;         /* for drawing */
   tsc_render render;
   int ncaptions;              /* [captions] "t = text": shown from t for TSC_CAPTION_SECONDS */
   double caption_t[TSC_MAX_CAPTIONS];              /* [s], increasing */

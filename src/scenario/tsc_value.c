@@ -100,3 +100,30 @@ int tsc_parse_schedule(const char *text, ts_schedule *out, char *why, size_t cap
   }
   return 0;
 }
+
+void tsc_range_text(tsc_range r, char *out, size_t cap)
+{
+  const char *sp = r.unit && r.unit[0] ? " " : "";
+  const char *u = r.unit ? r.unit : "";
+  if (r.lo_open)
+    snprintf(out, cap, "more than %g and at most %g%s%s", r.lo, r.hi, sp, u);
+  else
+    snprintf(out, cap, "%g to %g%s%s", r.lo, r.hi, sp, u);
+}
+
+int tsc_parse_ranged(const char *text, tsc_range r, double *out, char *why, size_t cap)
+{
+  char allowed[128], sub[160];
+  tsc_range_text(r, allowed, sizeof allowed);
+  double v;
+  if (tsc_parse_number(text, &v, sub, sizeof sub) != 0) {
+    snprintf(why, cap, "%s; %s must be a number, %s", sub, r.what, allowed);
+    return -1;
+  }
+  if (v > r.hi || (r.lo_open ? v <= r.lo : v < r.lo)) {
+    snprintf(why, cap, "%s out of range; allowed %s", r.what, allowed);
+    return -1;
+  }
+  *out = v;
+  return 0;
+}

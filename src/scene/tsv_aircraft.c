@@ -24,10 +24,10 @@ static void gear_body(const ts_model *m, ts_gear_id g, double *xb, double *yb)
 void tsv_gear_geometry(const ts_model *m, const ts_sample *s, ts_gear_id g, const tsv_vector_scales *vs,
                        tsv_gear_geom *out)
 {
-  double xb, yb, u, v;
+  double xb, yb;
   gear_body(m, g, &xb, &yb);
   tsv_body_to_earth(s, xb, yb, &out->north, &out->east);
-  ts_gear_velocity(m, g, &s->s, &u, &v);
+  const double u = s->gear_u[g], v = s->gear_v[g];
   const double wheel = ts_gear_wheel_angle(g, s->delta);
   out->wheel_bearing = s->s.psi + wheel;
   out->speed = hypot(u, v);

@@ -5,45 +5,15 @@
 
 #include "tsv_camera.h"
 
-static const char *const names[TSV_CH_COUNT] = { "vx", "vy", "r", "psi", "delta", "alpha_n", "alpha_l", "alpha_r" };
-static const char *const units[TSV_CH_COUNT] = { "m/s", "m/s", "deg/s", "deg", "deg", "deg", "deg", "deg" };
-static const tsv_rgba colours[TSV_CH_COUNT] = { 0x22d3ffffu, 0x9fe6ffffu, 0xffd83dffu, 0xff9a1fffu,
-                                                0xffffffffu, 0xff4fd8ffu, 0xb8f05affu, 0x7ae2a0ffu };
-
-int tsv_channel_from_name(const char *name)
-{
-  for (int i = 0; i < TSV_CH_COUNT; i++)
-    if (strcmp(name, names[i]) == 0)
-      return i;
-  return -1;
-}
-
-const char *tsv_channel_names(void) { return "vx, vy, r, psi, delta, alpha_n, alpha_l, alpha_r"; }
-
-double tsv_channel_value(tsv_channel c, const ts_sample *s)
-{
-  const double d = 180.0 / TS_PI;
-  switch (c) {
-  case TSV_CH_VX: return s->s.vx;
-  case TSV_CH_VY: return s->s.vy;
-  case TSV_CH_R: return s->s.r * d;
-  case TSV_CH_PSI: return s->s.psi * d;
-  case TSV_CH_DELTA: return s->delta * d;
-  case TSV_CH_ALPHA_N: return s->alpha[TS_GEAR_NOSE] * d;
-  case TSV_CH_ALPHA_L: return s->alpha[TS_GEAR_LEFT] * d;
-  default: return s->alpha[TS_GEAR_RIGHT] * d;
-  }
-}
-
 double tsv_channel_display(tsv_channel c, const ts_sample *s, int aviation_units)
 {
-  const double v = tsv_channel_value(c, s);
-  return aviation_units && (c == TSV_CH_VX || c == TSV_CH_VY) ? v / 0.514444444444 : v;
+  const double v = TS_FIELD_VALUE(s, c) * ts_fields[c].scale;
+  return aviation_units && ts_fields[c].speed ? v / TSV_KT : v;
 }
 
 const char *tsv_channel_unit(tsv_channel c, int aviation_units)
 {
-  return aviation_units && (c == TSV_CH_VX || c == TSV_CH_VY) ? "kt" : units[c];
+  return aviation_units && ts_fields[c].speed ? "kt" : ts_fields[c].unit;
 }
 
 void tsv_charts_init(tsv_charts *c, const tsv_channel *ch, int n, const ts_trajectory *const *tr, int ntr,
@@ -110,17 +80,19 @@ void tsv_charts_draw(tsv_scene *sc, const tsv_charts *c, const ts_trajectory *tr
         xs[k] = px0 + (px1 - px0) * k / (c->npts - 1);
         ys[k] = py0 + (c->pt[j][i][k] - lo) / (hi - lo) * (py1 - py0);
       }
-      tsv_polyline(&sc->screen, xs, ys, c->npts, 1.5, c->ncases > 1 ? c->case_color[j] : colours[c->ch[i]]);
+      tsv_polyline(&sc->screen, xs, ys, c->npts, 1.5, c->ncases > 1 ? c->case_color[j] : ts_fields[c->ch[i]].color);
     }
     /* the "now" cursor and the current value */
     const double u = (t - c->t0) / (c->t1 - c->t0), xc = px0 + (px1 - px0) * fmin(fmax(u, 0.0), 1.0);
     tsv_stroke(&sc->screen, xc, py0, xc, py1, 1.5, 0xffffffc0u);
     const double v = tsv_channel_display(c->ch[i], &now, c->aviation_units);
     const char *unit = tsv_channel_unit(c->ch[i], c->aviation_units);
+    char name[32];
+    ts_field_chart_name(c->ch[i], name, sizeof name);
     if (c->ncases > 1)
-      tsv_text_add(sc, TSV_SCREEN, x0 + 0.4 * fs, top - 1.0 * fs, fs, TSV_LEFT, 0xd8dee6ffu, "%s, %s", names[c->ch[i]], unit);
+      tsv_text_add(sc, TSV_SCREEN, x0 + 0.4 * fs, top - 1.0 * fs, fs, TSV_LEFT, 0xd8dee6ffu, "%s, %s", name, unit);
     else
-      tsv_text_add(sc, TSV_SCREEN, x0 + 0.4 * fs, top - 1.0 * fs, fs, TSV_LEFT, colours[c->ch[i]], "%s %+.2f %s",
-                   names[c->ch[i]], fabs(v) < 0.005 ? 0.0 : v, unit);
+      tsv_text_add(sc, TSV_SCREEN, x0 + 0.4 * fs, top - 1.0 * fs, fs, TSV_LEFT, ts_fields[c->ch[i]].color,
+                   "%s %+.2f %s", name, fabs(v) < 0.005 ? 0.0 : v, unit);
   }
 }

@@ -3,27 +3,19 @@
 #ifndef TSV_CHARTS_H
 #define TSV_CHARTS_H
 
+#include "ts_fields.h"
 #include "ts_trajectory.h"
 #include "tsv_scene.h"
 
-typedef enum tsv_channel {
-  TSV_CH_VX, TSV_CH_VY, TSV_CH_R, TSV_CH_PSI, TSV_CH_DELTA, TSV_CH_ALPHA_N, TSV_CH_ALPHA_L, TSV_CH_ALPHA_R,
-  TSV_CH_COUNT
-} tsv_channel;
+/* A channel is a row of the sample's field table that has a chart name (ts_fields.h). */
+typedef ts_field_id tsv_channel;
 
 #define TSV_CHART_MAX 8
 #define TSV_CHART_POINTS 240
 #define TSV_CHART_CASES 6
 
-/* The channel named `name` ("vx", "vy", "r", "psi", "delta", "alpha_n", "alpha_l", "alpha_r"), or -1. */
-int tsv_channel_from_name(const char *name);
-/* All names, comma-separated, for messages. */
-const char *tsv_channel_names(void);
-
-/* Value of channel c at sample s, in its display unit (m/s, deg, deg/s). */
-double tsv_channel_value(tsv_channel c, const ts_sample *s);
-
-/* The same in the display units chosen (aviation: speeds in kt), and that unit's name. */
+/* Value of channel c at sample s in its display unit (deg, deg/s, m/s; aviation: speeds in kt),
+ * and that unit's name. */
 double tsv_channel_display(tsv_channel c, const ts_sample *s, int aviation_units);
 const char *tsv_channel_unit(tsv_channel c, int aviation_units);
 

@@ -49,8 +49,8 @@ void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, cons
   f->overview = c;
 
   if (v->ncompare > 0)
-    v->camera = TSV_CAM_OVERVIEW; /* one camera frames them all */
-  const double view_m = v->camera == TSV_CAM_OVERVIEW ? c.mpp * v->width : v->view_width;
+    v->camera = TS_CAMERA_OVERVIEW; /* one camera frames them all */
+  const double view_m = v->camera == TS_CAMERA_OVERVIEW ? c.mpp * v->width : v->view_width;
   f->mpp = view_m / v->width;
   /* the grid is laid in the display unit, so that its label is a round number of it */
   const double unit = v->aviation_units ? TSV_FT : 1.0;
@@ -76,9 +76,9 @@ void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, cons
 
 tsv_camera tsv_frames_camera(const tsv_frames *f, const ts_sample *s)
 {
-  if (f->view.camera == TSV_CAM_OVERVIEW)
+  if (f->view.camera == TS_CAMERA_OVERVIEW)
     return f->overview;
-  tsv_camera c = { s->s.x, s->s.y, f->view.camera == TSV_CAM_FOLLOW ? s->s.psi : 0.0, f->mpp, f->view.width,
+  tsv_camera c = { s->s.x, s->s.y, f->view.camera == TS_CAMERA_FOLLOW ? s->s.psi : 0.0, f->mpp, f->view.width,
                    f->view.height };
   return c;
 }
@@ -90,7 +90,7 @@ static void build_ground(tsv_frames *f, tsv_scene *sc)
   ts_trajectory_bounds(tr, &n0, &n1, &e0, &e1);
   /* cover what any camera can show: the path plus a view diagonal, or the overview frame */
   double reach = f->mpp * hypot(f->view.width, f->view.height);
-  if (f->view.camera == TSV_CAM_OVERVIEW) {
+  if (f->view.camera == TS_CAMERA_OVERVIEW) {
     n0 = n1 = f->overview.cx;
     e0 = e1 = f->overview.cy;
   }
@@ -186,10 +186,7 @@ int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
   tsv_aircraft_draw(&sc->world, f->model, f->outline, &s);
   tsv_gear_vectors_draw(sc, &sc->world, f->model, &s, &f->scales, 0.9 * fs);
 
-  tsv_hud_info info = { f->view.title, f->model, &s,
-                        ts_schedule_eval(&f->model->ctl.throttle_left, t),
-                        ts_schedule_eval(&f->model->ctl.throttle_right, t), f->scales, f->grid, f->view.speed,
-                        f->view.aviation_units };
+  tsv_hud_info info = { f->view.title, f->model, &s, f->scales, f->grid, f->view.speed, f->view.aviation_units };
   tsv_hud_draw(sc, &info);
   overlays(f, t, sc, fs);
   return tsv_scene_failed(sc) ? -1 : 0;

@@ -3,6 +3,7 @@
 #ifndef TSV_FRAME_H
 #define TSV_FRAME_H
 
+#include "ts_camera.h"
 #include "ts_model.h"
 #include "ts_outline.h"
 #include "ts_trajectory.h"
@@ -11,12 +12,10 @@
 #include "tsv_ground.h"
 #include "tsv_scene.h"
 
-typedef enum tsv_camera_mode { TSV_CAM_FOLLOW = 0, TSV_CAM_FOLLOW_NORTH = 1, TSV_CAM_OVERVIEW = 2 } tsv_camera_mode;
-
 /* What to draw and how; zero fields take the defaults shown. */
 typedef struct tsv_view {
   int width, height;          /* [px] 1280 x 720 */
-  tsv_camera_mode camera;     /* follow (heading-up) */
+  ts_camera_mode camera;      /* follow (heading-up) */
   double view_width;          /* [m] follow cameras: metres across the frame, 120 */
   int apron;                  /* 0: grass around the runway, 1: apron */
   double runway_length;       /* [m] 3000 */

@@ -42,8 +42,8 @@ static void telemetry(tsv_scene *sc, const tsv_hud_info *in, double fs)
   snprintf(lines[n++], 64, "r       %7.2f deg/s", shown(s->s.r * DEG, 0.01));
   snprintf(lines[n++], 64, "heading %7.1f deg", fmod(fmod(s->s.psi * DEG, 360.0) + 360.0, 360.0));
   snprintf(lines[n++], 64, "delta   %7.1f deg", shown(s->delta * DEG, 0.1));
-  snprintf(lines[n++], 64, "thrust L %5.1f kN %4.1f %%", s->thrust_left / 1e3, 100.0 * in->throttle_left);
-  snprintf(lines[n++], 64, "thrust R %5.1f kN %4.1f %%", s->thrust_right / 1e3, 100.0 * in->throttle_right);
+  snprintf(lines[n++], 64, "thrust L %5.1f kN %4.1f %%", s->thrust_left / 1e3, 100.0 * s->throttle_left);
+  snprintf(lines[n++], 64, "thrust R %5.1f kN %4.1f %%", s->thrust_right / 1e3, 100.0 * s->throttle_right);
   snprintf(lines[n++], 64, "mass %6.0f kg  CG %4.1f %% MAC", m->mass, 100.0 * m->cg);
   const double lh = 1.3 * fs, pad = 0.6 * fs;
   char title[96];

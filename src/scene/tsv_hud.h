@@ -6,14 +6,11 @@
 #include "tsv_aircraft.h"
 #include "tsv_scene.h"
 
-#define TSV_KT 0.514444444444  /* [m/s] per knot */
-#define TSV_FT 0.3048          /* [m] per foot */
 
 typedef struct tsv_hud_info {
   const char *scenario;
   const ts_model *model;
   const ts_sample *sample;
-  double throttle_left, throttle_right;   /* fractions 0..1, the scenario's settings at this time */
   tsv_vector_scales scales;
   double grid;                            /* [m] grid spacing */
   double speed;                           /* playback speed; 1 (or 0) is not shown */

@@ -6,6 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ts_alloc.h"
+
 void tsv_scene_init(tsv_scene *sc)
 {
   memset(sc, 0, sizeof *sc);
@@ -14,7 +16,7 @@ void tsv_scene_init(tsv_scene *sc)
 
 static void layer_free(tsv_layer *l)
 {
-  free(l->v);
+  ts_free(l->v);
   l->v = NULL;
   l->n = l->cap = 0;
 }
@@ -24,7 +26,7 @@ void tsv_scene_free(tsv_scene *sc)
   layer_free(&sc->ground);
   layer_free(&sc->world);
   layer_free(&sc->screen);
-  free(sc->texts);
+  ts_free(sc->texts);
   sc->texts = NULL;
   sc->ntexts = sc->text_cap = 0;
 }
@@ -50,7 +52,7 @@ static tsv_vertex *reserve(tsv_layer *l, size_t k)
     size_t cap = l->cap ? l->cap : 1024;
     while (cap < l->n + k)
       cap *= 2;
-    tsv_vertex *v = realloc(l->v, cap * sizeof *v);
+    tsv_vertex *v = ts_realloc(l->v, cap * sizeof *v);
     if (!v) {
       l->failed = 1;
       return NULL;
@@ -194,7 +196,7 @@ tsv_text *tsv_text_add(tsv_scene *sc, tsv_space space, double x, double y, doubl
     return NULL;
   if (sc->ntexts == sc->text_cap) {
     size_t cap = sc->text_cap ? 2 * sc->text_cap : 64;
-    tsv_text *t = realloc(sc->texts, cap * sizeof *t);
+    tsv_text *t = ts_realloc(sc->texts, cap * sizeof *t);
     if (!t) {
       sc->text_failed = 1;
       return NULL;

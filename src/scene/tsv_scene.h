@@ -15,6 +15,8 @@
 
 #define TSV_FILL 1.0e4f           /* half width marking a fill (no edge fade) */
 #define TSV_MONO_ADVANCE 0.6021   /* advance of the monospace font, in ems (DejaVu Sans Mono) */
+#define TSV_KT 0.514444444444     /* [m/s] per knot: display units only, the data stay SI */
+#define TSV_FT 0.3048             /* [m] per foot */
 
 typedef uint32_t tsv_rgba;        /* 0xRRGGBBAA */
 

@@ -87,9 +87,9 @@ for bad in "--width 15" "--height 7681" "--width 12.5" "--fps 0" "--fps 241" "--
   [ ! -e "$tmp/badrun" ]; check "nothing written for $bad" $?
 done
 expect_status "run unknown camera" 2 "$bin" run "$lc" -o "$tmp/badrun" --camera sideways --quiet
-expect_stderr "camera message" "unknown camera; use follow, follow_north or overview"
+expect_stderr "camera message" "--camera sideways: unknown camera; allowed: follow | follow_north | overview"
 expect_status "run bad width" 2 "$bin" run "$lc" -o "$tmp/badrun" --width 15 --quiet
-expect_stderr "width message" "--width 15: the frame width in pixels must be a whole number from 16 to 7680"
+expect_stderr "width message" "--width 15: frame size out of range; allowed 16 to 7680 px"
 printf '[scenario]\nname = r\nduration = 2\n[aircraft]\ntype = a319\nmass = 60000\ncg = 25\n[controls]\nthrust = 10\n[render]\nwidth = 8000\n' >"$tmp/badrender.ini"
 expect_status "scenario render width" 2 "$bin" run "$tmp/badrender.ini" -o "$tmp/badrun" --quiet
 expect_stderr "scenario render width message" "badrender.ini:11: [render] width = 8000: frame size out of range; allowed 16 to 7680 px"
@@ -135,7 +135,7 @@ expect_status "speed out of range" 2 "$bin" run "$lc" -o "$tmp/slow2" --speed 0 
 # strip charts: known channels only
 expect_status "charts" 0 "$bin" run "$lc" -o "$tmp/ch" --width 320 --height 180 --fps 5 --end 1 --no-video --charts vx,r,alpha_l --quiet
 expect_status "charts unknown" 2 "$bin" run "$lc" -o "$tmp/ch2" --charts vx,speed --quiet
-expect_stderr "charts message" "unknown channel 'speed'; channels: vx, vy, r, psi, delta, alpha_n, alpha_l, alpha_r"
+expect_stderr "charts message" "--charts vx,speed: unknown channel 'speed'; channels: psi, vx, vy, r, delta, alpha_n, alpha_l, alpha_r"
 
 printf '[scenario]\nname = rc\nduration = 1\n[aircraft]\ntype = a319\nmass = 60000\ncg = 25\n[controls]\nthrust = 10\n[render]\ncharts = vx,bogus\n' >"$tmp/rc.ini"
 expect_status "[render] charts unknown" 2 "$bin" run "$tmp/rc.ini" -o "$tmp/rc" --quiet
@@ -145,7 +145,7 @@ expect_stderr "[render] charts message" "rc.ini:11: [render] charts = vx,bogus"
 expect_status "units aviation" 0 "$bin" run "$lc" -o "$tmp/kt" --width 64 --height 36 --fps 5 --end 1 --no-video --units aviation --quiet
 head -n 1 "$tmp/kt/lane_change_heavy_fwd/trajectory.csv" | grep -q '^t_s,x_m,y_m,psi_deg,vx_mps'; check "units: the CSV stays SI" $?
 expect_status "units unknown" 2 "$bin" run "$lc" -o "$tmp/kt2" --units imperial --quiet
-expect_stderr "units message" "use si (m/s, m) or aviation (kt, ft)"
+expect_stderr "units message" "--units imperial: unknown units; use si or aviation"
 
 # Tacview: --acmi needs a [location]; with one, NAME.acmi at the video's frame times
 expect_status "acmi without location" 2 "$bin" run "$src/scenarios/takeoff_validation.ini" -o "$tmp/acmi0" --acmi --quiet

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "tsc_aircraft.h"
+#include "tsc_outline.h"
 
 #ifndef TT_SOURCE_DIR
 #error "TT_SOURCE_DIR must name the source tree"
@@ -50,6 +51,13 @@ void tt_a319(ts_model *m, double mass, double cg_pct)
   m->duration = 10.0;
   if (ts_model_derive(m) != 0)
     fail_msg("model derive failed");
+}
+
+void tt_outline(ts_outline *o)
+{
+  tsc_error err;
+  if (tsc_outline_load(tt_source("assets/aircraft/a319_outline.ini"), o, &err) != 0)
+    fail_msg("%s", err.msg);
 }
 
 void tt_throttle(ts_model *m, double throttle)

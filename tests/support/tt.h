@@ -25,6 +25,10 @@ const char *tt_source(const char *rel);
 /* A319 model at mass [kg], CG [% MAC], clean, sea-level ISA, derived and ready to simulate. */
 void tt_a319(ts_model *m, double mass, double cg_pct);
 
+/* The A319 silhouette from the source tree's outline file. */
+#include "ts_outline.h"
+void tt_outline(ts_outline *o);
+
 /* Constant throttle (0..1) on both engines. */
 void tt_throttle(ts_model *m, double throttle);
 

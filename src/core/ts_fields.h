@@ -1,0 +1,103 @@
+/* ts_fields.h: every quantity of a trajectory sample, once (in the manner of MuJoCo's mjxmacro.h).
+ *
+ * From this one list come: the members of ts_sample (ts_model.h), its interpolation
+ * (ts_trajectory_at), the CSV header and rows (tso_csv), the strip-chart and plot channels
+ * (tsv_charts, taxisim plot), the chart names a scenario accepts ([render] charts) and the peaks
+ * of the summary (ts_stats, tso_summary). Adding a quantity is one line here plus the code that
+ * computes it (ts_sim_sample_at).
+ *
+ *   F(kind, member, csv, csv_unit, scale, unit, chart, speed, color, peak, text)
+ *     kind      STATE: a member of ts_state (integrated), VALUE: a double, GEAR: one double per
+ *               gear, nose, left, right (names get _n, _l, _r)
+ *     csv       CSV column stem, or NULL: not in the CSV; the column is csv[_gear]_csv_unit
+ *     csv_unit  the unit as spelled in the column name ("deg", "mps", "N")
+ *     scale     SI -> the CSV and display unit (180/pi for degrees, 1 otherwise)
+ *     unit      display unit after scaling
+ *     chart     strip chart / plot channel stem, or NULL: not a channel
+ *     speed     1: a speed, shown in knots with --units aviation
+ *     color     chart line colour 0xRRGGBBAA; for a GEAR field three, (nose, left, right)
+ *     peak      summary key of the run's peak |value| (in `unit`), or NULL
+ *     text      what it is, with its sign convention
+ * The order is the CSV column order; new CSV columns go at the end of the table so that the
+ * columns before them keep their place. */
+#ifndef TS_FIELDS_H
+#define TS_FIELDS_H
+
+#include <stddef.h>
+
+#define TS_RAD2DEG (180.0 / 3.14159265358979323846) /* the same double as 180.0 / TS_PI */
+
+#define TS_SAMPLE_FIELDS(F)                                                                                       \
+  F(STATE, t, "t", "s", 1.0, "s", NULL, 0, 0u, NULL, "time since the start")                                     \
+  F(STATE, x, "x", "m", 1.0, "m", NULL, 0, 0u, NULL, "CG position, north")                                       \
+  F(STATE, y, "y", "m", 1.0, "m", NULL, 0, 0u, NULL, "CG position, east")                                        \
+  F(STATE, psi, "psi", "deg", TS_RAD2DEG, "deg", "psi", 0, 0xff9a1fffu, "abs_psi_deg",                         \
+    "heading, clockwise from north")                                                                              \
+  F(STATE, vx, "vx", "mps", 1.0, "m/s", "vx", 1, 0x22d3ffffu, NULL, "CG velocity forward (body x)")            \
+  F(STATE, vy, "vy", "mps", 1.0, "m/s", "vy", 1, 0x9fe6ffffu, "abs_vy_mps", "CG velocity to the right (body y)") \
+  F(STATE, r, "r", "degps", TS_RAD2DEG, "deg/s", "r", 0, 0xffd83dffu, "abs_yaw_rate_degps",                    \
+    "yaw rate, + nose right")                                                                                     \
+  F(VALUE, delta, "delta", "deg", TS_RAD2DEG, "deg", "delta", 0, 0xffffffffu, NULL,                           \
+    "nose-wheel angle, + wheel turned right")                                                                     \
+  F(GEAR, alpha, "alpha", "deg", TS_RAD2DEG, "deg", "alpha", 0, (0xff4fd8ffu, 0xb8f05affu, 0x7ae2a0ffu), "abs_slip_deg",                   \
+    "slip angle, + when the tyre force is to the wheel's right")                                                  \
+  F(GEAR, fx, "fx", "N", 1.0, "N", NULL, 0, (0u, 0u, 0u), NULL, "tyre force along the wheel (rolling resistance)")       \
+  F(GEAR, fy, "fy", "N", 1.0, "N", NULL, 0, (0u, 0u, 0u), NULL, "tyre force across the wheel (cornering), + right")      \
+  F(GEAR, fz, "fz", "N", 1.0, "N", NULL, 0, (0u, 0u, 0u), NULL, "normal load")                                           \
+  F(VALUE, drag, "drag", "N", 1.0, "N", NULL, 0, 0u, NULL, "aerodynamic drag, against the velocity")            \
+  F(VALUE, lift, "lift", "N", 1.0, "N", NULL, 0, 0u, NULL, "aerodynamic lift")                                  \
+  F(VALUE, thrust_left, "thrust_l", "N", 1.0, "N", NULL, 0, 0u, NULL, "thrust of the left engine")             \
+  F(VALUE, thrust_right, "thrust_r", "N", 1.0, "N", NULL, 0, 0u, NULL, "thrust of the right engine")           \
+  F(VALUE, throttle_left, NULL, "", 100.0, "%", NULL, 0, 0u, NULL, "thrust setting, left engine, of maximum")  \
+  F(VALUE, throttle_right, NULL, "", 100.0, "%", NULL, 0, 0u, NULL, "thrust setting, right engine, of maximum") \
+  F(GEAR, gear_u, NULL, "", 1.0, "m/s", NULL, 1, (0u, 0u, 0u), NULL, "contact-point velocity forward (body x)")          \
+  F(GEAR, gear_v, NULL, "", 1.0, "m/s", NULL, 1, (0u, 0u, 0u), NULL, "contact-point velocity to the right (body y)")
+
+/* Gear suffixes in ts_gear_id order (nose, left, right). */
+#define TS_GEAR_LETTERS "nlr"
+
+/* One id per scalar row; a GEAR field gives three (TS_F_alpha_n, TS_F_alpha_l, TS_F_alpha_r). */
+typedef enum ts_field_id {
+#define TS_FIELD_ID_STATE(m) TS_F_##m,
+#define TS_FIELD_ID_VALUE(m) TS_F_##m,
+#define TS_FIELD_ID_GEAR(m) TS_F_##m##_n, TS_F_##m##_l, TS_F_##m##_r,
+#define TS_FIELD_ID(kind, m, ...) TS_FIELD_ID_##kind(m)
+  TS_SAMPLE_FIELDS(TS_FIELD_ID)
+#undef TS_FIELD_ID
+#undef TS_FIELD_ID_STATE
+#undef TS_FIELD_ID_VALUE
+#undef TS_FIELD_ID_GEAR
+  TS_FIELD_COUNT
+} ts_field_id;
+
+typedef struct ts_field {
+  size_t offset;             /* of the double in ts_sample */
+  const char *csv;           /* column stem, NULL when not in the CSV */
+  const char *csv_unit;
+  double scale;              /* SI -> unit */
+  const char *unit;
+  const char *chart;         /* channel stem, NULL when not a channel */
+  int speed;
+  unsigned color;
+  const char *peak;          /* summary key, NULL when none; the three rows of a GEAR field share it */
+  int gear;                  /* 0, 1, 2 on GEAR rows; -1 otherwise */
+  const char *text;
+} ts_field;
+
+/* The table: TS_FIELD_COUNT rows in CSV order. */
+extern const ts_field ts_fields[TS_FIELD_COUNT];
+
+/* The value of row f of a sample, in SI. */
+#define TS_FIELD_VALUE(sample, f) (*(const double *)((const char *)(sample) + ts_fields[f].offset))
+
+/* Column name ("alpha_n_deg") and channel name ("alpha_n") of row f into buf; "" when it has none. */
+const char *ts_field_csv_name(int f, char *buf, size_t cap);
+const char *ts_field_chart_name(int f, char *buf, size_t cap);
+
+/* The row whose channel is called `name`, or -1. */
+int ts_field_by_chart(const char *name);
+
+/* All channel names, comma-separated ("vx, vy, r, ..."), for messages. */
+const char *ts_field_chart_list(char *buf, size_t cap);
+
+#endif

@@ -1,0 +1,20 @@
+/* tsp_plot.h: figures like the paper's Figs 2-6, one line per scenario, as PNG files. */
+#ifndef TSP_PLOT_H
+#define TSP_PLOT_H
+
+#include <stddef.h>
+
+#include "tsc_scenario.h"
+#include "tsr_context.h"
+#include "tsv_plot.h"
+
+/* Simulates the n scenarios (1 .. TSV_PLOT_SERIES) and writes DIR/vx.png, vy.png, r.png, psi.png,
+ * xy.png, delta.png, alpha_n.png, alpha_l.png, alpha_r.png at w x h pixels. Returns 0, or -1 with
+ * the reason in err. */
+int tsp_plot_figures(const tsc_scenario *sc, int n, const char *dir, int w, int h, tsr_backend backend, char *err,
+                     size_t cap);
+
+/* The file names written, for messages: "vx, vy, r, ... .png". */
+const char *tsp_plot_names(void);
+
+#endif

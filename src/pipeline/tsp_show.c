@@ -1,0 +1,133 @@
+#include "tsp_show.h"
+
+#include <stdio.h>
+#include <string.h>
+
+tsp_show tsp_show_one(const tsc_scenario *sc, const ts_trajectory *tr, const ts_stats *st)
+{
+  tsp_show s = { .name = sc->name, .ncases = 1 };
+  s.cases[0] = (tsp_case){ sc, tr, st };
+  s.timeline = (tsp_timeline){ 0.0, sc->model.duration, sc->render.fps, 1.0 };
+  return s;
+}
+
+/* The title card: the scenario's set-up. */
+static int title_lines(const tsc_scenario *sc, char (*l)[96])
+{
+  const ts_model *m = &sc->model;
+  int n = 0;
+  snprintf(l[n++], 96, "%.60s", sc->name);
+  if (sc->description[0])
+    snprintf(l[n++], 96, "%.90s", sc->description);
+  snprintf(l[n++], 96, "%.50s, %.40s", sc->aircraft.name, sc->aircraft.engine);
+  snprintf(l[n++], 96, "mass %.0f kg   CG %.1f %% MAC   flaps %s", m->mass, 100 * m->cg,
+           m->flaps == TS_FLAPS_CONF1F ? "1+F" : "clean");
+  const ts_schedule *tl = &m->ctl.throttle_left, *trr = &m->ctl.throttle_right;
+  if (tl->n == 1 && trr->n == 1)
+    snprintf(l[n++], 96, "thrust %.1f %% left, %.1f %% right (of maximum)", 100 * tl->v[0], 100 * trr->v[0]);
+  else
+    snprintf(l[n++], 96, "thrust: a schedule (%d and %d points)", tl->n, trr->n);
+  char steer[96] = "steering (s:deg)";
+  for (int i = 0; i < m->ctl.steering.n; i++) {
+    char pt[32];
+    snprintf(pt, sizeof pt, "%s %g:%g", i ? "," : "", m->ctl.steering.t[i], m->ctl.steering.v[i] * 180.0 / TS_PI);
+    if (strlen(steer) + strlen(pt) + 4 >= sizeof steer) {
+      strcat(steer, " ...");
+      break;
+    }
+    strcat(steer, pt);
+  }
+  snprintf(l[n++], 96, "%s", steer);
+  snprintf(l[n++], 96, "from %.1f m/s, %g s", m->initial.vx, m->duration);
+  return n;
+}
+
+/* The end card: the run's key figures. */
+static int end_lines(const ts_stats *st, char (*l)[96])
+{
+  const double d = 180.0 / TS_PI;
+  const ts_state *s = &st->last.s;
+  int n = 0;
+  snprintf(l[n++], 96, "summary");
+  snprintf(l[n++], 96, "peak yaw rate %.2f deg/s   peak |Vy| %.3f m/s", st->peak[TS_F_r] * d, st->peak[TS_F_vy]);
+  snprintf(l[n++], 96, "peak heading change %.1f deg", st->peak[TS_F_psi] * d);
+  snprintf(l[n++], 96, "slip peaks: nose %.1f, left %.1f, right %.1f deg", st->peak[TS_F_alpha_n] * d,
+           st->peak[TS_F_alpha_l] * d, st->peak[TS_F_alpha_r] * d);
+  snprintf(l[n++], 96, "at %.1f s: x %.1f m, y %.1f m, heading %.1f deg, Vx %.2f m/s", s->t, s->x, s->y, s->psi * d,
+           s->vx);
+  if (st->t_stop >= 0)
+    snprintf(l[n++], 96, "came to rest at %.1f s", st->t_stop);
+  return n;
+}
+
+void tsp_view_of(tsp_view *pv, const tsp_show *show)
+{
+  memset(pv, 0, sizeof *pv);
+  const tsc_scenario *sc = show->cases[0].sc;
+  const tsc_render *r = &sc->render;
+  const tsp_look *look = &show->look;
+  tsv_view *v = &pv->view;
+  v->width = r->width;
+  v->height = r->height;
+  v->camera = r->camera;
+  v->view_width = r->view_width;
+  v->apron = r->surroundings == TSC_SURROUND_APRON;
+  v->runway_length = r->runway_length;
+  v->runway_heading = r->runway_heading;
+  v->threshold_behind = r->threshold_behind;
+  v->title = show->name;
+  v->ncaptions = sc->ncaptions;
+  v->caption_t = sc->caption_t;
+  v->caption_text = sc->caption_text;
+  v->caption_seconds = TSC_CAPTION_SECONDS;
+  v->speed = tsp_timeline_speed(&show->timeline);
+  v->aviation_units = look->aviation_units;
+  v->ncharts = r->ncharts < TSV_CHART_MAX ? r->ncharts : TSV_CHART_MAX;
+  for (int i = 0; i < v->ncharts; i++)
+    v->charts[i] = r->charts[i];
+  if (v->ncharts > 0) {
+    v->chart_t0 = show->timeline.start;
+    v->chart_t1 = show->timeline.end;
+  }
+  const double speed = tsp_timeline_speed(&show->timeline);
+  const double title_s = look->title_card_s;
+  if (show->ncases > 1) {
+    v->ncompare = show->ncases;
+    for (int j = 0; j < show->ncases; j++) {
+      pv->traj[j] = show->cases[j].traj;
+      pv->model[j] = &show->cases[j].sc->model;
+      pv->outline[j] = &show->cases[j].sc->outline;
+      pv->name[j] = show->cases[j].sc->name;
+    }
+    v->compare_traj = pv->traj;
+    v->compare_model = pv->model;
+    v->compare_outline = pv->outline;
+    v->compare_name = pv->name;
+    if (title_s > 0) {
+      int n = 0;
+      snprintf(pv->title[n++], 96, "compare: %d cases", show->ncases);
+      for (int j = 0; j < show->ncases && n < 8; j++)
+        snprintf(pv->title[n++], 96, "%.40s: %.0f kg, CG %.1f %% MAC", pv->name[j], pv->model[j]->mass,
+                 100 * pv->model[j]->cg);
+      v->ntitle = n;
+    }
+  } else if (title_s > 0) {
+    v->ntitle = title_lines(sc, pv->title);
+  }
+  if (v->ntitle > 0) {
+    v->title_lines = (const char (*)[96])pv->title;
+    v->title_until = show->timeline.start + title_s * speed; /* video seconds -> simulated */
+  }
+  if (look->end_card_s > 0 && show->ncases == 1 && show->cases[0].stats) {
+    v->nend = end_lines(show->cases[0].stats, pv->ending);
+    v->end_lines = (const char (*)[96])pv->ending;
+    v->end_from = show->timeline.end - look->end_card_s * speed;
+  }
+}
+
+void tsp_frames_init(tsv_frames *f, const tsp_show *show, tsp_view *v)
+{
+  tsp_view_of(v, show);
+  const tsp_case *c = &show->cases[0];
+  tsv_frames_init(f, &c->sc->model, &c->sc->outline, c->traj, &v->view);
+}

@@ -1,0 +1,104 @@
+/* The scenario -> view mapping: the [render] settings, the cards, compare mode. */
+#include "tt.h"
+
+#include <string.h>
+
+#include "ts_stats.h"
+#include "tsp_show.h"
+
+static tsc_scenario sc[2];
+static ts_trajectory tr[2];
+
+static int setup(void **st)
+{
+  (void)st;
+  const char *names[2] = { "scenarios/lane_change_heavy_fwd.ini", "scenarios/lane_change_light_rwd.ini" };
+  for (int i = 0; i < 2; i++) {
+    tsc_error e;
+    if (tsc_scenario_load(tt_source(names[i]), NULL, &sc[i], &e) != 0)
+      return -1;
+    tr[i] = (ts_trajectory){ 0 };
+    if (ts_trajectory_simulate(&sc[i].model, &tr[i]) != 0)
+      return -1;
+  }
+  return 0;
+}
+
+static int teardown(void **st)
+{
+  (void)st;
+  ts_trajectory_free(&tr[0]);
+  ts_trajectory_free(&tr[1]);
+  return 0;
+}
+
+static void one_scenario(void **st)
+{
+  (void)st;
+  ts_stats stats;
+  ts_stats_init(&stats);
+  for (size_t i = 0; i < tr[0].n; i++)
+    ts_stats_add(&stats, &tr[0].s[i]);
+  tsp_show show = tsp_show_one(&sc[0], &tr[0], &stats);
+  assert_true(show.timeline.end == 30.0 && show.timeline.fps == 30.0);
+  tsp_view v;
+  tsp_view_of(&v, &show);
+  assert_int_equal(v.view.ntitle + v.view.nend, 0); /* a plain show has no cards */
+  show.look.title_card_s = 2;
+  show.look.end_card_s = 1;
+  show.timeline.speed = 0.5;
+  tsp_view_of(&v, &show);
+  assert_int_equal(v.view.width, 1280);
+  assert_int_equal(v.view.camera, TS_CAMERA_FOLLOW);
+  assert_string_equal(v.view.title, "lane_change_heavy_fwd");
+  assert_int_equal(v.view.ncaptions, sc[0].ncaptions);
+  assert_true(v.view.ntitle >= 5);
+  assert_string_equal(v.title[0], "lane_change_heavy_fwd");
+  assert_near(v.view.title_until, 1.0, 1e-12);   /* 2 s of video at half speed: 1 s simulated */
+  assert_true(v.view.nend >= 5);
+  assert_near(v.view.end_from, 29.5, 1e-12);
+  assert_non_null(strstr(v.ending[1], "peak yaw rate"));
+  show.look.title_card_s = 0;                    /* none */
+  tsp_view_of(&v, &show);
+  assert_int_equal(v.view.ntitle, 0);
+}
+
+static void charts_come_from_the_scenario(void **st)
+{
+  (void)st;
+  sc[0].render.ncharts = 2;
+  sc[0].render.charts[0] = TS_F_vx;
+  sc[0].render.charts[1] = TS_F_r;
+  tsp_show show = tsp_show_one(&sc[0], &tr[0], NULL);
+  tsp_view v;
+  tsp_view_of(&v, &show);
+  assert_int_equal(v.view.ncharts, 2);
+  assert_int_equal(v.view.charts[1], TS_F_r);
+  assert_true(v.view.chart_t0 == 0 && v.view.chart_t1 == 30);
+  sc[0].render.ncharts = 0;
+}
+
+static void compare_mode(void **st)
+{
+  (void)st;
+  tsp_show show = { .name = "compare", .ncases = 2, .timeline = { 0, 30, 30, 1 }, .look = { .title_card_s = 2 } };
+  show.cases[0] = (tsp_case){ &sc[0], &tr[0], NULL };
+  show.cases[1] = (tsp_case){ &sc[1], &tr[1], NULL };
+  tsp_view v;
+  tsp_view_of(&v, &show);
+  assert_int_equal(v.view.ncompare, 2);
+  assert_ptr_equal(v.view.compare_outline[1], &sc[1].outline); /* each case its own silhouette */
+  assert_ptr_equal(v.view.compare_model[1], &sc[1].model);
+  assert_string_equal(v.title[0], "compare: 2 cases");
+  assert_int_equal(v.view.nend, 0);
+}
+
+int main(void)
+{
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(one_scenario),
+    cmocka_unit_test(charts_come_from_the_scenario),
+    cmocka_unit_test(compare_mode),
+  };
+  return cmocka_run_group_tests(tests, setup, teardown);
+}
