@@ -5,6 +5,8 @@
 set -eu
 cd "$(dirname "$0")/.."
 scripts/setup.sh build-test -DTAXISIM_WERROR=ON
+# accepted alternates (<tag>_1.png ...) were for the renderer that made the old goldens: they go
+scripts/prune-golden-alternates.sh tests/golden
 TAXISIM_UPDATE_GOLDENS=1 build-test/tests/test_render_golden
 TAXISIM_UPDATE_GOLDENS=1 sh tests/cli/test_cards.sh build-test/taxisim "$(pwd)"
 TAXISIM_UPDATE_GOLDENS=1 sh tests/cli/test_compare.sh build-test/taxisim "$(pwd)"

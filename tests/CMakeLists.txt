@@ -51,6 +51,8 @@ target_compile_definitions(test_video_frames PRIVATE TT_SOURCE_DIR="${PROJECT_SO
 taxisim_target_defaults(test_video_frames)
 add_test(NAME video_frames COMMAND test_video_frames $<TARGET_FILE:taxisim>)
 add_test(NAME video COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_video.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
+# it times how fast an interrupt stops a run: alone, so that other tests do not take its cores
+set_tests_properties(video PROPERTIES RUN_SERIAL TRUE)
 
 add_test(NAME cards COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cards.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 add_test(NAME plot COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_plot.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
@@ -66,6 +68,9 @@ if(NOT TAXISIM_SANITIZE AND NOT TAXISIM_FUZZ)
 endif()
 
 add_subdirectory(fuzz)
+
+# What users do to outputs and options (special files, umask, -j, stale outputs, pipes, options).
+add_test(NAME robustness COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_robustness.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 
 # The command line, end to end: exit codes, messages, no partial outputs, determinism.
 add_test(NAME cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})

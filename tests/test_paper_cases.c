@@ -66,11 +66,9 @@ static void takeoff_run_against_flight_data(void **st)
   run_result r = run("takeoff_validation");
   const double e15 = (r.v15 - 58.7) / 58.7, e30 = (r.v30 - 80.6) / 80.6;
   printf("  Table II: V(15) = %.2f m/s (%+.2f %%), V(30) = %.2f m/s (%+.2f %%)\n", r.v15, 100 * e15, r.v30, 100 * e30);
+  /* within 2 %: better than the paper's own model (-2.81 % and +6.2 %) at both points */
   assert_true(fabs(e15) < 0.02);
   assert_true(fabs(e30) < 0.02);
-  /* better than the paper's own model: -2.81 % and +6.2 % */
-  assert_true(fabs(e15) < 0.0281);
-  assert_true(fabs(e30) < 0.062);
 }
 
 /* Steady yaw rate of the linear single-track model at the run's own speed and stiffnesses. */

@@ -15,7 +15,16 @@
 
 static volatile sig_atomic_t g_signal; /* the one process-wide flag, set by the signal handler */
 
-static void on_signal(int sig) { g_signal = sig; }
+/* The first SIGINT/SIGTERM asks the run to stop cleanly; a second one ends the process at once
+ * (a run blocked on a FIFO that nobody reads, say). */
+static void on_signal(int sig)
+{
+  if (g_signal) {
+    signal(sig, SIG_DFL);
+    raise(sig);
+  }
+  g_signal = sig;
+}
 
 int cli_interrupted(void) { return (int)g_signal; }
 

@@ -9,6 +9,8 @@ lc="$src/scenarios/lane_change_heavy_fwd.ini"
 g="$src/tests/golden/cards"
 run() { name=$1; shift; "$bin" run "$lc" -o "$tmp/$name" --width 320 --height 180 --fps 2 --end 3 --no-video --quiet "$@"; }
 same() { "$bin" diff "$1" "$2" --max-diff-ratio 0.0005 --quiet >/dev/null; }
+# different: exit status 1 exactly (2 is an error of the comparison, which must not pass)
+differs() { "$bin" diff "$1" "$2" --max-diff-ratio 0.0005 --quiet >/dev/null; [ $? -eq 1 ]; }
 run title --title-card 2 --end-card 0
 run none --title-card 0 --end-card 0
 run end --title-card 0 --end-card 1
@@ -22,7 +24,7 @@ fi
 same "$(f title 1)" "$g/title_t0.5.png"; check "title card at 0.5 s matches its golden" $?
 same "$(f end 6)" "$g/end_t3.png"; check "end card at 3 s matches its golden" $?
 for k in 0 1 2 3; do
-  ! same "$(f title $k)" "$(f none $k)"; check "title card on frame $k (t < 2 s)" $?
+  differs "$(f title $k)" "$(f none $k)"; check "title card on frame $k (t < 2 s)" $?
 done
 for k in 4 5 6; do
   same "$(f title $k)" "$(f none $k)"; check "no title card on frame $k" $?
@@ -31,8 +33,9 @@ for k in 0 1 2 3; do
   same "$(f end $k)" "$(f none $k)"; check "no end card on frame $k" $?
 done
 for k in 4 5 6; do
-  ! same "$(f end $k)" "$(f none $k)"; check "end card on frame $k (last second)" $?
+  differs "$(f end $k)" "$(f none $k)"; check "end card on frame $k (last second)" $?
 done
 "$bin" run "$lc" -o "$tmp/bad" --title-card 61 --quiet 2>/dev/null
 [ $? -eq 2 ]; check "--title-card 61: exit 2" $?
+differs "$(f title 0)" "$tmp/nonexistent.png"; [ $? -ne 0 ]; check "differs does not pass a comparison that failed (exit 2)" $?
 finish

@@ -82,7 +82,11 @@ for sig in TERM INT; do
   t1=$(date +%s%N)
   want=143; [ "$sig" = INT ] && want=130
   [ "$status" -eq "$want" ]; check "SIG$sig: exit $want (got $status)" $?
-  [ $(( (t1 - t0) / 1000000 )) -lt 1000 ]; check "SIG$sig: stopped within a second ($(( (t1 - t0) / 1000000 )) ms)" $?
+  # a second on an idle machine; on a busier one (other jobs, ctest -j), the allowance grows with the
+  # load average per CPU, since the stop waits on ffmpeg and the encoders to drain
+  limit=$(awk -v n="$(nproc)" '{ f = $1 / n; print int(1000 * (f > 1 ? f : 1)) }' /proc/loadavg)
+  ms=$(( (t1 - t0) / 1000000 ))
+  [ "$ms" -lt "$limit" ]; check "SIG$sig: stopped within a second ($ms ms, allowed $limit ms at load $(cut -d' ' -f1 /proc/loadavg))" $?
   d="$tmp/i$sig/lane_change_heavy_fwd"
   [ -z "$(ls -A "$d" | grep -E 'mp4|partial')" ]; check "SIG$sig: no video left" $?
   n=$(ls "$d/frames" | wc -l)

@@ -1,0 +1,169 @@
+#!/bin/sh
+# What a user can do to taxisim's outputs and options, and what must hold (docs/robustness.md):
+# special files written through (never replaced), no world-writable outputs, -j never signals a
+# stranger, same-named scenarios refused, a run's folder holding exactly its own outputs, each
+# aircraft with its own silhouette in compare mode, pipes, GNU options, refused combinations,
+# durations that end exactly. Usage: test_robustness.sh TAXISIM SOURCE_DIR
+SUITE=robustness
+. "$(dirname "$0")/common.sh" "$@"
+lc="$src/scenarios/lane_change_heavy_fwd.ini"
+st() { "$@" >"$tmp/out" 2>"$tmp/err"; echo $?; }
+has() { grep -qF -- "$1" "$tmp/err" || { echo "  stderr lacks '$1':"; sed 's/^/    /' "$tmp/err"; return 1; }; }
+small="--width 64 --height 36 --fps 5 --quiet"
+
+# ---- special files are written through; a symlink's target is replaced, the link kept ----------
+if mknod "$tmp/full" c 1 7 2>/dev/null; then
+  [ "$(st "$bin" simulate "$lc" -o "$tmp/full")" -eq 1 ] && has "$tmp/full: write failed: No space left on device"
+  check "-o a full device: exit 1 with ENOSPC" $?
+  [ -c "$tmp/full" ]; check "-o a device: still a device" $?
+  [ "$(st "$bin" simulate "$lc" -o "$tmp/a.csv" --summary "$tmp/full")" -eq 1 ]; check "--summary a full device: exit 1" $?
+  [ -c "$tmp/full" ]; check "--summary a device: still a device" $?
+fi
+mkfifo "$tmp/fifo"
+timeout 20 cat "$tmp/fifo" >"$tmp/from_fifo" &
+reader=$!
+[ "$(st "$bin" simulate "$lc" -o "$tmp/fifo")" -eq 0 ]; check "-o a FIFO: exit 0" $?
+wait "$reader"
+[ -p "$tmp/fifo" ] && [ "$(wc -l <"$tmp/from_fifo")" -eq 1502 ]; check "-o a FIFO: still a FIFO, its reader got every row" $?
+mkdir "$tmp/real"
+echo old >"$tmp/real/target.csv"
+ln -s real/target.csv "$tmp/link.csv"
+[ "$(st "$bin" simulate "$lc" -o "$tmp/link.csv" --summary "$tmp/link.csv.json")" -eq 0 ]; check "-o a symlink: exit 0" $?
+[ -L "$tmp/link.csv" ] && [ "$(wc -l <"$tmp/real/target.csv")" -eq 1502 ]; check "-o a symlink: the link kept, its target written" $?
+"$bin" simulate "$lc" -o /dev/stdout >"$tmp/stdout.csv" 2>"$tmp/err"
+[ $? -eq 0 ] && [ "$(wc -l <"$tmp/stdout.csv")" -eq 1502 ] && [ -L /dev/stdout ]; check "-o /dev/stdout: written through" $?
+g="$src/tests/golden/lane_change_heavy_fwd"
+ln -s real/diff.png "$tmp/diff_link.png"
+"$bin" diff "$g/follow_t07.png" "$g/follow_t14.png" --diff-out "$tmp/diff_link.png" >/dev/null 2>&1
+[ $? -eq 1 ] && [ -L "$tmp/diff_link.png" ] && pngcheck -q "$tmp/real/diff.png" >/dev/null; check "--diff-out a symlink: the target is the image" $?
+mkdir -p "$tmp/plot"
+ln -s ../real/vx.png "$tmp/plot/vx.png"
+[ "$(st "$bin" plot "$lc" -o "$tmp/plot" --width 320 --height 200)" -eq 0 ] && [ -L "$tmp/plot/vx.png" ] \
+  && pngcheck -q "$tmp/real/vx.png" >/dev/null; check "plot into a symlinked figure: the target written" $?
+
+# ---- no output is group- or world-writable under umask 022, whatever the thread count -----------
+# tiny frames, so that file creation dominates (the old race showed in about 2 runs of 3 here)
+for run in 1 2 3; do
+  (umask 022; "$bin" run "$lc" -o "$tmp/mask$run" --width 16 --height 16 --fps 120 --quiet --no-video --threads 16 --acmi)
+done
+[ -z "$(find "$tmp"/mask? -perm /022 -type f)" ] && [ "$(find "$tmp"/mask? -type f | wc -l)" -ge 10000 ]
+check "16 encoder threads, umask 022: no file group/other-writable" $?
+
+# ---- -j: a failed fork leaves no slot to signal; an interrupt signals live children only --------
+if [ "$(id -u)" -eq 0 ] && command -v strace >/dev/null && command -v setpriv >/dev/null; then
+  chmod 755 "$tmp"   # nobody must reach the scenarios
+  mkdir "$tmp/nproc" && chmod 777 "$tmp/nproc"
+  for n in a b c; do sed "s/^name = .*/name = nproc_$n/" "$lc" >"$tmp/nproc/$n.ini"; done
+  chmod 644 "$tmp/nproc"/*.ini
+  # the one child that starts blocks on its CSV, a FIFO nobody reads yet: it is alive at the interrupt
+  mkdir -p "$tmp/nproc/out/nproc_a" && mkfifo "$tmp/nproc/out/nproc_a/trajectory.csv" && chmod -R 777 "$tmp/nproc/out"
+  # as nobody, at most 2 processes: taxisim and one child; the other two forks fail
+  setsid timeout 60 strace -f -qq -e trace=kill,clone,fork,vfork -o "$tmp/strace" \
+    setpriv --reuid=65534 --regid=65534 --clear-groups prlimit --nproc=2 \
+    "$bin" run "$tmp/nproc/a.ini" "$tmp/nproc/b.ini" "$tmp/nproc/c.ini" -j 3 --no-video --no-frames -o "$tmp/nproc/out" \
+    >"$tmp/out" 2>"$tmp/err" &
+  job=$!
+  for i in $(seq 1 100); do [ "$(grep -c "cannot start a process" "$tmp/err" 2>/dev/null)" -ge 2 ] && break; sleep 0.1; done
+  pkill -INT -f "run $tmp/nproc/a.ini" 2>/dev/null
+  sleep 0.3
+  timeout 10 cat "$tmp/nproc/out/nproc_a/trajectory.csv" >/dev/null  # lets the child see its SIGTERM and stop
+  wait "$job"
+  [ "$(grep -c "cannot start a process" "$tmp/err")" -eq 2 ]; check "-j 3 under RLIMIT_NPROC: the two failed forks reported" $?
+  # every kill() taxisim made targets one of its own children (a clone() result)
+  children=$(sed -n 's/.*\(clone\|fork\|vfork\)(.*= \([0-9][0-9]*\)$/\2/p' "$tmp/strace" | sort -u)
+  bad=0
+  for target in $(sed -n 's/.*kill(\(-\{0,1\}[0-9][0-9]*\), SIG.*/\1/p' "$tmp/strace"); do
+    echo "$children" | grep -qx -- "$target" || { bad=$((bad + 1)); echo "  kill($target) is not a child of taxisim"; }
+  done
+  [ "$bad" -eq 0 ] && [ "$(grep -c " kill(" "$tmp/strace")" -ge 1 ]; check "-j interrupt: kill() only on the live child" $?
+fi
+
+# ---- two scenarios with one name: refused before anything is written ----------------------------
+sed 's/^description = .*/description = the other one/' "$lc" >"$tmp/twin.ini"
+[ "$(st "$bin" run "$lc" "$tmp/twin.ini" -o "$tmp/twins" $small)" -eq 2 ] && [ ! -e "$tmp/twins" ]
+check "same [scenario] name: exit 2, nothing written" $?
+has "lane_change_heavy_fwd.ini:5 and $tmp/twin.ini:5: both scenarios are named 'lane_change_heavy_fwd'" \
+  && has "$tmp/twins/lane_change_heavy_fwd/"; check "same name: both files and the shared folder named" $?
+
+# ---- a run's folder holds exactly this run's outputs ---------------------------------------------
+d="$tmp/stale/lane_change_heavy_fwd"
+"$bin" run "$lc" -o "$tmp/stale" $small --end 4 --acmi
+echo mine >"$d/notes.txt"
+"$bin" run "$lc" -o "$tmp/stale" $small --end 1 --no-frames
+[ ! -e "$d/frames" ] && [ ! -e "$d/lane_change_heavy_fwd.acmi" ] && [ -s "$d/lane_change_heavy_fwd.mp4" ]
+check "--no-frames after a run with frames: no old frames, no old ACMI" $?
+"$bin" run "$lc" -o "$tmp/stale" $small --end 1 --codec vp9
+[ -s "$d/lane_change_heavy_fwd.webm" ] && [ ! -e "$d/lane_change_heavy_fwd.mp4" ]; check "another codec: only its video" $?
+"$bin" run "$lc" -o "$tmp/stale" $small --end 1 --no-video
+[ ! -e "$d/lane_change_heavy_fwd.webm" ] && [ "$(ls "$d/frames" | wc -l)" -eq 6 ]; check "--no-video: no old video" $?
+printf '#!/bin/sh\ncat >/dev/null\nexit 1\n' >"$tmp/silent-ffmpeg"
+chmod +x "$tmp/silent-ffmpeg"
+"$bin" run "$lc" -o "$tmp/stale" $small --end 1 >/dev/null 2>&1
+[ "$(st env TAXISIM_FFMPEG="$tmp/silent-ffmpeg" "$bin" run "$lc" -o "$tmp/stale" $small --end 2)" -eq 1 ] \
+  && [ ! -e "$d/lane_change_heavy_fwd.mp4" ] && [ -s "$d/trajectory.csv" ]
+check "ffmpeg failing: exit 1, no old video beside the new CSV" $?
+[ ! -e "$d/ffmpeg.log" ] && has "ffmpeg exited with status 1; no video written (it printed nothing)"; check "no empty ffmpeg.log left" $?
+[ "$(cat "$d/notes.txt")" = mine ]; check "a user's own file in the folder is left alone" $?
+
+# ---- compare: each aircraft with its own silhouette ----------------------------------------------
+mkdir -p "$tmp/assets/aircraft"
+cp "$src/assets/aircraft/a319.ini" "$tmp/assets/aircraft/big.ini"
+printf '[outline]\nlemac_from_nose = 14.71\n[block]\nshade = fuselage\npoints = 0:-15, 0:15, 30:15, 30:-15\n' \
+  >"$tmp/assets/aircraft/big_outline.ini"
+sed 's/^type = .*/type = big/; s/^name = .*/name = big_one/' "$src/scenarios/lane_change_light_rwd.ini" >"$tmp/big.ini"
+sed 's/^name = .*/name = small_one/' "$src/scenarios/lane_change_light_rwd.ini" >"$tmp/small.ini"
+"$bin" run "$lc" "$tmp/big.ini" --compare -o "$tmp/cmp1" $small --end 0 --no-video --title-card 0 --assets "$tmp/assets"
+"$bin" run "$lc" "$tmp/small.ini" --compare -o "$tmp/cmp2" $small --end 0 --no-video --title-card 0 --assets "$tmp/assets"
+"$bin" diff "$tmp/cmp1/compare/frames/frame_000000.png" "$tmp/cmp2/compare/frames/frame_000000.png" --quiet >/dev/null
+[ $? -eq 1 ]; check "compare: a larger silhouette for the second case shows" $?
+
+# ---- pipes: a reader that stops early is no error ------------------------------------------------
+rc=$({ "$bin" simulate "$lc" 2>"$tmp/err"; echo $? >"$tmp/rc"; } | head -n 2 >/dev/null; cat "$tmp/rc")
+[ "$rc" -eq 0 ] && [ ! -s "$tmp/err" ]; check "simulate | head: exit 0, nothing on stderr" $?
+
+# ---- options: GNU forms, help, refused combinations -----------------------------------------------
+[ "$(st "$bin" run "$lc" -o "$tmp/gnu" --width=64 --height=36 --fps=2 --end=1 --no-video --quiet -- )" -eq 0 ] \
+  && [ "$(ls "$tmp/gnu/lane_change_heavy_fwd/frames" | wc -l)" -eq 3 ]; check "--opt=value and --" $?
+[ "$(st "$bin" help help)" -eq 0 ]; check "help help" $?
+[ "$(st "$bin" plot "$lc")" -eq 2 ] && has "give a folder with -o DIR"; check "plot without -o says what is missing" $?
+for bad in "--compare --camera follow" "--codec vp9 --preset fast" "--charts vx,vx" "--charts vx,,r" \
+           "--assets $tmp/none" "--no-video --crf 20" "--no-frames --png-level 3" "--camera overview --view-width 300"; do
+  # shellcheck disable=SC2086
+  [ "$(st "$bin" run "$lc" "$src/scenarios/lane_change_light_fwd.ini" -o "$tmp/refused" $bad --quiet)" -eq 2 ] && [ ! -e "$tmp/refused" ]
+  check "refused, nothing written: $bad" $?
+done
+mkdir "$tmp/ffdir"
+[ "$(st env TAXISIM_FFMPEG="$tmp/ffdir" "$bin" run "$lc" -o "$tmp/ffd" $small)" -eq 1 ] && [ ! -e "$tmp/ffd" ] \
+  && has "TAXISIM_FFMPEG=$tmp/ffdir is not an executable file"; check "TAXISIM_FFMPEG a folder: exit 1 before writing" $?
+printf '[scenario]\nname = odd\nduration = 1\n[aircraft]\ntype = a319\nmass = 60000\ncg = 25\n[controls]\nthrust = 10\n[render]\nwidth = 321\n' >"$tmp/odd.ini"
+[ "$(st "$bin" run "$tmp/odd.ini" -o "$tmp/oddrun" --quiet)" -eq 2 ] && has "odd.ini:11: [render] width"
+check "odd width: the file, line and key where it came from" $?
+[ "$(st "$bin" run "$lc" -o "$tmp/oddrun" --width 321 --quiet)" -eq 2 ] && has "(--width)"; check "odd width from --width: named" $?
+
+# ---- INI: indented lines and repeated sections ------------------------------------------------------
+printf '[scenario]\nname = ini\nduration = 1\n[aircraft]\ntype = a319\n  mass = 60000\ncg = 25\n[controls]\nthrust = 10\n' >"$tmp/indent.ini"
+[ "$(st "$bin" simulate "$tmp/indent.ini" -o "$tmp/i.csv")" -eq 2 ] && has "indent.ini:6: this indented line continues [aircraft] type (line 5)"
+check "an indented key: exit 2 naming its line" $?
+printf '[scenario]\nname = ini\nduration = 1\n[aircraft]\ntype = a319\nmass = 60000\ncg = 25\n[controls]\nthrust = 10\n[aircraft]\nflaps = 1+F\n' >"$tmp/twice.ini"
+[ "$(st "$bin" simulate "$tmp/twice.ini" -o "$tmp/i.csv")" -eq 2 ] && has "twice.ini:10: [aircraft] is given twice (first at line 4)"
+check "a repeated section: exit 2" $?
+
+# ---- a run ends exactly at its duration ---------------------------------------------------------------
+minimal() { printf '[scenario]\nname = dur\nduration = %s\n[aircraft]\ntype = a319\nmass = 60000\ncg = 25\n[initial]\nvx = 10\n[controls]\nthrust = 10\n' "$1"; }
+minimal 10.019 >"$tmp/dur.ini"
+"$bin" simulate "$tmp/dur.ini" -o "$tmp/dur.csv" --summary "$tmp/dur.json"
+[ "$(tail -n 1 "$tmp/dur.csv" | cut -d, -f1)" = 10.019 ] && grep -q '"t_s":	10.019' "$tmp/dur.json"
+check "duration 10.019: the last sample and the summary at 10.019 s" $?
+minimal 0.01 >"$tmp/short.ini"
+"$bin" simulate "$tmp/short.ini" -o "$tmp/short.csv"
+[ "$(wc -l <"$tmp/short.csv")" -eq 3 ]; check "a duration under one sample period: two samples (0 and the duration)" $?
+
+# ---- regenerating goldens removes the stale alternates (<tag>_N.png) ---------------------------------
+mkdir -p "$tmp/golden/case"
+for f in follow_t07 follow_t07_1 follow_t07_2 title_t0.5 orphan_3; do : >"$tmp/golden/case/$f.png"; done
+sh "$src/scripts/prune-golden-alternates.sh" "$tmp/golden" >/dev/null
+[ "$(ls "$tmp/golden/case" | tr '\n' ' ')" = "follow_t07.png orphan_3.png title_t0.5.png " ]
+check "update-goldens: stale alternates of a regenerated golden removed, others kept" $?
+grep -q "prune-golden-alternates.sh" "$src/scripts/update-goldens.sh"; check "update-goldens.sh prunes them" $?
+
+finish
