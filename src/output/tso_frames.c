@@ -67,12 +67,15 @@ static void *png_worker(void *arg)
 {
   tso_frames *fp = arg;
   char path[4096], tval[32], err[600];
+  /* this thread's compressor and buffers, reused for every frame it writes */
+  tso_png_encoder *enc = tso_png_encoder_create(fp->opt.png_level);
   for (;;) {
     pthread_mutex_lock(&fp->mu);
     while (fp->png.len == 0 && !fp->stopping)
       pthread_cond_wait(&fp->cv_png, &fp->mu);
     if (fp->png.len == 0) {
       pthread_mutex_unlock(&fp->mu);
+      tso_png_encoder_free(enc);
       return NULL;
     }
     const int k = fifo_pop(fp, &fp->png);
@@ -86,7 +89,12 @@ static void *png_worker(void *arg)
       snprintf(tval, sizeof tval, "%.6f", s->t);
       const tso_png_text text[3] = { { "Software", "taxisim" }, { "Scenario", fp->opt.scenario },
                                      { "Time_s", tval } };
-      rc = tso_png_write(path, s->rgba, fp->opt.width, fp->opt.height, fp->opt.png_level, text, 3, err, sizeof err);
+      if (enc)
+        rc = tso_png_encode(enc, path, s->rgba, fp->opt.width, fp->opt.height, text, 3, err, sizeof err);
+      else {
+        snprintf(err, sizeof err, "%.500s: out of memory", path);
+        rc = -1;
+      }
     }
     pthread_mutex_lock(&fp->mu);
     if (rc == 0 && !skip)

@@ -6,10 +6,14 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <libdeflate.h>
 #include <png.h>
 #include <sys/mman.h>
 
 #include "tso_file.h"
+
+/* IDAT chunks of at most 1 MiB: any decoder takes them, and each costs 12 bytes */
+#define IDAT_MAX ((size_t)1 << 20)
 
 typedef struct png_err {
   jmp_buf jmp;
@@ -42,18 +46,197 @@ static void on_warning(png_structp png, png_const_charp msg)
   (void)msg;
 }
 
-static int write_png(const char *path, const uint8_t *rgba, int w, int h, int level, const tso_png_text *text,
-                     int ntext, int top_down, char *err, size_t cap)
+/* --png-level -> libdeflate levels and row filters. On rendered frames (flat fills, thin lines)
+ * libdeflate compresses unfiltered rows better than filtered ones, so levels 0-5 (libdeflate's of
+ * the same number: 0 stored, 1 fastest) do not filter. From 6 the frame is also compressed with
+ * its rows filtered adaptively and the smaller stream is kept, which wins on flat 2-D content
+ * (the compare view's panels, the plots). Level 9 compresses the unfiltered rows at libdeflate's
+ * 9 and the filtered ones at its 10, the first with near-optimal parsing: that gains 3 % on
+ * filtered rows and nothing on unfiltered ones (its 11 and 12 take seconds a 720p frame). */
+static int plain_level(int level) { return level; }
+static int filtered_level(int level) { return level <= 8 ? level : 10; }
+static int both_ways(int level) { return level >= 6; }
+
+struct tso_png_encoder {
+  int level;
+  struct libdeflate_compressor *z, *zf;  /* unfiltered and filtered rows (zf: levels 6-9) */
+  uint8_t *raw, *raw2;        /* scanlines: a filter byte, then 3w bytes, per row (raw2: filtered) */
+  uint8_t *out, *out2;        /* their compressed zlib streams */
+  size_t raw_cap, out_cap;
+  uint8_t *cand;              /* adaptive filtering: 4 candidate rows and the row itself, 3w bytes each */
+  size_t cand_cap;
+};
+
+tso_png_encoder *tso_png_encoder_create(int level)
 {
+  if (level < 0)
+    level = 0;
+  if (level > 9)
+    level = 9;
+  tso_png_encoder *e = calloc(1, sizeof *e);
+  if (!e)
+    return NULL;
+  e->level = level;
+  e->z = libdeflate_alloc_compressor(plain_level(level));
+  if (both_ways(level))
+    e->zf = libdeflate_alloc_compressor(filtered_level(level));
+  if (!e->z || (both_ways(level) && !e->zf)) {
+    tso_png_encoder_free(e);
+    return NULL;
+  }
+  return e;
+}
+
+void tso_png_encoder_free(tso_png_encoder *e)
+{
+  if (!e)
+    return;
+  libdeflate_free_compressor(e->z);
+  libdeflate_free_compressor(e->zf);
+  free(e->raw);
+  free(e->raw2);
+  free(e->out);
+  free(e->out2);
+  free(e->cand);
+  free(e);
+}
+
+static uint8_t *frame_alloc(size_t n);
+
+/* Buffers for a w x h frame, kept for the next frames of that size (no page faults per frame). */
+static int reserve(tso_png_encoder *e, int w, int h)
+{
+  const size_t row = 3 * (size_t)w, raw = (size_t)h * (row + 1);
+  const size_t out = libdeflate_zlib_compress_bound(NULL, raw); /* any compressor's bound */
+  const int two = both_ways(e->level);
+  if (raw > e->raw_cap || out > e->out_cap || (two && !e->raw2)) {
+    free(e->raw);
+    free(e->raw2);
+    free(e->out);
+    free(e->out2);
+    e->raw = frame_alloc(raw);
+    e->raw2 = two ? frame_alloc(raw) : NULL;
+    e->out = malloc(out);
+    e->out2 = two ? malloc(out) : NULL;
+    e->raw_cap = raw;
+    e->out_cap = out;
+    if (!e->raw || !e->out || (two && (!e->raw2 || !e->out2))) {
+      e->raw_cap = e->out_cap = 0;
+      return -1;
+    }
+  }
+  if (two && 5 * row > e->cand_cap) {
+    free(e->cand);
+    e->cand = malloc(5 * row);
+    e->cand_cap = e->cand ? 5 * row : 0;
+    if (!e->cand)
+      return -1;
+  }
+  return 0;
+}
+
+/* RGBA row -> RGB (the alpha byte dropped) */
+static void pack_rgb(uint8_t *restrict dst, const uint8_t *restrict src, int w)
+{
+  for (int x = 0; x < w; x++, dst += 3, src += 4) {
+    dst[0] = src[0];
+    dst[1] = src[1];
+    dst[2] = src[2];
+  }
+}
+
+static int paeth(int a, int b, int c)
+{
+  const int p = a + b - c, pa = abs(p - a), pb = abs(p - b), pc = abs(p - c);
+  return pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+}
+
+/* Sum of the filtered bytes read as signed: libpng's heuristic for choosing a row's filter. */
+static unsigned long row_cost(const uint8_t *r, size_t n)
+{
+  unsigned long s = 0;
+  for (size_t i = 0; i < n; i++)
+    s += (unsigned long)abs((int)(int8_t)r[i]);
+  return s;
+}
+
+/* Filters the packed row `cur` (n bytes; prev = the row above or NULL) with the cheapest of the
+ * five PNG filters into out[0] (type) and out[1..n]. */
+static void filter_adaptive(uint8_t *out, const uint8_t *cur, const uint8_t *prev, size_t n, uint8_t *cand)
+{
+  uint8_t *c[5] = { NULL, cand, cand + n, cand + 2 * n, cand + 3 * n };
+  for (size_t i = 0; i < n; i++) {
+    const int a = i >= 3 ? cur[i - 3] : 0, b = prev ? prev[i] : 0, d = i >= 3 && prev ? prev[i - 3] : 0;
+    c[1][i] = (uint8_t)(cur[i] - a);
+    c[2][i] = (uint8_t)(cur[i] - b);
+    c[3][i] = (uint8_t)(cur[i] - ((a + b) >> 1));
+    c[4][i] = (uint8_t)(cur[i] - paeth(a, b, d));
+  }
+  int best = 0;
+  unsigned long best_cost = row_cost(cur, n);
+  for (int t = 1; t < 5; t++) {
+    const unsigned long k = row_cost(c[t], n);
+    if (k < best_cost) {
+      best = t;
+      best_cost = k;
+    }
+  }
+  out[0] = (uint8_t)best;
+  memcpy(out + 1, best ? c[best] : cur, n);
+}
+
+/* The PNG scanlines of the frame, top row first: unfiltered, or filtered row by row. The packed
+ * rows of an adaptive pass are first written unfiltered into raw, then filtered in place from
+ * the bottom up, so that each row still sees the unfiltered row above it. */
+static void scanlines(uint8_t *raw, const uint8_t *rgba, int w, int h, int top_down, int adaptive, uint8_t *cand)
+{
+  const size_t row = 3 * (size_t)w;
+  for (int y = 0; y < h; y++) {
+    uint8_t *o = raw + (size_t)y * (row + 1);
+    o[0] = 0;
+    pack_rgb(o + 1, rgba + (size_t)(top_down ? y : h - 1 - y) * (size_t)w * 4, w);
+  }
+  if (!adaptive)
+    return;
+  for (int y = h - 1; y >= 0; y--) {
+    uint8_t *o = raw + (size_t)y * (row + 1);
+    memcpy(cand + 4 * row, o + 1, row); /* filter_adaptive writes over its input row */
+    filter_adaptive(o, cand + 4 * row, y > 0 ? o - row : NULL, row, cand);
+  }
+}
+
+static int write_png(tso_png_encoder *e, const char *path, const uint8_t *rgba, int w, int h, int top_down,
+                     const tso_png_text *text, int ntext, char *err, size_t cap)
+{
+  if (reserve(e, w, h) != 0) {
+    snprintf(err, cap, "%s: out of memory", path);
+    return -1;
+  }
+  const size_t raw_n = (size_t)h * (3 * (size_t)w + 1);
+  uint8_t *idat = e->out;
+  scanlines(e->raw, rgba, w, h, top_down, 0, NULL);
+  size_t idat_n = libdeflate_zlib_compress(e->z, e->raw, raw_n, e->out, e->out_cap);
+  if (both_ways(e->level)) {
+    scanlines(e->raw2, rgba, w, h, top_down, 1, e->cand);
+    const size_t n2 = libdeflate_zlib_compress(e->zf, e->raw2, raw_n, e->out2, e->out_cap);
+    if (n2 > 0 && n2 < idat_n) {
+      idat = e->out2;
+      idat_n = n2;
+    }
+  }
+  if (idat_n == 0) { /* cannot happen with a buffer of libdeflate's bound */
+    snprintf(err, cap, "%s: PNG write failed: the compressed frame does not fit", path);
+    return -1;
+  }
+
   tso_file out;
   if (tso_file_open(&out, path, err, cap) != 0)
     return -1;
-  png_bytep *rows = malloc((size_t)h * sizeof *rows);
   png_text *txt = calloc((size_t)(ntext > 0 ? ntext : 1), sizeof *txt);
   png_err pe = { .msg = "" };
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &pe, on_error, on_warning);
   png_infop info = png ? png_create_info_struct(png) : NULL;
-  if (!rows || !txt || !png || !info) {
+  if (!txt || !png || !info) {
     snprintf(err, cap, "%s: out of memory", path);
     goto fail;
   }
@@ -65,8 +248,6 @@ static int write_png(const char *path, const uint8_t *rgba, int w, int h, int le
   png_set_write_fn(png, NULL, write_data, flush_data);
   png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, level);
-  png_set_filter(png, 0, level <= 2 ? PNG_FILTER_NONE : level <= 5 ? PNG_FILTER_SUB : PNG_ALL_FILTERS);
   for (int i = 0; i < ntext; i++) {
     txt[i].compression = PNG_TEXT_COMPRESSION_NONE;
     txt[i].key = (png_charp)text[i].key;
@@ -74,35 +255,53 @@ static int write_png(const char *path, const uint8_t *rgba, int w, int h, int le
   }
   if (ntext > 0)
     png_set_text(png, info, txt, ntext);
-  png_write_info(png, info);
-  png_set_filler(png, 0, PNG_FILLER_AFTER); /* input is RGBA: libpng drops the alpha byte */
-  for (int y = 0; y < h; y++)
-    rows[y] = (png_bytep)(rgba + (size_t)(top_down ? y : h - 1 - y) * (size_t)w * 4);
-  png_write_image(png, rows);
-  png_write_end(png, info);
+  png_write_info(png, info); /* signature, IHDR, tEXt */
+  /* the zlib stream from libdeflate, through libpng's chunk writer (length, type, CRC) */
+  for (size_t off = 0; off < idat_n; off += IDAT_MAX) {
+    const size_t n = idat_n - off < IDAT_MAX ? idat_n - off : IDAT_MAX;
+    png_write_chunk(png, (png_const_bytep) "IDAT", idat + off, n);
+  }
+  png_write_chunk(png, (png_const_bytep) "IEND", NULL, 0);
   png_destroy_write_struct(&png, &info);
-  free(rows);
   free(txt);
   return tso_file_commit(&out, err, cap);
 
 fail:
   if (png)
     png_destroy_write_struct(&png, info ? &info : NULL);
-  free(rows);
   free(txt);
   tso_file_abort(&out);
   return -1;
 }
 
+int tso_png_encode(tso_png_encoder *e, const char *path, const uint8_t *rgba_bottom_up, int w, int h,
+                   const tso_png_text *text, int ntext, char *err, size_t cap)
+{
+  return write_png(e, path, rgba_bottom_up, w, h, 0, text, ntext, err, cap);
+}
+
+static int write_once(const char *path, const uint8_t *rgba, int w, int h, int level, int top_down,
+                      const tso_png_text *text, int ntext, char *err, size_t cap)
+{
+  tso_png_encoder *e = tso_png_encoder_create(level);
+  if (!e) {
+    snprintf(err, cap, "%s: out of memory", path);
+    return -1;
+  }
+  const int rc = write_png(e, path, rgba, w, h, top_down, text, ntext, err, cap);
+  tso_png_encoder_free(e);
+  return rc;
+}
+
 int tso_png_write(const char *path, const uint8_t *rgba, int w, int h, int level, const tso_png_text *text,
                   int ntext, char *err, size_t cap)
 {
-  return write_png(path, rgba, w, h, level, text, ntext, 0, err, cap);
+  return write_once(path, rgba, w, h, level, 0, text, ntext, err, cap);
 }
 
 int tso_png_write_topdown(const char *path, const uint8_t *rgba, int w, int h, int level, char *err, size_t cap)
 {
-  return write_png(path, rgba, w, h, level, NULL, 0, 1, err, cap);
+  return write_once(path, rgba, w, h, level, 1, NULL, 0, err, cap);
 }
 
 /* A decoded frame is megabytes: ask for huge pages, so that it costs a few page faults rather than

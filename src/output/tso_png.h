@@ -1,6 +1,8 @@
-/* tso_png.h: PNG files through libpng: 8-bit RGB from a bottom-up RGBA buffer (GL readback order),
- * flipped by the row pointers and stripped of alpha by libpng, so no copy is made. Written under a
- * temporary name and renamed when complete. No time-of-day chunk: same pixels, same bytes. */
+/* tso_png.h: PNG files: 8-bit RGB from a bottom-up RGBA buffer (GL readback order). The rows are
+ * flipped, packed to RGB and filtered into one buffer, compressed by libdeflate into a zlib
+ * stream, and libpng writes the file around it (signature, IHDR, tEXt, IDAT and IEND chunks with
+ * their CRCs). Written under a temporary name and renamed when complete. No time-of-day chunk,
+ * and libdeflate is deterministic: same pixels and level, same bytes. */
 #ifndef TSO_PNG_H
 #define TSO_PNG_H
 
@@ -11,10 +13,25 @@ typedef struct tso_png_text {
   const char *key, *value;
 } tso_png_text;
 
-/* level 0..9: zlib level; 0-2 use no row filter (fastest), 3-5 the Sub filter, 6-9 adaptive
- * filtering (smallest). Returns 0, or -1 with "PATH: reason" in err. */
+/* level 0..9, fast to small. 0-5: libdeflate's level of the same number on unfiltered rows
+ * (0 = stored, no compression; 1 = fastest, the frame default). 6-9: the frame is compressed
+ * twice, unfiltered and with each row filtered adaptively (libpng's minimum-sum rule), and the
+ * smaller stream is kept; 9 uses libdeflate's 9 and 10 (near-optimal parsing) for the two.
+ * Returns 0, or -1 with "PATH: reason" in err. */
 int tso_png_write(const char *path, const uint8_t *rgba_bottom_up, int w, int h, int level,
                   const tso_png_text *text, int ntext, char *err, size_t cap);
+
+/* An encoder keeps its libdeflate compressor and its frame-sized buffers from one frame to the
+ * next: one per thread (not thread-safe), so a run's frames cost no allocation or page faults.
+ * Memory: about 3 w h bytes (twice that at levels 6-9) once the first frame is written. NULL when
+ * out of memory. level as for tso_png_write (clamped to 0..9). */
+typedef struct tso_png_encoder tso_png_encoder;
+tso_png_encoder *tso_png_encoder_create(int level);
+void tso_png_encoder_free(tso_png_encoder *e);
+
+/* tso_png_write with the encoder's level and buffers; the same bytes. */
+int tso_png_encode(tso_png_encoder *e, const char *path, const uint8_t *rgba_bottom_up, int w, int h,
+                   const tso_png_text *text, int ntext, char *err, size_t cap);
 
 /* The same for a top-down RGBA buffer (images read with tso_png_read, diff images). */
 int tso_png_write_topdown(const char *path, const uint8_t *rgba, int w, int h, int level, char *err, size_t cap);
