@@ -32,6 +32,7 @@ pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 find_package(Threads REQUIRED)
@@ -126,7 +127,7 @@ target_include_directories(tsd_imgdiff PUBLIC src/imgdiff)
 target_link_libraries(tsd_imgdiff PUBLIC m)
 taxisim_target_defaults(tsd_imgdiff)
 
-# --- output: CSV, JSON summary, PNG (libpng around libdeflate), frame pipeline, atomic files ---------------------------------------
+# --- output: CSV, JSON summary, PNG (libpng around igzip and libdeflate), frame pipeline, atomic files ---------------------------------------
 add_library(tso_output STATIC
   src/output/tso_file.c
   src/output/tso_csv.c
@@ -141,7 +142,7 @@ add_library(tso_output STATIC
 # descriptor out of the ffmpeg child
 set_source_files_properties(src/output/tso_spawn.c src/output/tso_file.c src/output/tso_png.c PROPERTIES COMPILE_DEFINITIONS _GNU_SOURCE)
 target_include_directories(tso_output PUBLIC src/output)
-target_link_libraries(tso_output PUBLIC ts_core tsc_scenario PkgConfig::CJSON PkgConfig::PNG PkgConfig::DEFLATE Threads::Threads)
+target_link_libraries(tso_output PUBLIC ts_core tsc_scenario PkgConfig::CJSON PkgConfig::PNG PkgConfig::DEFLATE PkgConfig::ISAL Threads::Threads)
 taxisim_target_defaults(tso_output)
 
 # --- command line -----------------------------------------------------------------------------------

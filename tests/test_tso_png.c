@@ -234,6 +234,27 @@ static void high_levels_keep_the_smaller_stream(void **st)
   free(pic);
 }
 
+
+/* Noise does not compress: igzip (level 1) may not fit it in the buffer, libdeflate then does. */
+static void noise_round_trips_at_every_level(void **st)
+{
+  (void)st;
+  enum { W = 211, H = 97 };
+  uint8_t *pic = malloc((size_t)W * H * 4);
+  unsigned rng = 4242;
+  for (size_t i = 0; i < (size_t)W * H * 4; i++) {
+    rng = rng * 1103515245u + 12345u;
+    pic[i] = (uint8_t)(rng >> 16);
+  }
+  char path[600], err[600];
+  snprintf(path, sizeof path, "%s/noise.png", tt_tmpdir());
+  for (int level = 0; level <= 9; level++) {
+    assert_int_equal(tso_png_write(path, pic, W, H, level, NULL, 0, err, sizeof err), 0);
+    assert_same_pixels(path, pic, W, H);
+  }
+  free(pic);
+}
+
 static void chunks_in_order_with_valid_crcs(void **st)
 {
   (void)st;
@@ -353,6 +374,7 @@ int main(void)
     cmocka_unit_test(same_pixels_same_bytes),
     cmocka_unit_test(every_level_and_filter_round_trips),
     cmocka_unit_test(high_levels_keep_the_smaller_stream),
+    cmocka_unit_test(noise_round_trips_at_every_level),
     cmocka_unit_test(chunks_in_order_with_valid_crcs),
     cmocka_unit_test(encoder_reuse_gives_the_same_bytes),
     cmocka_unit_test(levels_run_from_stored_to_small),

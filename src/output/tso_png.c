@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <isa-l/igzip_lib.h>
 #include <libdeflate.h>
 #include <png.h>
 #include <sys/mman.h>
@@ -46,16 +47,20 @@ static void on_warning(png_structp png, png_const_charp msg)
   (void)msg;
 }
 
-/* --png-level -> libdeflate levels and row filters. On rendered frames (flat fills, thin lines)
- * libdeflate compresses unfiltered rows better than filtered ones, so levels 0-5 (libdeflate's of
- * the same number: 0 stored, 1 fastest) do not filter. From 6 the frame is also compressed with
- * its rows filtered adaptively and the smaller stream is kept, which wins on flat 2-D content
- * (the compare view's panels, the plots). Level 9 compresses the unfiltered rows at libdeflate's
- * 9 and the filtered ones at its 10, the first with near-optimal parsing: that gains 3 % on
- * filtered rows and nothing on unfiltered ones (its 11 and 12 take seconds a 720p frame). */
+/* --png-level -> compressor and row filters. On rendered frames (flat fills, thin lines) deflate
+ * does better on unfiltered rows than on filtered ones, so levels 0-5 do not filter.
+ * 1, the frame default: ISA-L's igzip at its level 1 (three times libdeflate's level 1 here, for
+ *    files within about 1 % of zlib's level 1; libdeflate's are 11 % smaller at 2.5 times the cost).
+ * 0, 2-5: libdeflate's level of the same number (0 stored).
+ * 6-8: libdeflate's level, and the frame also compressed with its rows filtered adaptively; the
+ *    smaller stream is kept, which wins on flat 2-D content (the compare view, the plots).
+ * 9: the same with libdeflate's 9 for the unfiltered rows and 10 (near-optimal parsing) for the
+ *    filtered ones: that gains 3 % on filtered rows and nothing on unfiltered ones (its 11 and 12
+ *    take seconds a 720p frame). */
 static int plain_level(int level) { return level; }
 static int filtered_level(int level) { return level <= 8 ? level : 10; }
 static int both_ways(int level) { return level >= 6; }
+static int uses_isal(int level) { return level == 1; }
 
 struct tso_png_encoder {
   int level;
@@ -64,6 +69,7 @@ struct tso_png_encoder {
   uint8_t *out, *out2;        /* their compressed zlib streams */
   size_t raw_cap, out_cap;
   uint8_t *cand;              /* adaptive filtering: 4 candidate rows and the row itself, 3w bytes each */
+  uint8_t *isal_buf;          /* igzip's working memory (level 1) */
   size_t cand_cap;
 };
 
@@ -80,7 +86,9 @@ tso_png_encoder *tso_png_encoder_create(int level)
   e->z = libdeflate_alloc_compressor(plain_level(level));
   if (both_ways(level))
     e->zf = libdeflate_alloc_compressor(filtered_level(level));
-  if (!e->z || (both_ways(level) && !e->zf)) {
+  if (uses_isal(level))
+    e->isal_buf = malloc(ISAL_DEF_LVL1_SMALL);
+  if (!e->z || (both_ways(level) && !e->zf) || (uses_isal(level) && !e->isal_buf)) {
     tso_png_encoder_free(e);
     return NULL;
   }
@@ -98,6 +106,7 @@ void tso_png_encoder_free(tso_png_encoder *e)
   free(e->out);
   free(e->out2);
   free(e->cand);
+  free(e->isal_buf);
   free(e);
 }
 
@@ -205,6 +214,28 @@ static void scanlines(uint8_t *raw, const uint8_t *rgba, int w, int h, int top_d
   }
 }
 
+/* The zlib stream of the unfiltered scanlines, or 0 if it does not fit the buffer. igzip, should
+ * its output not fit (incompressible noise), leaves the frame to libdeflate, whose bound does. */
+static size_t compress_plain(tso_png_encoder *e, size_t n)
+{
+  if (uses_isal(e->level) && n <= UINT32_MAX && e->out_cap <= UINT32_MAX) {
+    struct isal_zstream zs;
+    isal_deflate_init(&zs);
+    zs.level = 1;
+    zs.level_buf = e->isal_buf;
+    zs.level_buf_size = ISAL_DEF_LVL1_SMALL;
+    zs.gzip_flag = IGZIP_ZLIB;
+    zs.end_of_stream = 1;
+    zs.next_in = e->raw;
+    zs.avail_in = (uint32_t)n;
+    zs.next_out = e->out;
+    zs.avail_out = (uint32_t)e->out_cap;
+    if (isal_deflate(&zs) == COMP_OK && zs.avail_in == 0 && zs.internal_state.state == ZSTATE_END)
+      return zs.total_out;
+  }
+  return libdeflate_zlib_compress(e->z, e->raw, n, e->out, e->out_cap);
+}
+
 static int write_png(tso_png_encoder *e, const char *path, const uint8_t *rgba, int w, int h, int top_down,
                      const tso_png_text *text, int ntext, char *err, size_t cap)
 {
@@ -215,7 +246,7 @@ static int write_png(tso_png_encoder *e, const char *path, const uint8_t *rgba, 
   const size_t raw_n = (size_t)h * (3 * (size_t)w + 1);
   uint8_t *idat = e->out;
   scanlines(e->raw, rgba, w, h, top_down, 0, NULL);
-  size_t idat_n = libdeflate_zlib_compress(e->z, e->raw, raw_n, e->out, e->out_cap);
+  size_t idat_n = compress_plain(e, raw_n);
   if (both_ways(e->level)) {
     scanlines(e->raw2, rgba, w, h, top_down, 1, e->cand);
     const size_t n2 = libdeflate_zlib_compress(e->zf, e->raw2, raw_n, e->out2, e->out_cap);

@@ -1,8 +1,9 @@
 /* tso_png.h: PNG files: 8-bit RGB from a bottom-up RGBA buffer (GL readback order). The rows are
- * flipped, packed to RGB and filtered into one buffer, compressed by libdeflate into a zlib
- * stream, and libpng writes the file around it (signature, IHDR, tEXt, IDAT and IEND chunks with
+ * flipped, packed to RGB and filtered into one buffer, compressed into a zlib stream by ISA-L's
+ * igzip (level 1) or libdeflate (the other levels), and libpng writes the file around it (signature, IHDR, tEXt, IDAT and IEND chunks with
  * their CRCs). Written under a temporary name and renamed when complete. No time-of-day chunk,
- * and libdeflate is deterministic: same pixels and level, same bytes. */
+ * and both compressors are deterministic: same pixels and level, same bytes (on one machine:
+ * igzip picks its code by CPU features). */
 #ifndef TSO_PNG_H
 #define TSO_PNG_H
 
@@ -13,15 +14,15 @@ typedef struct tso_png_text {
   const char *key, *value;
 } tso_png_text;
 
-/* level 0..9, fast to small. 0-5: libdeflate's level of the same number on unfiltered rows
- * (0 = stored, no compression; 1 = fastest, the frame default). 6-9: the frame is compressed
- * twice, unfiltered and with each row filtered adaptively (libpng's minimum-sum rule), and the
- * smaller stream is kept; 9 uses libdeflate's 9 and 10 (near-optimal parsing) for the two.
- * Returns 0, or -1 with "PATH: reason" in err. */
+/* level 0..9, fast to small. 1 (the frame default): igzip's level 1, unfiltered rows. 0, 2-5:
+ * libdeflate's level of the same number (0 = stored, no compression), unfiltered rows. 6-9: the
+ * frame is compressed twice, unfiltered and with each row filtered adaptively (libpng's minimum-
+ * sum rule), and the smaller stream is kept; libdeflate's level of the same number, and at 9 its
+ * 10 (near-optimal parsing) for the filtered pass. Returns 0, or -1 with "PATH: reason" in err. */
 int tso_png_write(const char *path, const uint8_t *rgba_bottom_up, int w, int h, int level,
                   const tso_png_text *text, int ntext, char *err, size_t cap);
 
-/* An encoder keeps its libdeflate compressor and its frame-sized buffers from one frame to the
+/* An encoder keeps its compressors and its frame-sized buffers from one frame to the
  * next: one per thread (not thread-safe), so a run's frames cost no allocation or page faults.
  * Memory: about 3 w h bytes (twice that at levels 6-9) once the first frame is written. NULL when
  * out of memory. level as for tso_png_write (clamped to 0..9). */
