@@ -1,16 +1,20 @@
 /* bench_render: rendering, readback and PNG encoding speed, and the frame pipeline against the
  * PNG encoder alone on the same frames. Prints figures; never fails on a number.
  *
- *   build/bench/bench_render [FRAMES] [TAXISIM_BINARY]
+ *   build/bench/bench_render [FRAMES] [TAXISIM_BINARY] [REPEATS]
  *
  * Figures, at 1280x720 and 1920x1080, for FRAMES frames (default 90) of lane_change_heavy_fwd:
  *   scene  - building the scene lists (CPU, render thread)
  *   draw   - GL drawing up to glFinish;  read - resolve + glReadPixels
+ *   core-ms - CPU time of the whole process (all threads) a frame, wall-clock independent
  *   encode - the PNG encoder pool alone (all CPUs) on the frames rendered before, in memory
  *   run    - render + encode overlapped, as `taxisim run` does; ratio = run fps / encode fps
+ * "encode alone" and "run" alternate REPEATS times (default 3); their medians are printed, and
+ * each repeat's ratio: the machine is shared, so a single pair of timings says little.
  * Then the peak RSS of `taxisim run` of the whole 30 s maneuver (child process, getrusage). */
 #include <math.h>
 #include <stdio.h>
+#include <sys/resource.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -40,6 +44,26 @@ static double now_s(void)
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
+/* CPU time of this process, all threads [s] */
+static double cpu_s(void)
+{
+  struct rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return (double)u.ru_utime.tv_sec + (double)u.ru_stime.tv_sec + 1e-6 * (double)(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+  const double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+static double median(double *v, int n)
+{
+  qsort(v, (size_t)n, sizeof *v, cmp_double);
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 static void die(const char *what, const char *why)
 {
   fprintf(stderr, "bench_render: %s: %s\n", what, why);
@@ -63,8 +87,29 @@ static void clean(const char *dir)
     fprintf(stderr, "bench_render: could not clean %s\n", dir);
 }
 
+/* The encoder pool alone on the n frames held in `frames`; returns wall seconds, CPU in *cpu. */
+static double encode_alone(const tso_frames_options *fo, const uint8_t *frames, size_t bytes, int n, double fps,
+                           const char *dir, double *cpu)
+{
+  char err[600];
+  clean(dir);
+  const double t0 = now_s(), c0 = cpu_s();
+  tso_frames *fp = tso_frames_start(fo, err, sizeof err);
+  if (!fp)
+    die("encoder", err);
+  for (int k = 0; k < n; k++) {
+    uint8_t *buf = tso_frames_acquire(fp);
+    memcpy(buf, frames + bytes * (size_t)k, bytes);
+    tso_frames_submit(fp, buf, k, k / fps);
+  }
+  if (tso_frames_finish(fp, err, sizeof err) != 0)
+    die("encoder", err);
+  *cpu = cpu_s() - c0;
+  return now_s() - t0;
+}
+
 static void bench_size(const tsc_scenario *sc, const ts_outline *o, const ts_trajectory *tr, int w, int h, int n,
-                       const char *dir)
+                       int reps, const char *dir)
 {
   char err[600];
   tsr_options ro = { w, h, TSR_BACKEND_OSMESA, 0, 0 };
@@ -80,6 +125,7 @@ static void bench_size(const tsc_scenario *sc, const ts_outline *o, const ts_tra
   uint8_t *frames = malloc(bytes * (size_t)n);
   if (!frames)
     die("memory", "cannot hold the frames");
+  memset(frames, 1, bytes * (size_t)n); /* fault its pages in now (not 0: that would become calloc) */
   const double fps = sc->render.fps;
   /* phase 1 renders into one reused buffer, as the pipeline's pool does: reading back into fresh
    * memory would measure page faults (12 ms a 720p frame here), not the renderer */
@@ -91,6 +137,7 @@ static void bench_size(const tsc_scenario *sc, const ts_outline *o, const ts_tra
   double t_scene = 0, t_draw = 0, t_read = 0;
   tsv_frames_build(&fb, 0.0, &scene); /* warm-up: shader compile, ground upload */
   tsr_renderer_draw(r, &scene, one, err, sizeof err);
+  const double c_render0 = cpu_s();
   for (int k = 0; k < n; k++) {
     const double t0 = now_s();
     tsv_frames_build(&fb, k / fps, &scene);
@@ -103,50 +150,44 @@ static void bench_size(const tsc_scenario *sc, const ts_outline *o, const ts_tra
     t_read += rd;
     memcpy(frames + bytes * (size_t)k, one, bytes);
   }
+  const double c_render = cpu_s() - c_render0;
 
-  /* 2. the encoder pool alone on those frames */
-  tso_frames_options fo = { dir, sc->name, w, h, 1, 0, 0, NULL };
-  clean(dir);
-  double t0 = now_s();
-  tso_frames *fp = tso_frames_start(&fo, err, sizeof err);
-  if (!fp)
-    die("encoder", err);
-  for (int k = 0; k < n; k++) {
-    uint8_t *buf = tso_frames_acquire(fp);
-    memcpy(buf, frames + bytes * (size_t)k, bytes);
-    tso_frames_submit(fp, buf, k, k / fps);
-  }
-  if (tso_frames_finish(fp, err, sizeof err) != 0)
-    die("encoder", err);
-  const double t_encode = now_s() - t0;
-
-  /* 3. one encoder thread, for the per-core figure */
-  clean(dir);
-  fo.threads = 1;
-  t0 = now_s();
-  fp = tso_frames_start(&fo, err, sizeof err);
-  for (int k = 0; k < n; k++) {
-    uint8_t *buf = tso_frames_acquire(fp);
-    memcpy(buf, frames + bytes * (size_t)k, bytes);
-    tso_frames_submit(fp, buf, k, k / fps);
-  }
-  tso_frames_finish(fp, err, sizeof err);
-  const double t_encode1 = now_s() - t0;
+  /* 2. one encoder thread, for the per-core figure */
+  tso_frames_options fo = { dir, sc->name, w, h, 1, 1, 0, NULL };
+  double c_encode1;
+  const double t_encode1 = encode_alone(&fo, frames, bytes, n, fps, dir, &c_encode1);
   fo.threads = 0;
 
-  /* 4. the pipeline: render into the pool's buffers while the encoders run */
-  clean(dir);
-  t0 = now_s();
-  fp = tso_frames_start(&fo, err, sizeof err);
-  for (int k = 0; k < n; k++) {
-    uint8_t *buf = tso_frames_acquire(fp);
-    tsv_frames_build(&fb, k / fps, &scene);
-    tsr_renderer_draw(r, &scene, buf, err, sizeof err);
-    tso_frames_submit(fp, buf, k, k / fps);
+  /* 3. the encoder pool alone (all CPUs) and 4. the pipeline, rendering into the pool's buffers
+   * while the encoders run; alternated, so that both see the same machine */
+  enum { MAX_REPS = 15 };
+  double te[MAX_REPS], tr_[MAX_REPS], ratio[MAX_REPS], ce[MAX_REPS], cr[MAX_REPS];
+  if (reps > MAX_REPS)
+    reps = MAX_REPS;
+  for (int rep = 0; rep < reps; rep++) {
+    te[rep] = encode_alone(&fo, frames, bytes, n, fps, dir, &ce[rep]);
+    clean(dir);
+    const double t0 = now_s(), c0 = cpu_s();
+    tso_frames *fp = tso_frames_start(&fo, err, sizeof err);
+    if (!fp)
+      die("pipeline", err);
+    for (int k = 0; k < n; k++) {
+      uint8_t *buf = tso_frames_acquire(fp);
+      tsv_frames_build(&fb, k / fps, &scene);
+      tsr_renderer_draw(r, &scene, buf, err, sizeof err);
+      tso_frames_submit(fp, buf, k, k / fps);
+    }
+    if (tso_frames_finish(fp, err, sizeof err) != 0)
+      die("pipeline", err);
+    tr_[rep] = now_s() - t0;
+    cr[rep] = cpu_s() - c0;
+    ratio[rep] = te[rep] / tr_[rep];
   }
-  if (tso_frames_finish(fp, err, sizeof err) != 0)
-    die("pipeline", err);
-  const double t_run = now_s() - t0;
+  char ratios[MAX_REPS * 8] = "";
+  for (int rep = 0; rep < reps; rep++)
+    snprintf(ratios + strlen(ratios), sizeof ratios - strlen(ratios), " %.2f", ratio[rep]);
+  const double t_encode = median(te, reps), t_run = median(tr_, reps), c_enc = median(ce, reps),
+               c_run = median(cr, reps), ratio_med = median(ratio, reps);
 
   /* a frame is identical whether it went through the pipeline or not */
   char path[600];
@@ -158,14 +199,18 @@ static void bench_size(const tsc_scenario *sc, const ts_outline *o, const ts_tra
   printf("  scene build          %7.2f ms/frame  %7.1f frames/s\n", 1e3 * t_scene / n, n / t_scene);
   printf("  draw (to glFinish)   %7.2f ms/frame  %7.1f frames/s\n", 1e3 * t_draw / n, n / t_draw);
   printf("  readback             %7.2f ms/frame  %7.1f frames/s\n", 1e3 * t_read / n, n / t_read);
-  printf("  scene+draw+readback  %7.2f ms/frame  %7.1f frames/s\n", 1e3 * (t_scene + t_draw + t_read) / n,
-         n / (t_scene + t_draw + t_read));
-  printf("  PNG encode, 1 thread %7.2f ms/frame  %7.1f frames/s  (level 1, %ld bytes/frame)\n", 1e3 * t_encode1 / n,
-         n / t_encode1, png_bytes);
-  printf("  PNG encode alone     %7.2f ms/frame  %7.1f frames/s  (%ld threads)\n", 1e3 * t_encode / n, n / t_encode,
-         sysconf(_SC_NPROCESSORS_ONLN));
-  printf("  run (overlapped)     %7.2f ms/frame  %7.1f frames/s\n", 1e3 * t_run / n, n / t_run);
-  printf("  ratio run / encode alone: %.2f (target >= 0.80)\n", t_encode / t_run);
+  printf("  scene+draw+readback  %7.2f ms/frame  %7.1f frames/s  %6.2f core-ms/frame\n",
+         1e3 * (t_scene + t_draw + t_read) / n, n / (t_scene + t_draw + t_read), 1e3 * c_render / n);
+  printf("  PNG encode, 1 thread %7.2f ms/frame  %7.1f frames/s  %6.2f core-ms/frame (level 1, %ld bytes/frame)\n",
+         1e3 * t_encode1 / n, n / t_encode1, 1e3 * c_encode1 / n, png_bytes);
+  printf("  PNG encode alone     %7.2f ms/frame  %7.1f frames/s  %6.2f core-ms/frame (%ld threads)\n",
+         1e3 * t_encode / n, n / t_encode, 1e3 * c_enc / n, sysconf(_SC_NPROCESSORS_ONLN));
+  printf("  run (overlapped)     %7.2f ms/frame  %7.1f frames/s  %6.2f core-ms/frame\n", 1e3 * t_run / n,
+         n / t_run, 1e3 * c_run / n);
+  printf("  ratio run / encode alone: %.2f (target >= 0.80; each of %d repeats:%s)\n", ratio_med, reps, ratios);
+  /* with both phases CPU-bound on the same cores, the ratio tends to encode / (encode + render) */
+  printf("  CPU bound on %ld cores: encode / (encode + render) = %.2f\n", sysconf(_SC_NPROCESSORS_ONLN),
+         c_enc / (c_enc + c_render));
   free(frames);
   free(one);
   tsv_scene_free(&scene);
@@ -228,6 +273,7 @@ int main(int argc, char **argv)
   gsl_set_error_handler_off();
   const int n = argc > 1 ? atoi(argv[1]) : 90;
   const char *taxisim = argc > 2 ? argv[2] : "build/taxisim";
+  const int reps = argc > 3 && atoi(argv[3]) > 0 ? atoi(argv[3]) : 3;
   tsc_scenario *sc = malloc(sizeof *sc);
   tsc_error e;
   if (tsc_scenario_load(BENCH_SOURCE_DIR "/scenarios/lane_change_heavy_fwd.ini", NULL, sc, &e) != 0)
@@ -240,8 +286,8 @@ int main(int argc, char **argv)
     die("simulation", "failed");
   const char *dir = scratch_dir();
   printf("bench_render: frames written to %s (%s)\n", dir, strncmp(dir, "/dev/shm", 8) == 0 ? "tmpfs" : "disk");
-  bench_size(sc, &o, &tr, 1280, 720, n, dir);
-  bench_size(sc, &o, &tr, 1920, 1080, n, dir);
+  bench_size(sc, &o, &tr, 1280, 720, n, reps, dir);
+  bench_size(sc, &o, &tr, 1920, 1080, n, reps, dir);
   if (access(taxisim, X_OK) == 0) {
     peak_rss(taxisim, dir, 1280, 720);
     peak_rss(taxisim, dir, 1920, 1080);
