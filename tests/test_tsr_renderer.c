@@ -76,6 +76,30 @@ static void same_frame_twice_and_on_both_backends(void **st)
   tsv_scene_free(&sc);
 }
 
+
+/* Triangles are culled only when wholly beyond one edge of the view: one whose corners are all
+ * outside, on different sides, still covers the frame; one beyond the right edge draws nothing. */
+static void culling_keeps_what_reaches_the_frame(void **st)
+{
+  (void)st;
+  tsv_scene sc;
+  tsv_scene_init(&sc);
+  sc.cam = (tsv_camera){ 0, 0, 0, 1.0, W, H };
+  sc.clear = 0x000000ffu;
+  sc.world.unit_per_px = 1;
+  tsv_tri(&sc.world, -500, -500, 500, -500, 0, 500, 0x00ff00ffu);     /* corners far outside */
+  tsv_rect(&sc.world, W, -H, 3 * W, H, 0xff0000ffu);                 /* beyond the right edge */
+  tsv_rect(&sc.world, W / 2 - 1.0, -4, W / 2 + 8.0, 4, 0x0000ffffu);  /* straddles the edge */
+  uint8_t *px = render(TSR_BACKEND_OSMESA, 0, &sc, NULL);
+  const uint8_t green[3] = { 0, 255, 0 }, blue[3] = { 0, 0, 255 };
+  assert_memory_equal(at(px, 0, 0), green, 3);
+  assert_memory_equal(at(px, W - 1, H - 1), green, 3);
+  assert_memory_equal(at(px, W / 2 + 5, H / 2), green, 3);
+  assert_memory_equal(at(px, W - 1, H / 2), blue, 3);
+  free(px);
+  tsv_scene_free(&sc);
+}
+
 static void msaa_is_clamped_to_the_limit(void **st)
 {
   (void)st;
@@ -105,6 +129,7 @@ int main(void)
 {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(pixels_land_where_they_should),
+    cmocka_unit_test(culling_keeps_what_reaches_the_frame),
     cmocka_unit_test(same_frame_twice_and_on_both_backends),
     cmocka_unit_test(msaa_is_clamped_to_the_limit),
     cmocka_unit_test(context_failure_names_the_backend),

@@ -27,8 +27,9 @@ struct tsr_renderer {
   GLuint fbo, rbo, fbo_resolve, rbo_resolve;
   int samples;
   tsr_font font[2];           /* screen text, big (world) text */
-  unsigned ground_version;
-  size_t ground_n;
+  size_t vbo_cap[L_COUNT];    /* vertices each buffer holds */
+  tsv_vertex *kept;           /* the triangles of a layer that can reach the frame */
+  size_t kept_cap;
   tsv_layer text[2];          /* glyph quads built per frame, in pixels */
   char info[256];
   double draw_s, read_s;      /* timing of the last frame */
@@ -247,6 +248,7 @@ void tsr_renderer_destroy(tsr_renderer *r)
   tsr_font_free(&r->font[1]);
   free(r->text[0].v);
   free(r->text[1].v);
+  free(r->kept);
   free(r);
 }
 
@@ -312,23 +314,65 @@ static void layout_text(tsr_renderer *r, const tsv_scene *sc, const tsv_text *t)
   }
 }
 
-static void draw_layer(tsr_renderer *r, int slot, const tsv_layer *l, int upload, const float *xform, GLuint tex)
+/* Which side of the view a point lies beyond, as bits (clip coordinates through xform). A margin
+ * of 1 % of the view keeps any triangle that float rounding could bring to a pixel centre. */
+static unsigned outcode(const float *m, float x, float y)
+{
+  const double lim = 1.01;
+  const double cx = (double)m[0] * x + (double)m[3] * y + m[6], cy = (double)m[1] * x + (double)m[4] * y + m[7];
+  return (cx < -lim) | (cx > lim) << 1 | (cy < -lim) << 2 | (cy > lim) << 3;
+}
+
+/* The triangles of l that can reach the frame, in their order: one wholly beyond an edge of the
+ * view makes no fragment, and the others are drawn exactly as before, so the pixels are the same.
+ * Dropping the rest spares llvmpipe their vertex processing and clipping (the trail of a long run,
+ * the runway and grid away from the aircraft). They go to r->kept, their count to *n; -1 when out
+ * of memory. */
+static int visible(tsr_renderer *r, const tsv_layer *l, const float *m, size_t *n)
+{
+  *n = 0;
+  if (l->n > r->kept_cap) {
+    tsv_vertex *k = realloc(r->kept, l->n * sizeof *k);
+    if (!k)
+      return -1;
+    r->kept = k;
+    r->kept_cap = l->n;
+  }
+  size_t k = 0;
+  for (size_t i = 0; i + 3 <= l->n; i += 3) {
+    const tsv_vertex *t = l->v + i;
+    if ((outcode(m, t[0].x, t[0].y) & outcode(m, t[1].x, t[1].y) & outcode(m, t[2].x, t[2].y)) == 0) {
+      memcpy(r->kept + k, t, 3 * sizeof *t);
+      k += 3;
+    }
+  }
+  *n = k;
+  return 0;
+}
+
+static int draw_layer(tsr_renderer *r, int slot, const tsv_layer *l, const float *xform, GLuint tex)
 {
   tsr_gl *gl = &r->gl;
   const int text = slot == L_BIGTEXT || slot == L_TEXT;
+  size_t n = 0;
+  if (visible(r, l, xform, &n) != 0)
+    return -1;
+  if (n == 0)
+    return 0;
   gl->BindVertexArray(r->vao[slot]);
   gl->BindBuffer(GL_ARRAY_BUFFER, r->vbo[slot]);
-  if (upload)
-    gl->BufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(l->n * sizeof(tsv_vertex)), l->v,
-                   slot == L_GROUND ? GL_STATIC_DRAW : GL_STREAM_DRAW);
-  const size_t n = slot == L_GROUND ? r->ground_n : l->n;
-  if (n == 0)
-    return;
+  /* the buffer's storage is kept and grown, not reallocated every frame */
+  if (n > r->vbo_cap[slot]) {
+    r->vbo_cap[slot] = n + n / 2;
+    gl->BufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(r->vbo_cap[slot] * sizeof(tsv_vertex)), NULL, GL_STREAM_DRAW);
+  }
+  gl->BufferSubData(GL_ARRAY_BUFFER, 0, (GLsizeiptr)(n * sizeof(tsv_vertex)), r->kept);
   gl->UseProgram(r->prog[text]);
   gl->UniformMatrix3fv(r->u_xform[text], 1, GL_FALSE, xform);
   if (text)
     gl->BindTexture(GL_TEXTURE_2D, tex);
   gl->DrawArrays(GL_TRIANGLES, 0, (GLsizei)n);
+  return 0;
 }
 
 int tsr_renderer_draw(tsr_renderer *r, const tsv_scene *sc, uint8_t *rgba, char *err, size_t cap)
@@ -358,17 +402,16 @@ int tsr_renderer_draw(tsr_renderer *r, const tsv_scene *sc, uint8_t *rgba, char 
   gl->ActiveTexture(GL_TEXTURE0);
   gl->Uniform1i(r->u_atlas, 0);
 
-  const int new_ground = sc->ground_version != r->ground_version;
-  if (new_ground) {
-    r->ground_version = sc->ground_version;
-    r->ground_n = sc->ground.n;
-  }
-  draw_layer(r, L_GROUND, &sc->ground, new_ground, cam, r->tex[0]);
-  draw_layer(r, L_BIGTEXT, &r->text[1], 1, pix, r->tex[1]);
-  draw_layer(r, L_WORLD, &sc->world, 1, cam, r->tex[0]);
-  draw_layer(r, L_SCREEN, &sc->screen, 1, pix, r->tex[0]);
-  draw_layer(r, L_TEXT, &r->text[0], 1, pix, r->tex[0]);
+  const int drawn = draw_layer(r, L_GROUND, &sc->ground, cam, r->tex[0]) == 0
+                    && draw_layer(r, L_BIGTEXT, &r->text[1], pix, r->tex[1]) == 0
+                    && draw_layer(r, L_WORLD, &sc->world, cam, r->tex[0]) == 0
+                    && draw_layer(r, L_SCREEN, &sc->screen, pix, r->tex[0]) == 0
+                    && draw_layer(r, L_TEXT, &r->text[0], pix, r->tex[0]) == 0;
   gl->BindVertexArray(0);
+  if (!drawn) {
+    snprintf(err, cap, "out of memory culling the frame's triangles");
+    return -1;
+  }
   gl->Finish();
   const double t1 = now_s();
 
