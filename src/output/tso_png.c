@@ -160,36 +160,32 @@ static int paeth(int a, int b, int c)
   return pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
 }
 
-/* Sum of the filtered bytes read as signed: libpng's heuristic for choosing a row's filter. */
-static unsigned long row_cost(const uint8_t *r, size_t n)
-{
-  unsigned long s = 0;
-  for (size_t i = 0; i < n; i++)
-    s += (unsigned long)abs((int)(int8_t)r[i]);
-  return s;
-}
+static unsigned cost(uint8_t v) { return (unsigned)abs((int)(int8_t)v); }
 
 /* Filters the packed row `cur` (n bytes; prev = the row above or NULL) with the cheapest of the
- * five PNG filters into out[0] (type) and out[1..n]. */
+ * five PNG filters into out[0] (type) and out[1..n]. Cheapest by libpng's rule: the smallest sum
+ * of the filtered bytes read as signed. One pass computes the four candidates and their sums. */
 static void filter_adaptive(uint8_t *out, const uint8_t *cur, const uint8_t *prev, size_t n, uint8_t *cand)
 {
   uint8_t *c[5] = { NULL, cand, cand + n, cand + 2 * n, cand + 3 * n };
+  unsigned long sum[5] = { 0, 0, 0, 0, 0 };
   for (size_t i = 0; i < n; i++) {
     const int a = i >= 3 ? cur[i - 3] : 0, b = prev ? prev[i] : 0, d = i >= 3 && prev ? prev[i - 3] : 0;
-    c[1][i] = (uint8_t)(cur[i] - a);
-    c[2][i] = (uint8_t)(cur[i] - b);
-    c[3][i] = (uint8_t)(cur[i] - ((a + b) >> 1));
-    c[4][i] = (uint8_t)(cur[i] - paeth(a, b, d));
+    const uint8_t x = cur[i];
+    c[1][i] = (uint8_t)(x - a);
+    c[2][i] = (uint8_t)(x - b);
+    c[3][i] = (uint8_t)(x - ((a + b) >> 1));
+    c[4][i] = (uint8_t)(x - paeth(a, b, d));
+    sum[0] += cost(x);
+    sum[1] += cost(c[1][i]);
+    sum[2] += cost(c[2][i]);
+    sum[3] += cost(c[3][i]);
+    sum[4] += cost(c[4][i]);
   }
   int best = 0;
-  unsigned long best_cost = row_cost(cur, n);
-  for (int t = 1; t < 5; t++) {
-    const unsigned long k = row_cost(c[t], n);
-    if (k < best_cost) {
+  for (int t = 1; t < 5; t++)
+    if (sum[t] < sum[best])
       best = t;
-      best_cost = k;
-    }
-  }
   out[0] = (uint8_t)best;
   memcpy(out + 1, best ? c[best] : cur, n);
 }
