@@ -7,7 +7,10 @@
 # 1. A stand-in ffmpeg records the exact argument vector and raw RGBA stream taxisim sends (1280x720).
 # 2. "ffmpeg alone": the real ffmpeg with those arguments, reading that stream from a file (tmpfs).
 # 3. `taxisim run --no-frames` (render -> pipe -> ffmpeg) and `taxisim run` (PNG frames + video),
-#    same segment; each timed 3 times, the median reported; ratio = taxisim / ffmpeg alone.
+#    same segment; each timed REPS times (default 3, from the environment), interleaved, the median
+#    reported; ratio = taxisim / ffmpeg alone. Also the CPU time (user + sys of the process and its
+#    children, ffmpeg included) and its ratio: on a shared machine the wall-clock times swing with
+#    the other jobs, the CPU times much less.
 # 4. Peak RSS (VmHWM, polled) of `taxisim run` at 1920x1080 for a 30 s and a 60 s maneuver.
 set -eu
 bin=${1:-build/taxisim}
@@ -19,8 +22,13 @@ trap 'rm -rf "$tmp"' EXIT
 lc="$src/scenarios/lane_change_heavy_fwd.ini"
 ffmpeg=$(command -v ffmpeg)
 
+reps=${REPS:-3}
 now() { date +%s.%N; }
-median3() { printf '%s\n' "$@" | sort -g | sed -n 2p; }
+median() { printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
+# the children's CPU time so far [s]: `times` prints the shell's line, then its children's
+# (run in this shell, not in a $(...) subshell, whose children are not these)
+cpu_mark() { times >"$tmp/$1"; }
+cpu_between() { awk 'FNR == 2 { split($1, u, "m"); split($2, s, "m"); sub("s", "", u[2]); sub("s", "", s[2]); t[FILENAME] = u[1] * 60 + u[2] + s[1] * 60 + s[2] } END { printf "%.3f", t[ARGV[2]] - t[ARGV[1]] }' "$tmp/$1" "$tmp/$2"; }
 calc() { awk "BEGIN { printf \"%.4f\", $1 }"; }
 
 cat >"$tmp/capture" <<SH
@@ -48,17 +56,24 @@ alone() { # the captured command, the real ffmpeg, output replaced
   "$@" <"$tmp/frames.rgba"
 }
 
-t_alone=""; t_video=""; t_both=""
-for rep in 1 2 3; do
-  t0=$(now); alone; t1=$(now); t_alone="$t_alone $(calc "$t1 - $t0")"
-  t0=$(now); "$bin" run "$lc" -o "$tmp/v" --no-frames --end "$secs" --quiet; t1=$(now); t_video="$t_video $(calc "$t1 - $t0")"
-  t0=$(now); "$bin" run "$lc" -o "$tmp/b" --end "$secs" --quiet; t1=$(now); t_both="$t_both $(calc "$t1 - $t0")"
+t_alone=""; t_video=""; t_both=""; c_alone=""; c_video=""; c_both=""
+rep=0
+while [ $rep -lt "$reps" ]; do
+  rep=$((rep + 1))
+  cpu_mark c0; t0=$(now); alone; t1=$(now); cpu_mark c1
+  t_alone="$t_alone $(calc "$t1 - $t0")"; c_alone="$c_alone $(cpu_between c0 c1)"
+  cpu_mark c0; t0=$(now); "$bin" run "$lc" -o "$tmp/v" --no-frames --end "$secs" --quiet; t1=$(now); cpu_mark c1
+  t_video="$t_video $(calc "$t1 - $t0")"; c_video="$c_video $(cpu_between c0 c1)"
+  cpu_mark c0; t0=$(now); "$bin" run "$lc" -o "$tmp/b" --end "$secs" --quiet; t1=$(now); cpu_mark c1
+  t_both="$t_both $(calc "$t1 - $t0")"; c_both="$c_both $(cpu_between c0 c1)"
 done
 # shellcheck disable=SC2086
-a=$(median3 $t_alone); v=$(median3 $t_video); b=$(median3 $t_both)
-printf '  ffmpeg alone, raw frames from a file   %6.2f s  %6.1f frames/s   (runs:%s)\n' "$a" "$(calc "$frames / $a")" "$t_alone"
-printf '  taxisim run --no-frames (video only)   %6.2f s  %6.1f frames/s   ratio %.2f (target <= 1.25)  (runs:%s)\n' "$v" "$(calc "$frames / $v")" "$(calc "$v / $a")" "$t_video"
-printf '  taxisim run (PNG frames + video)       %6.2f s  %6.1f frames/s   ratio %.2f (target <= 1.60)  (runs:%s)\n' "$b" "$(calc "$frames / $b")" "$(calc "$b / $a")" "$t_both"
+a=$(median $t_alone); v=$(median $t_video); b=$(median $t_both)
+# shellcheck disable=SC2086
+ca=$(median $c_alone); cv=$(median $c_video); cb=$(median $c_both)
+printf '  ffmpeg alone, raw frames from a file   %6.2f s  %6.1f frames/s   CPU %6.2f s            (runs:%s)\n' "$a" "$(calc "$frames / $a")" "$ca" "$t_alone"
+printf '  taxisim run --no-frames (video only)   %6.2f s  %6.1f frames/s   CPU %6.2f s ratio %.2f  wall ratio %.2f (target <= 1.30)  (runs:%s)\n' "$v" "$(calc "$frames / $v")" "$cv" "$(calc "$cv / $ca")" "$(calc "$v / $a")" "$t_video"
+printf '  taxisim run (PNG frames + video)       %6.2f s  %6.1f frames/s   CPU %6.2f s ratio %.2f  wall ratio %.2f (target <= 1.60)  (runs:%s)\n' "$b" "$(calc "$frames / $b")" "$cb" "$(calc "$cb / $ca")" "$(calc "$b / $a")" "$t_both"
 
 peak() { # scenario file -> peak RSS in MB of a full run at 1080p
   "$bin" run "$1" -o "$tmp/rss" --width 1920 --height 1080 --quiet &
