@@ -49,8 +49,9 @@ static void on_warning(png_structp png, png_const_charp msg)
 
 /* --png-level -> compressor and row filters. On rendered frames (flat fills, thin lines) deflate
  * does better on unfiltered rows than on filtered ones, so levels 0-5 do not filter.
- * 1, the frame default: ISA-L's igzip at its level 1 (three times libdeflate's level 1 here, for
- *    files within about 1 % of zlib's level 1; libdeflate's are 11 % smaller at 2.5 times the cost).
+ * 1, the frame default: ISA-L's igzip at its level 1. It compresses a 720p frame in 1.3 ms against
+ *    4 ms for libdeflate's level 1 and 5.9 ms for zlib's, to within about 1 % of zlib's size
+ *    (libdeflate's is 11 % smaller).
  * 0, 2-5: libdeflate's level of the same number (0 stored).
  * 6-8: libdeflate's level, and the frame also compressed with its rows filtered adaptively; the
  *    smaller stream is kept, which wins on flat 2-D content (the compare view, the plots).
