@@ -6,11 +6,16 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <isa-l/igzip_lib.h>
+#include <libdeflate.h>
 #include <png.h>
 #include <sys/mman.h>
 
 #include "ts_alloc.h"
 #include "tso_file.h"
+
+/* IDAT chunks of at most 1 MiB: any decoder takes them, and each costs 12 bytes */
+#define IDAT_MAX ((size_t)1 << 20)
 
 typedef struct png_err {
   jmp_buf jmp;
@@ -63,19 +68,225 @@ static void on_warning(png_structp png, png_const_charp msg)
   (void)msg;
 }
 
-static int write_png(const char *path, const uint8_t *rgba, int w, int h, int level, const tso_png_text *text,
-                     int ntext, int top_down, char *err, size_t cap)
+/* --png-level -> compressor and row filters. On rendered frames (flat fills, thin lines) deflate
+ * does better on unfiltered rows than on filtered ones, so levels 0-5 do not filter.
+ * 1, the frame default: ISA-L's igzip at its level 1. It compresses a 720p frame in 1.3 ms against
+ *    4 ms for libdeflate's level 1 and 5.9 ms for zlib's, to within about 1 % of zlib's size
+ *    (libdeflate's is 11 % smaller).
+ * 0, 2-5: libdeflate's level of the same number (0 stored).
+ * 6-8: libdeflate's level, and the frame also compressed with its rows filtered adaptively; the
+ *    smaller stream is kept, which wins on flat 2-D content (the compare view, the plots).
+ * 9: the same with libdeflate's 9 for the unfiltered rows and 10 (near-optimal parsing) for the
+ *    filtered ones: that gains 3 % on filtered rows and nothing on unfiltered ones (its 11 and 12
+ *    take seconds a 720p frame). */
+static int plain_level(int level) { return level; }
+static int filtered_level(int level) { return level <= 8 ? level : 10; }
+static int both_ways(int level) { return level >= 6; }
+static int uses_isal(int level) { return level == 1; }
+
+struct tso_png_encoder {
+  int level;
+  struct libdeflate_compressor *z, *zf;  /* unfiltered and filtered rows (zf: levels 6-9) */
+  uint8_t *raw, *raw2;        /* scanlines: a filter byte, then 3w bytes, per row (raw2: filtered) */
+  uint8_t *out, *out2;        /* their compressed zlib streams */
+  size_t raw_cap, out_cap;
+  uint8_t *cand;              /* adaptive filtering: 4 candidate rows and the row itself, 3w bytes each */
+  uint8_t *isal_buf;          /* igzip's working memory (level 1) */
+  size_t cand_cap;
+};
+
+tso_png_encoder *tso_png_encoder_create(int level)
 {
+  if (level < 0)
+    level = 0;
+  if (level > 9)
+    level = 9;
+  tso_png_encoder *e = ts_calloc(1, sizeof *e);
+  if (!e)
+    return NULL;
+  e->level = level;
+  e->z = libdeflate_alloc_compressor(plain_level(level));
+  if (both_ways(level))
+    e->zf = libdeflate_alloc_compressor(filtered_level(level));
+  if (uses_isal(level))
+    e->isal_buf = ts_malloc(ISAL_DEF_LVL1_SMALL);
+  if (!e->z || (both_ways(level) && !e->zf) || (uses_isal(level) && !e->isal_buf)) {
+    tso_png_encoder_free(e);
+    return NULL;
+  }
+  return e;
+}
+
+void tso_png_encoder_free(tso_png_encoder *e)
+{
+  if (!e)
+    return;
+  libdeflate_free_compressor(e->z);
+  libdeflate_free_compressor(e->zf);
+  ts_free(e->raw);
+  ts_free(e->raw2);
+  ts_free(e->out);
+  ts_free(e->out2);
+  ts_free(e->cand);
+  ts_free(e->isal_buf);
+  ts_free(e);
+}
+
+static uint8_t *frame_alloc(size_t n);
+
+/* Buffers for a w x h frame, kept for the next frames of that size (no page faults per frame). */
+static int reserve(tso_png_encoder *e, int w, int h)
+{
+  const size_t row = 3 * (size_t)w, raw = (size_t)h * (row + 1);
+  const size_t out = libdeflate_zlib_compress_bound(NULL, raw); /* any compressor's bound */
+  const int two = both_ways(e->level);
+  if (raw > e->raw_cap || out > e->out_cap || (two && !e->raw2)) {
+    ts_free(e->raw);
+    ts_free(e->raw2);
+    ts_free(e->out);
+    ts_free(e->out2);
+    e->raw = frame_alloc(raw);
+    e->raw2 = two ? frame_alloc(raw) : NULL;
+    e->out = ts_malloc(out);
+    e->out2 = two ? ts_malloc(out) : NULL;
+    e->raw_cap = raw;
+    e->out_cap = out;
+    if (!e->raw || !e->out || (two && (!e->raw2 || !e->out2))) {
+      e->raw_cap = e->out_cap = 0;
+      return -1;
+    }
+  }
+  if (two && 5 * row > e->cand_cap) {
+    ts_free(e->cand);
+    e->cand = ts_malloc(5 * row);
+    e->cand_cap = e->cand ? 5 * row : 0;
+    if (!e->cand)
+      return -1;
+  }
+  return 0;
+}
+
+/* RGBA row -> RGB (the alpha byte dropped) */
+static void pack_rgb(uint8_t *restrict dst, const uint8_t *restrict src, int w)
+{
+  for (int x = 0; x < w; x++, dst += 3, src += 4) {
+    dst[0] = src[0];
+    dst[1] = src[1];
+    dst[2] = src[2];
+  }
+}
+
+static int paeth(int a, int b, int c)
+{
+  const int p = a + b - c, pa = abs(p - a), pb = abs(p - b), pc = abs(p - c);
+  return pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+}
+
+static unsigned cost(uint8_t v) { return (unsigned)abs((int)(int8_t)v); }
+
+/* Filters the packed row `cur` (n bytes; prev = the row above or NULL) with the cheapest of the
+ * five PNG filters into out[0] (type) and out[1..n]. Cheapest by libpng's rule: the smallest sum
+ * of the filtered bytes read as signed. One pass computes the four candidates and their sums. */
+static void filter_adaptive(uint8_t *out, const uint8_t *cur, const uint8_t *prev, size_t n, uint8_t *cand)
+{
+  uint8_t *c[5] = { NULL, cand, cand + n, cand + 2 * n, cand + 3 * n };
+  unsigned long sum[5] = { 0, 0, 0, 0, 0 };
+  for (size_t i = 0; i < n; i++) {
+    const int a = i >= 3 ? cur[i - 3] : 0, b = prev ? prev[i] : 0, d = i >= 3 && prev ? prev[i - 3] : 0;
+    const uint8_t x = cur[i];
+    c[1][i] = (uint8_t)(x - a);
+    c[2][i] = (uint8_t)(x - b);
+    c[3][i] = (uint8_t)(x - ((a + b) >> 1));
+    c[4][i] = (uint8_t)(x - paeth(a, b, d));
+    sum[0] += cost(x);
+    sum[1] += cost(c[1][i]);
+    sum[2] += cost(c[2][i]);
+    sum[3] += cost(c[3][i]);
+    sum[4] += cost(c[4][i]);
+  }
+  int best = 0;
+  for (int t = 1; t < 5; t++)
+    if (sum[t] < sum[best])
+      best = t;
+  out[0] = (uint8_t)best;
+  memcpy(out + 1, best ? c[best] : cur, n);
+}
+
+/* The PNG scanlines of the frame, top row first: unfiltered, or filtered row by row. The packed
+ * rows of an adaptive pass are first written unfiltered into raw, then filtered in place from
+ * the bottom up, so that each row still sees the unfiltered row above it. */
+static void scanlines(uint8_t *raw, const uint8_t *rgba, int w, int h, int top_down, int adaptive, uint8_t *cand)
+{
+  const size_t row = 3 * (size_t)w;
+  for (int y = 0; y < h; y++) {
+    uint8_t *o = raw + (size_t)y * (row + 1);
+    o[0] = 0;
+    pack_rgb(o + 1, rgba + (size_t)(top_down ? y : h - 1 - y) * (size_t)w * 4, w);
+  }
+  if (!adaptive)
+    return;
+  for (int y = h - 1; y >= 0; y--) {
+    uint8_t *o = raw + (size_t)y * (row + 1);
+    memcpy(cand + 4 * row, o + 1, row); /* filter_adaptive writes over its input row */
+    filter_adaptive(o, cand + 4 * row, y > 0 ? o - row : NULL, row, cand);
+  }
+}
+
+/* The zlib stream of the unfiltered scanlines, or 0 if it does not fit the buffer. igzip, should
+ * its output not fit (incompressible noise), leaves the frame to libdeflate, whose bound does. */
+static size_t compress_plain(tso_png_encoder *e, size_t n)
+{
+  if (uses_isal(e->level) && n <= UINT32_MAX && e->out_cap <= UINT32_MAX) {
+    struct isal_zstream zs;
+    isal_deflate_init(&zs);
+    zs.level = 1;
+    zs.level_buf = e->isal_buf;
+    zs.level_buf_size = ISAL_DEF_LVL1_SMALL;
+    zs.gzip_flag = IGZIP_ZLIB;
+    zs.end_of_stream = 1;
+    zs.next_in = e->raw;
+    zs.avail_in = (uint32_t)n;
+    zs.next_out = e->out;
+    zs.avail_out = (uint32_t)e->out_cap;
+    if (isal_deflate(&zs) == COMP_OK && zs.avail_in == 0 && zs.internal_state.state == ZSTATE_END)
+      return zs.total_out;
+  }
+  return libdeflate_zlib_compress(e->z, e->raw, n, e->out, e->out_cap);
+}
+
+static int write_png(tso_png_encoder *e, const char *path, const uint8_t *rgba, int w, int h, int top_down,
+                     const tso_png_text *text, int ntext, char *err, size_t cap)
+{
+  if (reserve(e, w, h) != 0) {
+    snprintf(err, cap, "%s: out of memory", path);
+    return -1;
+  }
+  const size_t raw_n = (size_t)h * (3 * (size_t)w + 1);
+  uint8_t *idat = e->out;
+  scanlines(e->raw, rgba, w, h, top_down, 0, NULL);
+  size_t idat_n = compress_plain(e, raw_n);
+  if (both_ways(e->level)) {
+    scanlines(e->raw2, rgba, w, h, top_down, 1, e->cand);
+    const size_t n2 = libdeflate_zlib_compress(e->zf, e->raw2, raw_n, e->out2, e->out_cap);
+    if (n2 > 0 && n2 < idat_n) {
+      idat = e->out2;
+      idat_n = n2;
+    }
+  }
+  if (idat_n == 0) { /* cannot happen with a buffer of libdeflate's bound */
+    snprintf(err, cap, "%s: PNG write failed: the compressed frame does not fit", path);
+    return -1;
+  }
+
   tso_file out;
   if (tso_file_open(&out, path, err, cap) != 0)
     return -1;
-  png_bytep *rows = ts_malloc((size_t)h * sizeof *rows);
   png_text *txt = ts_calloc((size_t)(ntext > 0 ? ntext : 1), sizeof *txt);
   png_err pe = { .msg = "" };
   png_structp png = png_create_write_struct_2(PNG_LIBPNG_VER_STRING, &pe, on_error, on_warning, &pe, png_alloc,
                                               png_release);
   png_infop info = png ? png_create_info_struct(png) : NULL;
-  if (!rows || !txt || !png || !info) {
+  if (!txt || !png || !info) {
     snprintf(err, cap, "%s: out of memory", path);
     goto fail;
   }
@@ -87,8 +298,6 @@ static int write_png(const char *path, const uint8_t *rgba, int w, int h, int le
   png_set_write_fn(png, NULL, write_data, flush_data);
   png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, level);
-  png_set_filter(png, 0, level <= 2 ? PNG_FILTER_NONE : level <= 5 ? PNG_FILTER_SUB : PNG_ALL_FILTERS);
   for (int i = 0; i < ntext; i++) {
     txt[i].compression = PNG_TEXT_COMPRESSION_NONE;
     txt[i].key = (png_charp)text[i].key;
@@ -96,35 +305,53 @@ static int write_png(const char *path, const uint8_t *rgba, int w, int h, int le
   }
   if (ntext > 0)
     png_set_text(png, info, txt, ntext);
-  png_write_info(png, info);
-  png_set_filler(png, 0, PNG_FILLER_AFTER); /* input is RGBA: libpng drops the alpha byte */
-  for (int y = 0; y < h; y++)
-    rows[y] = (png_bytep)(rgba + (size_t)(top_down ? y : h - 1 - y) * (size_t)w * 4);
-  png_write_image(png, rows);
-  png_write_end(png, info);
+  png_write_info(png, info); /* signature, IHDR, tEXt */
+  /* the zlib stream from libdeflate, through libpng's chunk writer (length, type, CRC) */
+  for (size_t off = 0; off < idat_n; off += IDAT_MAX) {
+    const size_t n = idat_n - off < IDAT_MAX ? idat_n - off : IDAT_MAX;
+    png_write_chunk(png, (png_const_bytep) "IDAT", idat + off, n);
+  }
+  png_write_chunk(png, (png_const_bytep) "IEND", NULL, 0);
   png_destroy_write_struct(&png, &info);
-  ts_free(rows);
   ts_free(txt);
   return tso_file_commit(&out, err, cap);
 
 fail:
   if (png)
     png_destroy_write_struct(&png, info ? &info : NULL);
-  ts_free(rows);
   ts_free(txt);
   tso_file_abort(&out);
   return -1;
 }
 
+int tso_png_encode(tso_png_encoder *e, const char *path, const uint8_t *rgba_bottom_up, int w, int h,
+                   const tso_png_text *text, int ntext, char *err, size_t cap)
+{
+  return write_png(e, path, rgba_bottom_up, w, h, 0, text, ntext, err, cap);
+}
+
+static int write_once(const char *path, const uint8_t *rgba, int w, int h, int level, int top_down,
+                      const tso_png_text *text, int ntext, char *err, size_t cap)
+{
+  tso_png_encoder *e = tso_png_encoder_create(level);
+  if (!e) {
+    snprintf(err, cap, "%s: out of memory", path);
+    return -1;
+  }
+  const int rc = write_png(e, path, rgba, w, h, top_down, text, ntext, err, cap);
+  tso_png_encoder_free(e);
+  return rc;
+}
+
 int tso_png_write(const char *path, const uint8_t *rgba, int w, int h, int level, const tso_png_text *text,
                   int ntext, char *err, size_t cap)
 {
-  return write_png(path, rgba, w, h, level, text, ntext, 0, err, cap);
+  return write_once(path, rgba, w, h, level, 0, text, ntext, err, cap);
 }
 
 int tso_png_write_topdown(const char *path, const uint8_t *rgba, int w, int h, int level, char *err, size_t cap)
 {
-  return write_png(path, rgba, w, h, level, NULL, 0, 1, err, cap);
+  return write_once(path, rgba, w, h, level, 1, NULL, 0, err, cap);
 }
 
 /* A decoded frame is megabytes: ask for huge pages, so that it costs a few page faults rather than

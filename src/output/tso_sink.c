@@ -1,5 +1,6 @@
 #include "tso_sink.h"
 
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -7,11 +8,19 @@
 #include "ts_alloc.h"
 #include "tso_png.h"
 
+#define MAX_ENCODERS 64
+
+/* A folder of PNG files, written from several threads at once: each write takes an encoder from
+ * the sink's pool (its compressors and frame-sized buffers, kept from frame to frame) and gives it
+ * back, so that there are never more encoders than threads writing at the same time. */
 typedef struct png_folder {
   tso_sink base;
   char dir[4096];
   char title[128];
   int width, height, level;
+  pthread_mutex_t mu;
+  tso_png_encoder *idle[MAX_ENCODERS];
+  int nidle;
 } png_folder;
 
 static int png_write(tso_sink *s, const uint8_t *rgba, long index, double t, char *err, size_t cap)
@@ -21,7 +30,33 @@ static int png_write(tso_sink *s, const uint8_t *rgba, long index, double t, cha
   snprintf(path, sizeof path, "%s/frame_%06ld.png", p->dir, index);
   snprintf(tval, sizeof tval, "%.6f", t);
   const tso_png_text text[3] = { { "Software", "taxisim" }, { "Scenario", p->title }, { "Time_s", tval } };
-  return tso_png_write(path, rgba, p->width, p->height, p->level, text, 3, err, cap);
+  pthread_mutex_lock(&p->mu);
+  tso_png_encoder *enc = p->nidle > 0 ? p->idle[--p->nidle] : NULL;
+  pthread_mutex_unlock(&p->mu);
+  if (!enc && !(enc = tso_png_encoder_create(p->level))) {
+    snprintf(err, cap, "%.4000s: out of memory for a PNG encoder", path);
+    return -1;
+  }
+  const int rc = tso_png_encode(enc, path, rgba, p->width, p->height, text, 3, err, cap);
+  pthread_mutex_lock(&p->mu);
+  if (p->nidle < MAX_ENCODERS)
+    p->idle[p->nidle++] = enc;
+  else
+    tso_png_encoder_free(enc);
+  pthread_mutex_unlock(&p->mu);
+  return rc;
+}
+
+static int png_finish(tso_sink *s, int ok, char *err, size_t cap)
+{
+  (void)err;
+  (void)cap;
+  png_folder *p = (png_folder *)s;
+  for (int i = 0; i < p->nidle; i++)
+    tso_png_encoder_free(p->idle[i]);
+  pthread_mutex_destroy(&p->mu);
+  ts_free(p);
+  return ok ? 0 : -2;
 }
 
 static int plain_finish(tso_sink *s, int ok, char *err, size_t cap)
@@ -45,7 +80,8 @@ tso_sink *tso_sink_png_folder(const char *dir, const char *title, int width, int
     ts_free(p);
     return NULL;
   }
-  p->base = (tso_sink){ "PNG", 0, png_write, plain_finish };
+  p->base = (tso_sink){ "PNG", 0, png_write, png_finish };
+  pthread_mutex_init(&p->mu, NULL);
   snprintf(p->dir, sizeof p->dir, "%s", dir);
   snprintf(p->title, sizeof p->title, "%s", title ? title : "");
   p->width = width;
