@@ -56,6 +56,9 @@ add_library(ts_core STATIC
   src/core/ts_aero.c
   src/core/ts_thrust.c
   src/core/ts_tyre.c
+  src/core/ts_runway.c
+  src/core/ts_brake.c
+  src/core/ts_loads.c
   src/core/ts_gear.c
   src/core/ts_schedule.c
   src/core/ts_model.c

@@ -106,6 +106,8 @@ static void check_single_track(double mass, double cg, double u)
 {
   ts_model m;
   tt_a319(&m, mass, cg);
+  m.tyres = TS_TYRE_LINEAR;    /* the paper's model, whose closed form this is */
+  m.load_transfer = 0;
   const double delta = 2 * TT_DEG;
   m.ctl.steering.n = 2;
   m.ctl.steering.t[0] = 0.5; m.ctl.steering.v[0] = 0.0;

@@ -27,8 +27,8 @@ static void linear_law_is_stiffness_times_slip(void **st)
   (void)st;
   ts_tyre_fit m = main_fit();
   const double a = 1.5 * TT_DEG;
-  assert_rel(ts_tyre_lateral(TS_TYRE_LINEAR, &m, 2, 200e3, a), 2 * ts_tyre_stiffness(&m, 100e3) * a, 1e-12);
-  assert_rel(ts_tyre_lateral(TS_TYRE_LINEAR, &m, 2, 200e3, -a), -2 * ts_tyre_stiffness(&m, 100e3) * a, 1e-12);
+  assert_rel(ts_tyre_lateral(&m, 2, 200e3, a), 2 * ts_tyre_stiffness(&m, 100e3) * a, 1e-12);
+  assert_rel(ts_tyre_lateral(&m, 2, 200e3, -a), -2 * ts_tyre_stiffness(&m, 100e3) * a, 1e-12);
 }
 
 static void rankin_peaks_at_alpha_opt(void **st)
@@ -37,22 +37,22 @@ static void rankin_peaks_at_alpha_opt(void **st)
   ts_tyre_fit n = nose_fit();
   const double fz = 30e3;                         /* per tyre: mu_pk 0.777 at 17.8 deg */
   const double aopt = (3.52e-9 * fz + 2.8e-5) * fz + 13.8;
-  const double peak = ts_tyre_lateral(TS_TYRE_RANKIN, &n, 2, 2 * fz, aopt * TT_DEG);
+  const double peak = ts_tyre_lateral_saturating(&n, 2, 2 * fz, aopt * TT_DEG, 1.0, 0.0);
   assert_rel(peak / (2 * fz), 0.777, 1e-3);
-  assert_true(ts_tyre_lateral(TS_TYRE_RANKIN, &n, 2, 2 * fz, (aopt - 1) * TT_DEG) < peak);
-  assert_true(ts_tyre_lateral(TS_TYRE_RANKIN, &n, 2, 2 * fz, (aopt + 1) * TT_DEG) < peak);
+  assert_true(ts_tyre_lateral_saturating(&n, 2, 2 * fz, (aopt - 1) * TT_DEG, 1.0, 0.0) < peak);
+  assert_true(ts_tyre_lateral_saturating(&n, 2, 2 * fz, (aopt + 1) * TT_DEG, 1.0, 0.0) < peak);
   /* same initial slope as the linear law */
   const double small = 1e-4 * TT_DEG;
-  assert_rel(ts_tyre_lateral(TS_TYRE_RANKIN, &n, 2, 2 * fz, small),
-             ts_tyre_lateral(TS_TYRE_LINEAR, &n, 2, 2 * fz, small), 1e-6);
+  assert_rel(ts_tyre_lateral_saturating(&n, 2, 2 * fz, small, 1.0, 0.6),
+             ts_tyre_lateral(&n, 2, 2 * fz, small), 1e-6);
 }
 
 static void unloaded_tyre_gives_no_force(void **st)
 {
   (void)st;
   ts_tyre_fit n = nose_fit();
-  assert_near(ts_tyre_lateral(TS_TYRE_LINEAR, &n, 2, 0.0, 0.1), 0.0, 0.0);
-  assert_near(ts_tyre_lateral(TS_TYRE_RANKIN, &n, 2, -5.0, 0.1), 0.0, 0.0);
+  assert_near(ts_tyre_lateral(&n, 2, 0.0, 0.1), 0.0, 0.0);
+  assert_near(ts_tyre_lateral_saturating(&n, 2, -5.0, 0.1, 1.0, 0.6), 0.0, 0.0);
 }
 
 static void rolling_resistance_opposes_motion(void **st)

@@ -25,7 +25,6 @@ static void a319_file_loads_with_paper_numbers(void **st)
   assert_near(ac.steer_max, 75 * TT_DEG, 1e-12);
   assert_near(ac.cg_min, 0.15, 1e-12);
   assert_near(ac.cg_max, 0.41, 1e-12);
-  assert_int_equal(ac.tyre_law, TS_TYRE_LINEAR);
   assert_int_equal(ac.lapse, TS_LAPSE_BARTEL_YOUNG);
   /* Raymer: Izz 3.74e6 kg m^2 at 62.4 t, 2.99e6 at 49.92 t (physics-notes 3) */
   assert_rel(ts_model_izz_estimate(&ac, 62400), 3.74e6, 3e-3);

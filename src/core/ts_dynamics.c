@@ -2,9 +2,77 @@
 
 #include <math.h>
 
+#include "ts_brake.h"
 #include "ts_gear.h"
+#include "ts_loads.h"
+#include "ts_runway.h"
 #include "ts_thrust.h"
 #include "ts_tyre.h"
+
+/* What the tyre forces need besides the loads, fixed for one call. */
+typedef struct gear_inputs {
+  ts_wheel_in in[TS_GEAR_COUNT];
+  double c[TS_GEAR_COUNT], sn[TS_GEAR_COUNT];  /* wheel angle cos, sin */
+  double pedal[TS_GEAR_COUNT];                 /* [N] pedal brake demand */
+  int ab_on;
+  double ab_decel, ab_force;                   /* autobrake target [m/s^2] or pressure demand [N] */
+  double fx_fixed;                             /* [N] body-x forces that do not depend on the loads */
+  double rx, ry;                               /* [N] contaminant drag, body axes */
+} gear_inputs;
+
+static void wheel(gear_inputs *gi, int g, double fz, ts_forces *f, double bx[TS_GEAR_COUNT], double by[TS_GEAR_COUNT])
+{
+  ts_wheel_out out;
+  gi->in[g].fz = fz;
+  ts_tyre_wheel(&gi->in[g], &out);
+  f->fx[g] = out.fx;
+  f->fy[g] = out.fy;
+  f->brake[g] = out.brake;
+  f->mu_x[g] = out.mu_x;
+  f->mu_y[g] = out.mu_y;
+  f->capped[g] = out.capped;
+  f->locked[g] = out.locked;
+  f->limited[g] = out.limited;
+  bx[g] = out.fx * gi->c[g] - out.fy * gi->sn[g];
+  by[g] = out.fx * gi->sn[g] + out.fy * gi->c[g];
+}
+
+/* Tyre forces at loads fz; returns the ground forces (tyres and contaminant drag, body axes). */
+static void gear_forces(const ts_model *m, gear_inputs *gi, const double fz[TS_GEAR_COUNT], ts_forces *f,
+                        double bx[TS_GEAR_COUNT], double by[TS_GEAR_COUNT], double *gx, double *gy)
+{
+  wheel(gi, TS_GEAR_NOSE, fz[TS_GEAR_NOSE], f, bx, by);
+  double demand = 0.0;
+  if (gi->ab_on) {
+    demand = gi->ab_force;
+    if (gi->ab_decel > 0.0) {
+      /* ideal regulator (B3): the brakes supply m a_target minus every other retarding force */
+      double other = gi->fx_fixed + bx[TS_GEAR_NOSE];
+      for (int k = TS_GEAR_LEFT; k <= TS_GEAR_RIGHT; k++)
+        other += ts_tyre_rolling(gi->in[k].mu_roll, fz[k], gi->in[k].u, gi->in[k].eps);
+      demand = 0.5 * (m->mass * gi->ab_decel + other);
+      const double max = ts_brake_force_max(&m->ac);
+      demand = demand < 0.0 ? 0.0 : demand > max ? max : demand;
+    }
+  }
+  for (int g = TS_GEAR_LEFT; g <= TS_GEAR_RIGHT; g++) {
+    gi->in[g].brake = gi->pedal[g] > demand ? gi->pedal[g] : demand;
+    wheel(gi, g, fz[g], f, bx, by);
+  }
+  *gx = bx[TS_GEAR_NOSE] + (bx[TS_GEAR_LEFT] + bx[TS_GEAR_RIGHT]) + gi->rx;
+  *gy = by[TS_GEAR_NOSE] + (by[TS_GEAR_LEFT] + by[TS_GEAR_RIGHT]) + gi->ry;
+}
+
+/* Iterates x0 = 0 -> x1 = g0 -> g1 of a fixed-point map; returns the fixed point of the line through
+ * the two evaluations (exact when the map is linear, as it is wherever the tyres are in one regime). */
+static double secant(double g0, double g1)
+{
+  if (g0 == 0.0)
+    return g1;
+  double s = (g1 - g0) / g0;   /* slope of the map; about -(mu - muR) h_cg / l when braking */
+  s = s < -1.0 ? -1.0 : s > 0.5 ? 0.5 : s;
+  return g0 + (g1 - g0) / (1.0 - s);
+}
 
 void ts_dynamics_forces(const ts_model *m, const ts_state *s, ts_forces *f)
 {
@@ -15,10 +83,17 @@ void ts_dynamics_forces(const ts_model *m, const ts_state *s, ts_forces *f)
   const double v = hypot(s->vx, s->vy);
   f->thrust_left = ts_thrust_engine(m, ts_schedule_eval(&m->ctl.throttle_left, s->t), v);
   f->thrust_right = ts_thrust_engine(m, ts_schedule_eval(&m->ctl.throttle_right, s->t), v);
+  f->thrust_reverse = 2.0 * ts_thrust_reverse(m, ts_schedule_eval(&m->ctl.reverse, s->t), v);
+  f->drag_runway = ts_runway_contaminant_drag(m, v);
 
-  ts_gear_loads(m, f->aero.lift, f->fz);
-
-  double bx[TS_GEAR_COUNT], by[TS_GEAR_COUNT]; /* gear forces in body axes */
+  gear_inputs gi;
+  gi.rx = v > 0.0 ? -f->drag_runway * s->vx / v : 0.0;
+  gi.ry = v > 0.0 ? -f->drag_runway * s->vy / v : 0.0;
+  gi.fx_fixed = f->thrust_left + f->thrust_right - f->thrust_reverse + f->aero.fx + gi.rx;
+  const ts_runway_condition rwy = m->env.runway;
+  const ts_surface nose_sf = ts_runway_surface(rwy, m->env.friction, m->temperature, v, ac->nose_pressure);
+  const ts_surface main_sf = ts_runway_surface(rwy, m->env.friction, m->temperature, v, ac->main_pressure);
+  const int antiskid = v > ac->antiskid_speed_min;
   for (int g = 0; g < TS_GEAR_COUNT; g++) {
     const ts_gear_id id = (ts_gear_id)g;
     const int nose = id == TS_GEAR_NOSE;
@@ -26,18 +101,52 @@ void ts_dynamics_forces(const ts_model *m, const ts_state *s, ts_forces *f)
     ts_gear_velocity(m, id, s, &u, &vl);
     const double wheel = ts_gear_wheel_angle(id, f->delta);
     f->alpha[g] = ts_gear_slip(wheel, u, vl, m->solver.slip_speed_min, &uw);
-    f->fx[g] = ts_tyre_rolling(m->env.rolling_resistance, f->fz[g], uw, m->solver.roll_speed_eps);
-    f->fy[g] = ts_tyre_lateral(ac->tyre_law, nose ? &ac->nose_fit : &ac->main_fit,
-                               nose ? ac->nose_tyres : ac->main_tyres, f->fz[g], f->alpha[g]);
-    const double c = cos(wheel), sn = sin(wheel);
-    bx[g] = f->fx[g] * c - f->fy[g] * sn;
-    by[g] = f->fx[g] * sn + f->fy[g] * c;
+    gi.c[g] = cos(wheel);
+    gi.sn[g] = sin(wheel);
+    ts_wheel_in *in = &gi.in[g];
+    in->law = m->tyres;
+    in->fit = nose ? &ac->nose_fit : &ac->main_fit;
+    in->n = nose ? ac->nose_tyres : ac->main_tyres;
+    in->alpha = f->alpha[g];
+    in->u = uw;
+    in->mu_roll = m->env.rolling_resistance;
+    in->eps = m->solver.roll_speed_eps;
+    in->antiskid = antiskid;
+    in->surf = nose ? nose_sf : main_sf;
+    in->brake = 0.0;
+    f->slide[g] = in->surf.slide;
+    f->planing[g] = in->surf.planing;
+  }
+  gi.pedal[TS_GEAR_NOSE] = 0.0;
+  gi.pedal[TS_GEAR_LEFT] = ts_brake_pedal(ac, ts_schedule_eval(&m->ctl.brake_left, s->t));
+  gi.pedal[TS_GEAR_RIGHT] = ts_brake_pedal(ac, ts_schedule_eval(&m->ctl.brake_right, s->t));
+  double pressure;
+  gi.ab_on = f->autobrake = ts_brake_autobrake(m, s->t, &gi.ab_decel, &pressure);
+  gi.ab_force = pressure * ts_brake_force_max(ac);
+
+  double bx[TS_GEAR_COUNT], by[TS_GEAR_COUNT]; /* gear forces in body axes */
+  double gx, gy;
+  if (!m->load_transfer) {
+    ts_gear_loads(m, f->aero.lift, f->fz);
+    gear_forces(m, &gi, f->fz, f, bx, by, &gx, &gy);
+  } else {
+    /* L4: loads and tyre forces form an algebraic loop; two evaluations give a secant step, the
+     * third the forces at the resolved loads */
+    const double thrust = f->thrust_left + f->thrust_right - f->thrust_reverse;
+    double g0x, g0y, g1x, g1y;
+    ts_loads_transfer(m, f->aero.lift, thrust, 0.0, 0.0, f->fz);
+    gear_forces(m, &gi, f->fz, f, bx, by, &g0x, &g0y);
+    ts_loads_transfer(m, f->aero.lift, thrust, g0x, g0y, f->fz);
+    gear_forces(m, &gi, f->fz, f, bx, by, &g1x, &g1y);
+    ts_loads_transfer(m, f->aero.lift, thrust, secant(g0x, g1x), secant(g0y, g1y), f->fz);
+    gear_forces(m, &gi, f->fz, f, bx, by, &gx, &gy);
   }
 
   f->sum_fx = f->thrust_left + f->thrust_right + f->aero.fx
-            + bx[TS_GEAR_NOSE] + (bx[TS_GEAR_LEFT] + bx[TS_GEAR_RIGHT]);
-  f->sum_fy = f->aero.fy + by[TS_GEAR_NOSE] + (by[TS_GEAR_LEFT] + by[TS_GEAR_RIGHT]);
-  /* Mz = sum(x_i Fy_i - y_i Fx_i); engines at y = -lyE (left) and +lyE (right) */
+            + bx[TS_GEAR_NOSE] + (bx[TS_GEAR_LEFT] + bx[TS_GEAR_RIGHT]) - f->thrust_reverse + gi.rx;
+  f->sum_fy = f->aero.fy + by[TS_GEAR_NOSE] + (by[TS_GEAR_LEFT] + by[TS_GEAR_RIGHT]) + gi.ry;
+  /* Mz = sum(x_i Fy_i - y_i Fx_i); engines at y = -lyE (left) and +lyE (right), reverse symmetric;
+   * the contaminant drag acts along the velocity through the CG (no moment, docs/model.md R6) */
   f->sum_mz = m->lxn * by[TS_GEAR_NOSE]
             - m->lxm * (by[TS_GEAR_LEFT] + by[TS_GEAR_RIGHT])
             + m->lym * (bx[TS_GEAR_LEFT] - bx[TS_GEAR_RIGHT])

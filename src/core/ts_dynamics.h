@@ -1,5 +1,7 @@
 /* ts_dynamics.h: forces, moments and state derivatives of the 3-DOF ground model
- * (docs/model.md, equations M1-M8). Pure function of the model, the time and the state. */
+ * (docs/model.md, equations M1-M8 and the Physics II sections). Pure function of the model, the
+ * time and the state: the loop between load transfer and tyre forces is solved inside each call
+ * with a fixed number of evaluations (docs/model.md, L4), never with state kept between calls. */
 #ifndef TS_DYNAMICS_H
 #define TS_DYNAMICS_H
 
@@ -11,7 +13,17 @@ typedef struct ts_forces {
   double alpha[TS_GEAR_COUNT];               /* [rad] slip angles */
   double fx[TS_GEAR_COUNT], fy[TS_GEAR_COUNT], fz[TS_GEAR_COUNT]; /* [N] wheel axes */
   ts_aero_forces aero;
-  double thrust_left, thrust_right;          /* [N] */
+  double thrust_left, thrust_right;          /* [N] forward thrust */
+  double thrust_reverse;                     /* [N] reverse thrust, both engines, acting aft */
+  double drag_runway;                        /* [N] contaminant drag, against the velocity */
+  double brake[TS_GEAR_COUNT];               /* [N] brake force transmitted, >= 0 */
+  double mu_x[TS_GEAR_COUNT], mu_y[TS_GEAR_COUNT]; /* friction-ellipse axes */
+  double slide[TS_GEAR_COUNT];               /* locked-wheel friction / peak */
+  double planing[TS_GEAR_COUNT];             /* hydroplaning weight 0..1 */
+  int capped[TS_GEAR_COUNT];                 /* anti-skid holding the wheel at its slip target */
+  int locked[TS_GEAR_COUNT];                 /* wheel locked (anti-skid off, demand above the peak) */
+  int limited[TS_GEAR_COUNT];                /* friction-limited in any way */
+  int autobrake;                             /* 1 while engaged */
   double sum_fx, sum_fy;                     /* [N] total force, body axes */
   double sum_mz;                             /* [N m] total yaw moment about the CG, + nose right */
 } ts_forces;

@@ -7,7 +7,10 @@
 void ts_model_defaults(ts_model *m)
 {
   memset(m, 0, sizeof *m);
+  m->tyres = TS_TYRE_SATURATING;
+  m->load_transfer = 1;
   m->env.rolling_resistance = 0.02;
+  m->env.runway = TS_RWY_DRY;
   m->env.gravity = TS_G0;
   m->solver.rel_tol = 1e-9;
   m->solver.abs_tol = 1e-9;
@@ -18,6 +21,10 @@ void ts_model_defaults(ts_model *m)
   ts_schedule_constant(&m->ctl.steering, 0.0);
   ts_schedule_constant(&m->ctl.throttle_left, 0.0);
   ts_schedule_constant(&m->ctl.throttle_right, 0.0);
+  ts_schedule_constant(&m->ctl.brake_left, 0.0);
+  ts_schedule_constant(&m->ctl.brake_right, 0.0);
+  ts_schedule_constant(&m->ctl.reverse, 0.0);
+  m->ctl.autobrake = TS_AUTOBRAKE_OFF;
 }
 
 double ts_model_izz_estimate(const ts_aircraft *ac, double m_kg)

@@ -14,10 +14,30 @@
 
 typedef enum ts_gear_id { TS_GEAR_NOSE = 0, TS_GEAR_LEFT = 1, TS_GEAR_RIGHT = 2, TS_GEAR_COUNT = 3 } ts_gear_id;
 
+/* Tyre law, chosen per scenario ([aircraft] tyres). */
 typedef enum ts_tyre_law {
-  TS_TYRE_LINEAR = 0, /* Fy = C(Fz) * alpha, C the Rankin fit's initial slope (the paper's law) */
-  TS_TYRE_RANKIN = 1  /* saturating Fy = 2 Fmax aopt a / (aopt^2 + a^2) (physics-notes 1.1) */
+  TS_TYRE_LINEAR = 0,    /* the paper's Fy = C(Fz) alpha, C the Rankin fit's initial slope; no friction
+                            limit across the wheel (a run records where it exceeds one) */
+  TS_TYRE_SATURATING = 1 /* Rankin lateral curve with a post-peak floor, scaled to the runway, and a
+                            friction ellipse shared with braking (docs/model.md, T1-T4) */
 } ts_tyre_law;
+
+/* Runway surface condition ([environment] runway_condition), physics-notes-2 section 2.1. */
+typedef enum ts_runway_condition {
+  TS_RWY_DRY = 0, TS_RWY_WET, TS_RWY_WET_GROOVED, TS_RWY_STANDING_WATER, TS_RWY_SLUSH,
+  TS_RWY_COMPACTED_SNOW, TS_RWY_DRY_SNOW, TS_RWY_ICE, TS_RWY_WET_ICE, TS_RWY_COUNT
+} ts_runway_condition;
+
+typedef enum ts_autobrake_mode {
+  TS_AUTOBRAKE_OFF = 0, TS_AUTOBRAKE_LO = 1, TS_AUTOBRAKE_MED = 2, TS_AUTOBRAKE_MAX = 3, TS_AUTOBRAKE_COUNT = 4
+} ts_autobrake_mode;
+
+/* One autobrake mode: after engagement, nothing for `delay`, then the target rises linearly over
+ * `ramp` and is held. decel = 0 means full brake pressure (MAX) instead of a deceleration target. */
+typedef struct ts_autobrake_law {
+  double decel;                 /* [m/s^2] */
+  double delay, ramp;           /* [s] */
+} ts_autobrake_law;
 
 typedef enum ts_lapse_law {
   TS_LAPSE_NONE = 0,        /* thrust independent of speed and pressure */
@@ -43,12 +63,24 @@ typedef struct ts_aircraft {
   double engine_arm;            /* [m] lyE: engine thrust line lateral offset */
   double gyration_ratio;        /* Raymer Rz-bar: Izz = m ((b + L)/4 Rz-bar)^2 */
   int nose_tyres, main_tyres;   /* tyres on the nose gear, on each main gear */
-  ts_tyre_law tyre_law;
   ts_tyre_fit nose_fit, main_fit;
+  double nose_pressure, main_pressure; /* [Pa] tyre inflation pressure (friction, hydroplaning) */
+  double nose_tyre_width, main_tyre_width; /* [m] tyre section width (contaminant drag) */
+  double main_rolling_radius;   /* [m] loaded radius of a main tyre: brake torque -> force */
+  double cg_height;             /* [m] CG above the ground (load transfer) */
+  double thrust_height;         /* [m] engine thrust line above the ground */
+  double brake_torque_max;      /* [N m] per braked (main) wheel at full pressure */
+  double brake_deadband;        /* pedal fraction below which no torque builds */
+  double antiskid_slip;         /* wheel slip ratio the anti-skid holds */
+  double antiskid_speed_min;    /* [m/s] ground speed below which the anti-skid is off */
+  ts_autobrake_law autobrake[TS_AUTOBRAKE_COUNT]; /* indexed by ts_autobrake_mode (OFF unused) */
   double steer_max;             /* [rad] nose-wheel steering authority (tiller) */
   double max_thrust;            /* [N] static sea-level thrust of one engine */
   double bypass_ratio;          /* engine BPR, for the lapse law */
   ts_lapse_law lapse;
+  double reverse_fraction;      /* full reverse thrust of one engine, fraction of max_thrust */
+  double reverse_speed_min;     /* [m/s] reverse thrust fades to 0 below this ground speed... */
+  double reverse_speed_full;    /* [m/s] ...and is full above this one */
   double cl[2], cd[2];          /* ground-attitude lift and drag coefficients per ts_flaps */
   double mass_min, mass_max;    /* [kg] accepted operating masses */
   double cg_min, cg_max;        /* accepted CG range, fraction of MAC */
@@ -59,12 +91,20 @@ typedef struct ts_environment {
   double isa_deviation;         /* [K] temperature above ISA */
   double rolling_resistance;    /* muR, dimensionless */
   double gravity;               /* [m/s^2] */
+  ts_runway_condition runway;
+  double friction;              /* peak tyre-runway friction override (0.02..1); 0 = the condition's */
+  double contaminant_depth;     /* [m] water, slush or snow depth, for displacement drag */
 } ts_environment;
 
 typedef struct ts_controls {
   ts_schedule steering;         /* nose-wheel angle delta(t) [rad], + = wheel turned right */
   ts_schedule throttle_left;    /* fraction of maximum thrust, 0..1 */
   ts_schedule throttle_right;
+  ts_schedule brake_left;       /* brake pedal fraction, 0..1, left main gear */
+  ts_schedule brake_right;
+  ts_schedule reverse;          /* fraction of full reverse thrust, 0..1, both engines */
+  ts_autobrake_mode autobrake;
+  double autobrake_from;        /* [s] engagement time */
 } ts_controls;
 
 typedef struct ts_solver {
@@ -83,18 +123,34 @@ typedef struct ts_state {
 } ts_state;
 
 /* Everything the renderer and the CSV need at one output time. Gear forces are in wheel axes:
- * fx along the wheel's heading (rolling resistance), fy across it (cornering), fz the normal load. */
+ * fx along the wheel's heading (rolling resistance and braking), fy across it (cornering), fz the
+ * normal load. */
 typedef struct ts_sample {
   ts_state s;
   double delta;                 /* [rad] nose-wheel steering angle */
   double alpha[TS_GEAR_COUNT];  /* [rad] slip angle per gear, + = force to the wheel's right */
   double fx[TS_GEAR_COUNT], fy[TS_GEAR_COUNT], fz[TS_GEAR_COUNT]; /* [N] per gear */
   double drag, lift;            /* [N] */
-  double thrust_left, thrust_right; /* [N] */
+  double thrust_left, thrust_right; /* [N] forward thrust */
   int at_rest;                  /* 1 once the aircraft has stopped and is held by static friction */
+  /* Physics II (docs/model.md): brakes, friction, runway */
+  double brake[TS_GEAR_COUNT];  /* [N] brake force transmitted, >= 0, against the rolling direction */
+  double slip[TS_GEAR_COUNT];   /* wheel slip ratio 0 (free rolling) .. 1 (locked) */
+  double mu_x[TS_GEAR_COUNT];   /* peak braking friction coefficient (friction-ellipse x axis) */
+  double mu_y[TS_GEAR_COUNT];   /* peak lateral friction coefficient (friction-ellipse y axis) */
+  double use[TS_GEAR_COUNT];    /* friction use: the ellipse norm of (fx, fy), 1 = at the limit */
+  double flim[TS_GEAR_COUNT];   /* [N] friction limit along the tyre force's direction: |F| / use */
+  int at_limit[TS_GEAR_COUNT];  /* 1 when the force is friction-limited (anti-skid, locked, ellipse) */
+  double planing[TS_GEAR_COUNT];/* hydroplaning weight 0..1 (1 = fully planing) */
+  double thrust_reverse;        /* [N] reverse thrust of both engines, >= 0, acting aft */
+  double drag_runway;           /* [N] contaminant (displacement and spray) drag, >= 0 */
+  double decel;                 /* [m/s^2] -dVx/dt, + when slowing */
+  int autobrake;                /* 1 while the autobrake is engaged */
 } ts_sample;
 
 typedef struct ts_model {
+  ts_tyre_law tyres;            /* default TS_TYRE_SATURATING */
+  int load_transfer;            /* 1 (default): nose/main and left/right load transfer; 0: the paper's split */
   ts_aircraft ac;
   ts_environment env;
   ts_controls ctl;

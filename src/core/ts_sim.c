@@ -7,8 +7,13 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
 
+#include "ts_brake.h"
 #include "ts_dynamics.h"
+#include "ts_gear.h"
+#include "ts_loads.h"
+#include "ts_runway.h"
 #include "ts_thrust.h"
+#include "ts_tyre.h"
 
 enum { NY = 6 };
 
@@ -39,12 +44,28 @@ size_t ts_sim_sample_count(const ts_model *m)
   return (size_t)floor(m->duration * m->sample_rate + 1e-9) + 1;
 }
 
-/* Static thrust exceeds what rolling friction can hold: the aircraft starts (or keeps) moving. */
+/* [N] what the brakes can hold at standstill at time t: each main gear's demand, up to the peak
+ * friction at its static load (the anti-skid is off at rest). */
+static double brake_hold(const ts_model *m, double t)
+{
+  double left, right;
+  ts_brake_demand_at_rest(m, t, &left, &right);
+  if (left <= 0.0 && right <= 0.0)
+    return 0.0;
+  double fz[TS_GEAR_COUNT];
+  ts_gear_loads(m, 0.0, fz);
+  const ts_surface sf = ts_runway_surface(m->env.runway, m->env.friction, m->temperature, 0.0, m->ac.main_pressure);
+  return fmin(left, sf.mu_peak * fz[TS_GEAR_LEFT]) + fmin(right, sf.mu_peak * fz[TS_GEAR_RIGHT]);
+}
+
+/* Static thrust exceeds what rolling friction and the brakes can hold: the aircraft starts (or
+ * keeps) moving. */
 static int thrust_breaks_away(const ts_model *m, double t)
 {
   const double thrust = ts_thrust_engine(m, ts_schedule_eval(&m->ctl.throttle_left, t), 0.0)
-                      + ts_thrust_engine(m, ts_schedule_eval(&m->ctl.throttle_right, t), 0.0);
-  return thrust > m->env.rolling_resistance * m->mass * m->env.gravity;
+                      + ts_thrust_engine(m, ts_schedule_eval(&m->ctl.throttle_right, t), 0.0)
+                      - 2.0 * ts_thrust_reverse(m, ts_schedule_eval(&m->ctl.reverse, t), 0.0);
+  return fabs(thrust) > m->env.rolling_resistance * m->mass * m->env.gravity + brake_hold(m, t);
 }
 
 static int comes_to_rest(const ts_model *m, const ts_state *s)
@@ -106,6 +127,10 @@ static int advance(ts_sim *sim, double t_end)
     double stop = ts_schedule_next_break(&m->ctl.steering, t, t_end);
     stop = fmin(stop, ts_schedule_next_break(&m->ctl.throttle_left, t, t_end));
     stop = fmin(stop, ts_schedule_next_break(&m->ctl.throttle_right, t, t_end));
+    stop = fmin(stop, ts_schedule_next_break(&m->ctl.brake_left, t, t_end));
+    stop = fmin(stop, ts_schedule_next_break(&m->ctl.brake_right, t, t_end));
+    stop = fmin(stop, ts_schedule_next_break(&m->ctl.reverse, t, t_end));
+    stop = fmin(stop, ts_brake_next_break(m, t, t_end));
     int st = gsl_odeiv2_driver_apply(sim->driver, &t, stop, y);
     if (st != GSL_SUCCESS) {
       sim->gsl_status = st;
@@ -146,10 +171,27 @@ ts_sim_status ts_sim_next(ts_sim *sim, ts_sample *out)
   return TS_SIM_SAMPLE;
 }
 
+/* At rest the brakes (static friction) hold the net thrust: the mains carry it equally, and the
+ * loads are those of the held aircraft. Static friction is not otherwise resolved. */
+static void hold_at_rest(const ts_model *m, ts_forces *f)
+{
+  const double net = f->thrust_left + f->thrust_right - f->thrust_reverse;
+  if (net == 0.0)
+    return;
+  for (int g = TS_GEAR_LEFT; g <= TS_GEAR_RIGHT; g++) {
+    f->fx[g] = -0.5 * net;
+    f->brake[g] = 0.5 * fabs(net);
+  }
+  if (m->load_transfer)
+    ts_loads_transfer(m, f->aero.lift, net, -net, 0.0, f->fz);
+}
+
 void ts_sim_sample_at(const ts_model *m, const ts_state *s, int at_rest, ts_sample *out)
 {
   ts_forces f;
   ts_dynamics_forces(m, s, &f);
+  if (at_rest)
+    hold_at_rest(m, &f);
   out->s = *s;
   out->delta = f.delta;
   for (int g = 0; g < TS_GEAR_COUNT; g++) {
@@ -157,10 +199,32 @@ void ts_sim_sample_at(const ts_model *m, const ts_state *s, int at_rest, ts_samp
     out->fx[g] = f.fx[g];
     out->fy[g] = f.fy[g];
     out->fz[g] = f.fz[g];
+    out->brake[g] = f.brake[g];
+    out->mu_x[g] = f.mu_x[g];
+    out->mu_y[g] = f.mu_y[g];
+    out->use[g] = ts_tyre_use(f.fx[g], f.fy[g], f.fz[g], f.mu_x[g], f.mu_y[g], &out->flim[g]);
+    out->at_limit[g] = f.limited[g] || out->use[g] >= 1.0 - 1e-9;
+    out->planing[g] = f.planing[g];
+    /* quasi-static slip (T4): locked 1, anti-skid-limited its target, else where mu_x(s) gives the
+     * force transmitted */
+    if (f.locked[g])
+      out->slip[g] = 1.0;
+    else if (f.brake[g] <= 0.0 || f.fz[g] <= 0.0 || at_rest)
+      out->slip[g] = 0.0;
+    else if (f.capped[g])
+      out->slip[g] = m->ac.antiskid_slip;
+    else {
+      const ts_burckhardt b = ts_tyre_burckhardt(f.slide[g], TS_TYRE_SLIP_PEAK);
+      out->slip[g] = ts_tyre_slip_for(&b, f.brake[g] / (f.mu_x[g] * f.fz[g]));
+    }
   }
   out->drag = f.aero.drag;
   out->lift = f.aero.lift;
   out->thrust_left = f.thrust_left;
   out->thrust_right = f.thrust_right;
+  out->thrust_reverse = f.thrust_reverse;
+  out->drag_runway = f.drag_runway;
+  out->decel = at_rest ? 0.0 : -ts_dynamics_rate(m, s, &f).vx;
+  out->autobrake = f.autobrake;
   out->at_rest = at_rest;
 }

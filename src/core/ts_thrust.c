@@ -23,3 +23,14 @@ double ts_thrust_engine(const ts_model *m, double throttle, double v)
                                          m->pressure / TS_ISA_P0);
   return throttle * m->ac.max_thrust * lapse;
 }
+
+double ts_thrust_reverse(const ts_model *m, double fraction, double v)
+{
+  const ts_aircraft *ac = &m->ac;
+  if (fraction <= 0.0)
+    return 0.0;
+  const double span = ac->reverse_speed_full - ac->reverse_speed_min;
+  double w = span > 0.0 ? (v - ac->reverse_speed_min) / span : (v >= ac->reverse_speed_full ? 1.0 : 0.0);
+  w = w < 0.0 ? 0.0 : w > 1.0 ? 1.0 : w;
+  return fraction * ac->reverse_fraction * ac->max_thrust * w;
+}

@@ -12,4 +12,9 @@ double ts_thrust_lapse_bartel_young(double bpr, double mach, double p_ratio);
 /* Thrust [N] of one engine at throttle (0..1) and airspeed v [m/s]. */
 double ts_thrust_engine(const ts_model *m, double throttle, double v);
 
+/* Reverse thrust [N], a magnitude acting aft, of one engine at `fraction` (0..1) of full reverse
+ * and ground speed v [m/s]: fraction * reverse_fraction * Tmax, faded linearly to zero between
+ * reverse_speed_full and reverse_speed_min (physics-notes-2 3.5: ram drag goes, re-ingestion). */
+double ts_thrust_reverse(const ts_model *m, double fraction, double v);
+
 #endif

@@ -41,7 +41,8 @@ static cJSON *model_json(const tsc_scenario *sc)
   cJSON_AddNumberToObject(o, "izz_kgm2", m->izz);
   cJSON_AddBoolToObject(o, "izz_overridden", m->izz_override > 0.0);
   cJSON_AddItemToObject(o, "static_load_N", gear_triplet(fz, 1.0));
-  cJSON_AddStringToObject(o, "tyre_law", ac->tyre_law == TS_TYRE_RANKIN ? "rankin" : "linear");
+  cJSON_AddStringToObject(o, "tyre_law", m->tyres == TS_TYRE_SATURATING ? "saturating" : "linear");
+  cJSON_AddBoolToObject(o, "load_transfer", m->load_transfer);
   cJSON_AddItemToObject(o, "cornering_stiffness_Nprad", gear_triplet(c, 1.0));
   cJSON_AddNumberToObject(o, "max_thrust_per_engine_N", ac->max_thrust);
   cJSON_AddStringToObject(o, "thrust_lapse", ac->lapse == TS_LAPSE_BARTEL_YOUNG ? "bartel_young" : "none");

@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "ts_runway.h"
 #include "tsc_ini.h"
 
 #define DEG (TS_PI / 180.0)
@@ -30,19 +31,24 @@ int tsc_aircraft_load(const char *path, ts_aircraft *ac, tsc_aircraft_info *info
 {
   static const char *const k_aircraft[] = { "name", NULL };
   static const char *const k_geometry[] = { "span", "length", "wing_area", "mac", "wheelbase", "mlg_aft_lemac",
-                                            "half_track", "engine_arm", NULL };
+                                            "half_track", "engine_arm", "cg_height", "thrust_line_height", NULL };
   static const char *const k_limits[] = { "mass_min", "mass_max", "cg_min", "cg_max", "steering_max", NULL };
   static const char *const k_inertia[] = { "gyration_ratio", NULL };
-  static const char *const k_gear[] = { "nose_tyres", "main_tyres", NULL };
+  static const char *const k_gear[] = { "nose_tyres", "main_tyres", "nose_tyre_width", "main_tyre_width",
+                                        "main_rolling_radius", NULL };
   static const char *const k_tyres[] = { "law", "nose_fmax_a2", "nose_fmax_a1", "nose_aopt_a2", "nose_aopt_a1",
                                          "nose_aopt_a0", "main_fmax_a2", "main_fmax_a1", "main_aopt_a2",
-                                         "main_aopt_a1", "main_aopt_a0", NULL };
-  static const char *const k_engines[] = { "designation", "max_thrust", "bypass_ratio", "lapse", NULL };
+                                         "main_aopt_a1", "main_aopt_a0", "nose_pressure", "main_pressure", NULL };
+  static const char *const k_brakes[] = { "torque_max", "pedal_deadband", "antiskid_slip", "antiskid_speed_min",
+                                          "autobrake_lo_decel", "autobrake_lo_delay", "autobrake_lo_ramp",
+                                          "autobrake_med_decel", "autobrake_med_delay", "autobrake_med_ramp",
+                                          "autobrake_max_ramp", NULL };
+  static const char *const k_engines[] = { "designation", "max_thrust", "bypass_ratio", "lapse", "reverse_fraction",
+                                           "reverse_speed_min", "reverse_speed_full", NULL };
   static const char *const k_aero[] = { "cl_clean", "cd_clean", "cl_conf1f", "cd_conf1f", NULL };
   static const tsc_schema schema[] = { { "aircraft", k_aircraft }, { "geometry", k_geometry }, { "limits", k_limits },
                                        { "inertia", k_inertia }, { "gear", k_gear }, { "tyres", k_tyres },
-                                       { "engines", k_engines }, { "aero", k_aero } };
-  static const char *const laws[] = { "linear", "rankin", NULL };
+                                       { "brakes", k_brakes }, { "engines", k_engines }, { "aero", k_aero } };
   static const char *const lapses[] = { "none", "bartel_young", NULL };
   memset(ac, 0, sizeof *ac);
   memset(info, 0, sizeof *info);
@@ -53,6 +59,12 @@ int tsc_aircraft_load(const char *path, ts_aircraft *ac, tsc_aircraft_info *info
   const tsc_range len = { 0, 200, 1, "m", "length" };
   const tsc_range coef = { -10, 10, 0, "", "coefficient" };
   const tsc_range fit = { -1e3, 1e3, 0, "", "fit coefficient" };
+  const tsc_range width = { 0.05, 1, 0, "m", "tyre width" };
+  const tsc_range height = { 0, 10, 0, "m", "height above the ground" };
+  const tsc_range psi = { 50, 300, 0, "psi", "tyre pressure (the 14 CFR 25.109(c) range)" };
+  const tsc_range delay = { 0, 10, 0, "s", "autobrake timing" };
+  const tsc_range decel = { 0.5, 6, 0, "m/s^2", "autobrake deceleration" };
+  const tsc_range kt = { 0, 200, 0, "kt", "ground speed" };
   const num_key keys[] = {
     { "geometry", "span", &ac->span, len, 1 },
     { "geometry", "length", &ac->length, len, 1 },
@@ -70,6 +82,11 @@ int tsc_aircraft_load(const char *path, ts_aircraft *ac, tsc_aircraft_info *info
     { "inertia", "gyration_ratio", &ac->gyration_ratio, { 0, 1, 1, "", "radius of gyration ratio" }, 1 },
     { "gear", "nose_tyres", &nose_tyres, { 1, 4, 0, "", "tyre count" }, 1 },
     { "gear", "main_tyres", &main_tyres, { 1, 8, 0, "", "tyre count" }, 1 },
+    { "gear", "nose_tyre_width", &ac->nose_tyre_width, width, 1 },
+    { "gear", "main_tyre_width", &ac->main_tyre_width, width, 1 },
+    { "gear", "main_rolling_radius", &ac->main_rolling_radius, { 0.1, 2, 0, "m", "rolling radius" }, 1 },
+    { "geometry", "cg_height", &ac->cg_height, { 0.5, 10, 0, "m", "CG height above the ground" }, 1 },
+    { "geometry", "thrust_line_height", &ac->thrust_height, height, 1 },
     { "tyres", "nose_fmax_a2", &ac->nose_fit.fmax_a2, fit, 1 },
     { "tyres", "nose_fmax_a1", &ac->nose_fit.fmax_a1, fit, 1 },
     { "tyres", "nose_aopt_a2", &ac->nose_fit.aopt_a2, fit, 1 },
@@ -80,8 +97,24 @@ int tsc_aircraft_load(const char *path, ts_aircraft *ac, tsc_aircraft_info *info
     { "tyres", "main_aopt_a2", &ac->main_fit.aopt_a2, fit, 1 },
     { "tyres", "main_aopt_a1", &ac->main_fit.aopt_a1, fit, 1 },
     { "tyres", "main_aopt_a0", &ac->main_fit.aopt_a0, fit, 1 },
+    { "tyres", "nose_pressure", &ac->nose_pressure, psi, TS_PSI },
+    { "tyres", "main_pressure", &ac->main_pressure, psi, TS_PSI },
+    { "brakes", "torque_max", &ac->brake_torque_max, { 0, 1e6, 1, "N m", "brake torque per wheel" }, 1 },
+    { "brakes", "pedal_deadband", &ac->brake_deadband, { 0, 50, 0, "%", "pedal dead band" }, 0.01 },
+    { "brakes", "antiskid_slip", &ac->antiskid_slip, { 0.05, 0.3, 0, "", "anti-skid slip ratio" }, 1 },
+    { "brakes", "antiskid_speed_min", &ac->antiskid_speed_min, kt, TS_KT },
+    { "brakes", "autobrake_lo_decel", &ac->autobrake[TS_AUTOBRAKE_LO].decel, decel, 1 },
+    { "brakes", "autobrake_lo_delay", &ac->autobrake[TS_AUTOBRAKE_LO].delay, delay, 1 },
+    { "brakes", "autobrake_lo_ramp", &ac->autobrake[TS_AUTOBRAKE_LO].ramp, delay, 1 },
+    { "brakes", "autobrake_med_decel", &ac->autobrake[TS_AUTOBRAKE_MED].decel, decel, 1 },
+    { "brakes", "autobrake_med_delay", &ac->autobrake[TS_AUTOBRAKE_MED].delay, delay, 1 },
+    { "brakes", "autobrake_med_ramp", &ac->autobrake[TS_AUTOBRAKE_MED].ramp, delay, 1 },
+    { "brakes", "autobrake_max_ramp", &ac->autobrake[TS_AUTOBRAKE_MAX].ramp, delay, 1 },
     { "engines", "max_thrust", &ac->max_thrust, { 0, 2e6, 1, "N", "thrust" }, 1 },
     { "engines", "bypass_ratio", &ac->bypass_ratio, { 0, 20, 0, "", "bypass ratio" }, 1 },
+    { "engines", "reverse_fraction", &ac->reverse_fraction, { 0, 60, 0, "% of max_thrust", "reverse thrust" }, 0.01 },
+    { "engines", "reverse_speed_min", &ac->reverse_speed_min, kt, TS_KT },
+    { "engines", "reverse_speed_full", &ac->reverse_speed_full, kt, TS_KT },
     { "aero", "cl_clean", &ac->cl[TS_FLAPS_CLEAN], coef, 1 },
     { "aero", "cd_clean", &ac->cd[TS_FLAPS_CLEAN], { 0, 10, 0, "", "coefficient" }, 1 },
     { "aero", "cl_conf1f", &ac->cl[TS_FLAPS_CONF1F], coef, 1 },
@@ -89,6 +122,10 @@ int tsc_aircraft_load(const char *path, ts_aircraft *ac, tsc_aircraft_info *info
   };
   if (rc == 0)
     rc = tsc_ini_check_schema(&ini, schema, (int)(sizeof schema / sizeof schema[0]), err);
+  tsc_entry *law = rc == 0 ? tsc_ini_find(&ini, "tyres", "law") : NULL;
+  if (law)
+    rc = tsc_ini_fail(&ini, law, err, "the tyre law is chosen by each scenario now ([aircraft] tyres = saturating | "
+                      "linear); remove this key");
   if (rc == 0)
     rc = copy_text(&ini, "aircraft", "name", info->name, sizeof info->name, err);
   if (rc == 0)
@@ -100,18 +137,18 @@ int tsc_aircraft_load(const char *path, ts_aircraft *ac, tsc_aircraft_info *info
     else
       *keys[i].dst = v * keys[i].scale;
   }
-  int law = 0, lapse = 0;
-  if (rc == 0 && tsc_ini_choice(&ini, "tyres", "law", 1, laws, "tyre law", &law, err) < 0)
-    rc = -1;
+  int lapse = 0;
   if (rc == 0 && tsc_ini_choice(&ini, "engines", "lapse", 1, lapses, "thrust lapse law", &lapse, err) < 0)
     rc = -1;
   if (rc == 0 && (nose_tyres != (int)nose_tyres || main_tyres != (int)main_tyres))
     rc = tsc_fail(err, "%s: [gear] tyre counts must be whole numbers", path);
   if (rc == 0 && (ac->mass_min >= ac->mass_max || ac->cg_min >= ac->cg_max))
     rc = tsc_fail(err, "%s: [limits] each minimum must be below its maximum", path);
+  if (rc == 0 && ac->reverse_speed_min >= ac->reverse_speed_full)
+    rc = tsc_ini_fail(&ini, tsc_ini_find(&ini, "engines", "reverse_speed_full"), err,
+                      "must be above reverse_speed_min (%g kt)", ac->reverse_speed_min / TS_KT);
   ac->nose_tyres = (int)nose_tyres;
   ac->main_tyres = (int)main_tyres;
-  ac->tyre_law = (ts_tyre_law)law;
   ac->lapse = (ts_lapse_law)lapse;
   tsc_ini_free(&ini);
   return rc;

@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "ts_runway.h"
 #include "tsc_assets.h"
 #include "tsc_ini.h"
 #include "tsc_value.h"
@@ -196,6 +197,14 @@ static int read_aircraft(tsc_ini *ini, const char *assets_dir, tsc_scenario *sc,
   if (tsc_ini_number(ini, "aircraft", "izz", 0, (tsc_range){ 0, 1e9, 1, "kg m^2", "yaw inertia" },
                      &m->izz_override, err) < 0)
     return -1;
+  static const char *const tyres[] = { "linear", "saturating", NULL };
+  static const char *const onoff[] = { "off", "on", NULL };
+  int law = (int)m->tyres, transfer = m->load_transfer;
+  if (tsc_ini_choice(ini, "aircraft", "tyres", 0, tyres, "tyre law", &law, err) < 0
+      || tsc_ini_choice(ini, "aircraft", "load_transfer", 0, onoff, "load transfer setting", &transfer, err) < 0)
+    return -1;
+  m->tyres = (ts_tyre_law)law;
+  m->load_transfer = transfer;
   return 0;
 }
 
@@ -211,6 +220,45 @@ static int read_initial(tsc_ini *ini, ts_model *m, tsc_error *err)
     return -1;
   m->initial.r = yaw_rate * DEG;
   m->initial.psi = heading * DEG;
+  return 0;
+}
+
+/* [controls] brake, brake_left/brake_right, autobrake, autobrake_from, reverse: all optional */
+static int read_brakes(tsc_ini *ini, ts_model *m, tsc_error *err)
+{
+  tsc_entry *both = tsc_ini_find(ini, "controls", "brake");
+  tsc_entry *left = tsc_ini_find(ini, "controls", "brake_left");
+  tsc_entry *right = tsc_ini_find(ini, "controls", "brake_right");
+  if (both && (left || right))
+    return tsc_ini_fail(ini, left ? left : right, err,
+                        "give either brake (both main gears) or brake_left and brake_right, not both (brake is at line %d)",
+                        both->line);
+  if (!both && (left || right) && (!left || !right))
+    return tsc_ini_fail_missing(ini, "controls", left ? "brake_right" : "brake_left",
+                                "brake_left and brake_right go together, % of brake pedal travel, 0 to 100", err);
+  if (both) {
+    if (read_schedule(ini, both, 0, 100, "%", "the brake pedal travel", 0.01, &m->ctl.brake_left, err) != 0)
+      return -1;
+    m->ctl.brake_right = m->ctl.brake_left;
+  } else if (left && (read_schedule(ini, left, 0, 100, "%", "the brake pedal travel", 0.01, &m->ctl.brake_left, err) != 0
+                      || read_schedule(ini, right, 0, 100, "%", "the brake pedal travel", 0.01, &m->ctl.brake_right, err) != 0)) {
+    return -1;
+  }
+  tsc_entry *rev = tsc_ini_find(ini, "controls", "reverse");
+  if (rev && read_schedule(ini, rev, 0, 100, "%", "the reverse thrust range", 0.01, &m->ctl.reverse, err) != 0)
+    return -1;
+  static const char *const modes[] = { "off", "lo", "med", "max", NULL };
+  int mode = TS_AUTOBRAKE_OFF;
+  if (tsc_ini_choice(ini, "controls", "autobrake", 0, modes, "autobrake mode", &mode, err) < 0)
+    return -1;
+  m->ctl.autobrake = (ts_autobrake_mode)mode;
+  tsc_entry *from = tsc_ini_find(ini, "controls", "autobrake_from");
+  if (from && mode == TS_AUTOBRAKE_OFF)
+    return tsc_ini_fail(ini, from, err, "needs autobrake = lo, med or max");
+  if (tsc_ini_number(ini, "controls", "autobrake_from", 0,
+                     (tsc_range){ 0, m->duration, 0, "s", "autobrake engagement time (within the duration)" },
+                     &m->ctl.autobrake_from, err) < 0)
+    return -1;
   return 0;
 }
 
@@ -244,7 +292,7 @@ static int read_controls(tsc_ini *ini, ts_model *m, tsc_error *err)
     if (read_schedule(ini, steer, -lim, lim, "deg", "the nose-wheel steering limit", DEG, &m->ctl.steering, err) != 0)
       return -1;
   }
-  return 0;
+  return read_brakes(ini, m, err);
 }
 
 static int read_environment(tsc_ini *ini, ts_model *m, tsc_error *err)
@@ -256,6 +304,22 @@ static int read_environment(tsc_ini *ini, ts_model *m, tsc_error *err)
       || tsc_ini_number(ini, "environment", "rolling_resistance", 0, (tsc_range){ 0, 0.5, 0, "", "rolling resistance coefficient" },
                         &m->env.rolling_resistance, err) < 0)
     return -1;
+  int rwy = TS_RWY_DRY;
+  if (tsc_ini_choice(ini, "environment", "runway_condition", 0, ts_runway_names, "runway condition", &rwy, err) < 0
+      || tsc_ini_number(ini, "environment", "friction", 0,
+                        (tsc_range){ 0.02, 1.0, 0, "", "maximum tyre-runway friction coefficient" }, &m->env.friction,
+                        err) < 0)
+    return -1;
+  m->env.runway = (ts_runway_condition)rwy;
+  m->env.contaminant_depth = ts_runway_default_depth(m->env.runway);
+  tsc_entry *depth = tsc_ini_find(ini, "environment", "contaminant_depth");
+  if (depth && ts_runway_density(m->env.runway) <= 0.0)
+    return tsc_ini_fail(ini, depth, err, "applies to runway_condition = standing_water, slush or dry_snow only");
+  double mm = m->env.contaminant_depth * 1e3;
+  if (tsc_ini_number(ini, "environment", "contaminant_depth", 0, (tsc_range){ 0, 50, 0, "mm", "contaminant depth" },
+                     &mm, err) < 0)
+    return -1;
+  m->env.contaminant_depth = mm * 1e-3;
   return 0;
 }
 
@@ -280,10 +344,12 @@ int tsc_scenario_parse(const char *name, const char *text, size_t len, const cha
 static int build(tsc_ini *ini_p, int rc, const char *path, const char *assets_dir, tsc_scenario *sc, tsc_error *err)
 {
   static const char *const k_scenario[] = { "name", "description", "duration", "sample_rate", NULL };
-  static const char *const k_aircraft[] = { "type", "mass", "cg", "flaps", "izz", NULL };
+  static const char *const k_aircraft[] = { "type", "mass", "cg", "flaps", "izz", "tyres", "load_transfer", NULL };
   static const char *const k_initial[] = { "vx", "vy", "yaw_rate", "x", "y", "heading", NULL };
-  static const char *const k_controls[] = { "thrust", "thrust_left", "thrust_right", "steering", NULL };
-  static const char *const k_environment[] = { "elevation", "isa_deviation", "rolling_resistance", NULL };
+  static const char *const k_controls[] = { "thrust", "thrust_left", "thrust_right", "steering", "brake", "brake_left",
+                                            "brake_right", "autobrake", "autobrake_from", "reverse", NULL };
+  static const char *const k_environment[] = { "elevation", "isa_deviation", "rolling_resistance", "runway_condition",
+                                               "friction", "contaminant_depth", NULL };
   static const char *const k_render[] = { "width", "height", "fps", "camera", "view_width", "surroundings",
                                           "runway_length", "runway_heading", "threshold_behind", "charts", NULL };
   static const char *const k_location[] = { "latitude", "longitude", "heading", NULL };
