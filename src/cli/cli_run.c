@@ -455,6 +455,9 @@ static int simulate(const tsc_scenario *sc, const char *dir, ts_trajectory *tr, 
   if (tso_file_commit(&csv, err, cap) != 0)
     return -1;
   *stats = st;
+  char warning[512];
+  if (tso_summary_warning(&st, warning, sizeof warning))
+    fprintf(stderr, "taxisim: %s: warning: %s\n", sc->name, warning);
   char *json = tso_summary_json(sc, &st);
   if (!json) {
     snprintf(err, cap, "out of memory writing the summary");

@@ -134,6 +134,9 @@ int cli_simulate(int argc, char **argv)
   }
   if (tso_file_commit(&csv, msg, sizeof msg) != 0)
     goto done;
+  char warning[512];
+  if (tso_summary_warning(&st, warning, sizeof warning))
+    fprintf(stderr, "taxisim: %s: warning: %s\n", sc->name, warning);
   if (a.summary) {
     char *json = tso_summary_json(sc, &st);
     if (!json) {

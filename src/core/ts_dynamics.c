@@ -28,6 +28,7 @@ static void wheel(gear_inputs *gi, int g, double fz, ts_forces *f, double bx[TS_
   f->fx[g] = out.fx;
   f->fy[g] = out.fy;
   f->brake[g] = out.brake;
+  f->brake_cmd[g] = gi->in[g].brake;
   f->mu_x[g] = out.mu_x;
   f->mu_y[g] = out.mu_y;
   f->capped[g] = out.capped;

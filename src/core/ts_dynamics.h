@@ -17,6 +17,7 @@ typedef struct ts_forces {
   double thrust_reverse;                     /* [N] reverse thrust, both engines, acting aft */
   double drag_runway;                        /* [N] contaminant drag, against the velocity */
   double brake[TS_GEAR_COUNT];               /* [N] brake force transmitted, >= 0 */
+  double brake_cmd[TS_GEAR_COUNT];           /* [N] brake demand */
   double mu_x[TS_GEAR_COUNT], mu_y[TS_GEAR_COUNT]; /* friction-ellipse axes */
   double slide[TS_GEAR_COUNT];               /* locked-wheel friction / peak */
   double planing[TS_GEAR_COUNT];             /* hydroplaning weight 0..1 */

@@ -135,6 +135,7 @@ typedef struct ts_sample {
   int at_rest;                  /* 1 once the aircraft has stopped and is held by static friction */
   /* Physics II (docs/model.md): brakes, friction, runway */
   double brake[TS_GEAR_COUNT];  /* [N] brake force transmitted, >= 0, against the rolling direction */
+  double brake_cmd[TS_GEAR_COUNT]; /* [N] brake demand (pedal or autobrake), torque / rolling radius */
   double slip[TS_GEAR_COUNT];   /* wheel slip ratio 0 (free rolling) .. 1 (locked) */
   double mu_x[TS_GEAR_COUNT];   /* peak braking friction coefficient (friction-ellipse x axis) */
   double mu_y[TS_GEAR_COUNT];   /* peak lateral friction coefficient (friction-ellipse y axis) */
@@ -144,7 +145,7 @@ typedef struct ts_sample {
   double planing[TS_GEAR_COUNT];/* hydroplaning weight 0..1 (1 = fully planing) */
   double thrust_reverse;        /* [N] reverse thrust of both engines, >= 0, acting aft */
   double drag_runway;           /* [N] contaminant (displacement and spray) drag, >= 0 */
-  double decel;                 /* [m/s^2] -dVx/dt, + when slowing */
+  double decel;                 /* [m/s^2] deceleration along the path, -dV/dt (V the ground speed) */
   int autobrake;                /* 1 while the autobrake is engaged */
 } ts_sample;
 

@@ -180,7 +180,7 @@ static void hold_at_rest(const ts_model *m, ts_forces *f)
     return;
   for (int g = TS_GEAR_LEFT; g <= TS_GEAR_RIGHT; g++) {
     f->fx[g] = -0.5 * net;
-    f->brake[g] = 0.5 * fabs(net);
+    f->brake[g] = f->brake_cmd[g] > 0.0 ? 0.5 * fabs(net) : 0.0;
   }
   if (m->load_transfer)
     ts_loads_transfer(m, f->aero.lift, net, -net, 0.0, f->fz);
@@ -200,6 +200,7 @@ void ts_sim_sample_at(const ts_model *m, const ts_state *s, int at_rest, ts_samp
     out->fy[g] = f.fy[g];
     out->fz[g] = f.fz[g];
     out->brake[g] = f.brake[g];
+    out->brake_cmd[g] = f.brake_cmd[g];
     out->mu_x[g] = f.mu_x[g];
     out->mu_y[g] = f.mu_y[g];
     out->use[g] = ts_tyre_use(f.fx[g], f.fy[g], f.fz[g], f.mu_x[g], f.mu_y[g], &out->flim[g]);
@@ -207,9 +208,11 @@ void ts_sim_sample_at(const ts_model *m, const ts_state *s, int at_rest, ts_samp
     out->planing[g] = f.planing[g];
     /* quasi-static slip (T4): locked 1, anti-skid-limited its target, else where mu_x(s) gives the
      * force transmitted */
-    if (f.locked[g])
+    if (at_rest || f.fz[g] <= 0.0)
+      out->slip[g] = 0.0;
+    else if (f.locked[g])
       out->slip[g] = 1.0;
-    else if (f.brake[g] <= 0.0 || f.fz[g] <= 0.0 || at_rest)
+    else if (f.brake[g] <= 0.0)
       out->slip[g] = 0.0;
     else if (f.capped[g])
       out->slip[g] = m->ac.antiskid_slip;
@@ -224,7 +227,10 @@ void ts_sim_sample_at(const ts_model *m, const ts_state *s, int at_rest, ts_samp
   out->thrust_right = f.thrust_right;
   out->thrust_reverse = f.thrust_reverse;
   out->drag_runway = f.drag_runway;
-  out->decel = at_rest ? 0.0 : -ts_dynamics_rate(m, s, &f).vx;
+  /* along the path: -dV/dt = -(vx dvx/dt + vy dvy/dt) / V (the transport terms cancel) */
+  const ts_state_rate d = ts_dynamics_rate(m, s, &f);
+  const double v = hypot(s->vx, s->vy);
+  out->decel = at_rest ? 0.0 : v > 1e-9 ? -(s->vx * d.vx + s->vy * d.vy) / v : -d.vx;
   out->autobrake = f.autobrake;
   out->at_rest = at_rest;
 }

@@ -1,4 +1,5 @@
-/* ts_stats.h: running key figures of a trajectory (peaks, final state), fed one sample at a time. */
+/* ts_stats.h: running key figures of a trajectory (peaks, stop, events, final state), fed one
+ * sample at a time. Fixed size: no allocation. */
 #ifndef TS_STATS_H
 #define TS_STATS_H
 
@@ -6,17 +7,53 @@
 
 #include "ts_model.h"
 
+typedef enum ts_event_kind {
+  TS_EVENT_BRAKES_ON = 0,         /* first brake demand on either main gear */
+  TS_EVENT_AUTOBRAKE = 1,         /* the autobrake engages */
+  TS_EVENT_FRICTION_LIMIT = 2,    /* a gear's force first becomes friction-limited */
+  TS_EVENT_FRICTION_EXCEEDED = 3, /* a gear's force first exceeds the friction bound (linear tyres) */
+  TS_EVENT_HYDROPLANING = 4,      /* a gear's tyres pass their hydroplaning speed */
+  TS_EVENT_STOP = 5,              /* the aircraft comes to rest after moving */
+  TS_EVENT_KINDS = 6
+} ts_event_kind;
+
+/* Names of the kinds, indexed by ts_event_kind, for the summary. */
+extern const char *const ts_event_names[];
+
+typedef struct ts_event {
+  double t;                       /* [s] sample time */
+  ts_event_kind kind;
+  int gear;                       /* ts_gear_id, or -1 */
+  double value;                   /* friction use (limit, exceeded), ground speed [m/s] (hydroplaning),
+                                     distance along the path [m] (stop), 0 otherwise */
+} ts_event;
+
+#define TS_STATS_MAX_EVENTS 16
+#define TS_FRICTION_TOLERANCE 1e-9  /* use above 1 + this exceeds the bound */
+
 typedef struct ts_stats {
   size_t samples;
   double peak_r;                    /* [rad/s] max |r| */
   double peak_vy;                   /* [m/s] max |vy| */
   double peak_psi;                  /* [rad] max |psi| */
   double peak_alpha[TS_GEAR_COUNT]; /* [rad] max |alpha| per gear */
-  double t_stop;                    /* [s] time the aircraft came to rest, < 0 if it did not */
+  double peak_decel;                /* [m/s^2] max deceleration along the path (0 if it never slows) */
+  double peak_use[TS_GEAR_COUNT];   /* max friction use per gear */
+  double distance;                  /* [m] along the CG path so far (sum of chords between samples) */
+  double t_stop;                    /* [s] time the aircraft came to rest after moving, < 0 if it did not */
+  double stop_distance;             /* [m] path distance at t_stop */
+  double exceed_t[TS_GEAR_COUNT];   /* [s] first sample over the friction bound per gear, < 0 if none */
+  int nevents;
+  ts_event events[TS_STATS_MAX_EVENTS];
+  int moved;                        /* some sample was not at rest */
+  unsigned seen;                    /* events already recorded, one bit per (kind, gear) */
   ts_sample last;
 } ts_stats;
 
 void ts_stats_init(ts_stats *st);
 void ts_stats_add(ts_stats *st, const ts_sample *smp);
+
+/* 1 when some gear went over the friction bound (a linear-law run): st->exceed_t says when. */
+int ts_stats_exceeded(const ts_stats *st);
 
 #endif

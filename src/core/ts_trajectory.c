@@ -87,7 +87,18 @@ void ts_trajectory_at(const ts_trajectory *tr, double t, ts_sample *out)
     out->fx[g] = lerp(a->fx[g], b->fx[g], w);
     out->fy[g] = lerp(a->fy[g], b->fy[g], w);
     out->fz[g] = lerp(a->fz[g], b->fz[g], w);
+    out->brake[g] = lerp(a->brake[g], b->brake[g], w);
+    out->brake_cmd[g] = lerp(a->brake_cmd[g], b->brake_cmd[g], w);
+    out->slip[g] = lerp(a->slip[g], b->slip[g], w);
+    out->mu_x[g] = lerp(a->mu_x[g], b->mu_x[g], w);
+    out->mu_y[g] = lerp(a->mu_y[g], b->mu_y[g], w);
+    out->use[g] = lerp(a->use[g], b->use[g], w);
+    out->flim[g] = lerp(a->flim[g], b->flim[g], w);
+    out->planing[g] = lerp(a->planing[g], b->planing[g], w);
   }
+  out->thrust_reverse = lerp(a->thrust_reverse, b->thrust_reverse, w);
+  out->drag_runway = lerp(a->drag_runway, b->drag_runway, w);
+  out->decel = lerp(a->decel, b->decel, w);
   out->drag = lerp(a->drag, b->drag, w);
   out->lift = lerp(a->lift, b->lift, w);
   out->thrust_left = lerp(a->thrust_left, b->thrust_left, w);

@@ -1,11 +1,14 @@
 #include "tso_summary.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include <cjson/cJSON.h>
 
+#include "ts_brake.h"
 #include "ts_gear.h"
+#include "ts_runway.h"
 #include "ts_tyre.h"
 
 #define DEG (180.0 / TS_PI)
@@ -49,10 +52,68 @@ static cJSON *model_json(const tsc_scenario *sc)
   cJSON_AddNumberToObject(o, "cl", m->cl);
   cJSON_AddNumberToObject(o, "cd", m->cd);
   cJSON_AddNumberToObject(o, "rolling_resistance", m->env.rolling_resistance);
+  cJSON_AddStringToObject(o, "runway_condition", ts_runway_names[m->env.runway]);
+  cJSON_AddNumberToObject(o, "rwycc", ts_runway_rwycc(m->env.runway, m->temperature));
+  if (m->env.friction > 0.0)
+    cJSON_AddNumberToObject(o, "friction_override", m->env.friction);
+  else
+    cJSON_AddNullToObject(o, "friction_override");
+  cJSON_AddNumberToObject(o, "contaminant_depth_mm", m->env.contaminant_depth * 1e3);
+  cJSON *vp = cJSON_AddObjectToObject(o, "hydroplaning_speed_mps");
+  cJSON_AddNumberToObject(vp, "nose", ts_runway_planing_speed(ac->nose_pressure, 0));
+  cJSON_AddNumberToObject(vp, "main", ts_runway_planing_speed(ac->main_pressure, 0));
+  cJSON_AddNumberToObject(o, "cg_height_m", ac->cg_height);
+  cJSON_AddNumberToObject(o, "thrust_line_height_m", ac->thrust_height);
+  cJSON_AddNumberToObject(o, "brake_force_max_per_gear_N", ts_brake_force_max(ac));
+  static const char *const modes[] = { "off", "lo", "med", "max" };
+  cJSON_AddStringToObject(o, "autobrake", modes[m->ctl.autobrake]);
+  cJSON_AddNumberToObject(o, "autobrake_from_s", m->ctl.autobrake_from);
   cJSON_AddNumberToObject(o, "air_density_kgpm3", m->rho);
   cJSON_AddNumberToObject(o, "air_temperature_K", m->temperature);
   cJSON_AddNumberToObject(o, "air_pressure_Pa", m->pressure);
   return o;
+}
+
+static const char *const gear_names[] = { "nose", "left", "right" };
+
+static cJSON *events_json(const ts_stats *st)
+{
+  cJSON *a = cJSON_CreateArray();
+  for (int i = 0; i < st->nevents; i++) {
+    const ts_event *e = &st->events[i];
+    cJSON *o = cJSON_CreateObject();
+    cJSON_AddNumberToObject(o, "t_s", e->t);
+    cJSON_AddStringToObject(o, "kind", ts_event_names[e->kind]);
+    if (e->gear >= 0)
+      cJSON_AddStringToObject(o, "gear", gear_names[e->gear]);
+    if (e->kind == TS_EVENT_FRICTION_LIMIT || e->kind == TS_EVENT_FRICTION_EXCEEDED)
+      cJSON_AddNumberToObject(o, "friction_use", e->value);
+    else if (e->kind == TS_EVENT_HYDROPLANING)
+      cJSON_AddNumberToObject(o, "ground_speed_mps", e->value);
+    else if (e->kind == TS_EVENT_STOP)
+      cJSON_AddNumberToObject(o, "distance_m", e->value);
+    cJSON_AddItemToArray(a, o);
+  }
+  return a;
+}
+
+int tso_summary_warning(const ts_stats *st, char *buf, size_t cap)
+{
+  if (!ts_stats_exceeded(st) || cap == 0)
+    return 0;
+  static const char *const gear[] = { "nose gear", "left main gear", "right main gear" };
+  size_t n = (size_t)snprintf(buf, cap, "tyres = linear goes past the tyre friction bound (|F| <= mu Fz):");
+  const char *sep = " ";
+  for (int g = 0; g < TS_GEAR_COUNT && n < cap; g++) {
+    if (st->exceed_t[g] < 0.0)
+      continue;
+    n += (size_t)snprintf(buf + n, cap - n, "%s%s from t = %.2f s (up to %.2f times)", sep, gear[g], st->exceed_t[g],
+                          st->peak_use[g]);
+    sep = ", ";
+  }
+  if (n < cap)
+    snprintf(buf + n, cap - n, "; tyres = saturating keeps the forces within it");
+  return 1;
 }
 
 char *tso_summary_json(const tsc_scenario *sc, const ts_stats *st)
@@ -76,6 +137,8 @@ char *tso_summary_json(const tsc_scenario *sc, const ts_stats *st)
   cJSON_AddNumberToObject(pk, "abs_vy_mps", st->peak_vy);
   cJSON_AddNumberToObject(pk, "abs_psi_deg", st->peak_psi * DEG);
   cJSON_AddItemToObject(pk, "abs_slip_deg", gear_triplet(st->peak_alpha, DEG));
+  cJSON_AddNumberToObject(pk, "decel_mps2", st->peak_decel);
+  cJSON_AddItemToObject(pk, "friction_use", gear_triplet(st->peak_use, 1.0));
 
   const ts_state *s = &st->last.s;
   cJSON *fin = cJSON_AddObjectToObject(root, "final");
@@ -87,10 +150,20 @@ char *tso_summary_json(const tsc_scenario *sc, const ts_stats *st)
   cJSON_AddNumberToObject(fin, "vy_mps", s->vy);
   cJSON_AddNumberToObject(fin, "r_degps", s->r * DEG);
   cJSON_AddBoolToObject(fin, "at_rest", st->last.at_rest);
-  if (st->t_stop >= 0.0)
+  if (st->t_stop >= 0.0) {
     cJSON_AddNumberToObject(root, "stopped_at_s", st->t_stop);
-  else
+    cJSON *stop = cJSON_AddObjectToObject(root, "stop");
+    cJSON_AddNumberToObject(stop, "t_s", st->t_stop);
+    cJSON_AddNumberToObject(stop, "distance_m", st->stop_distance);
+  } else {
     cJSON_AddNullToObject(root, "stopped_at_s");
+    cJSON_AddNullToObject(root, "stop");
+  }
+  cJSON_AddItemToObject(root, "events", events_json(st));
+  cJSON *warn = cJSON_AddArrayToObject(root, "warnings");
+  char line[512];
+  if (tso_summary_warning(st, line, sizeof line))
+    cJSON_AddItemToArray(warn, cJSON_CreateString(line));
   cJSON_AddItemToObject(root, "model", model_json(sc));
 
   char *txt = cJSON_Print(root);

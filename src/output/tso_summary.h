@@ -9,4 +9,9 @@
 /* A newly allocated, formatted JSON text ending in a newline, or NULL when out of memory. */
 char *tso_summary_json(const tsc_scenario *sc, const ts_stats *st);
 
+/* The friction-bound warning of a run whose tyres went over the bound (only the linear law can):
+ * one line, without a newline, naming each gear with the first time and the largest use. Returns
+ * 1 and fills buf when there is one, else 0. */
+int tso_summary_warning(const ts_stats *st, char *buf, size_t cap);
+
 #endif
