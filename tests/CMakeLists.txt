@@ -17,13 +17,13 @@ function(taxisim_unit_test module)
   add_test(NAME ${module} COMMAND test_${module})
 endfunction()
 
-foreach(m ts_atmosphere ts_thrust ts_tyre ts_gear ts_schedule ts_dynamics ts_sim ts_stats ts_trajectory
+foreach(m ts_atmosphere ts_thrust ts_tyre ts_runway ts_brake ts_loads ts_gear ts_schedule ts_dynamics ts_sim ts_stats ts_trajectory
           tsc_value tsc_ini tsc_assets tsc_aircraft tsc_scenario tsc_outline
           tsv_scene tsv_camera tsv_ground tsv_aircraft tsv_hud tsv_charts tsv_plot tsv_frame
           tsr_context tsr_font tsr_renderer
           tso_file tso_csv tso_summary tso_png tso_frames tso_video tso_acmi
           tsd_diff
-          paper_cases render_golden faults_alloc)
+          paper_cases physics_cases render_golden faults_alloc)
   taxisim_unit_test(${m})
 endforeach()
 

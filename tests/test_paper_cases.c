@@ -32,6 +32,9 @@ static run_result run(const char *name)
   tsc_error err;
   if (tsc_scenario_load(tt_source(rel), NULL, &sc, &err) != 0)
     fail_msg("%s", err.msg);
+  /* the paper's model, pinned by each file: linear tyres and the paper's load split */
+  assert_int_equal(sc.model.tyres, TS_TYRE_LINEAR);
+  assert_int_equal(sc.model.load_transfer, 0);
   ts_sim sim;
   assert_int_equal(ts_sim_init(&sim, &sc.model), 0);
   run_result r = { 0 };

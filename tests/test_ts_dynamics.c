@@ -3,8 +3,11 @@
 
 #include <math.h>
 
+#include <string.h>
+
 #include "ts_dynamics.h"
 #include "ts_gear.h"
+#include "ts_loads.h"
 
 static void kinematics_rotate_body_velocity(void **st)
 {
@@ -106,6 +109,77 @@ static void mirror_state_mirrors_forces(void **st)
   assert_rel(fb.fy[TS_GEAR_LEFT], -fa.fy[TS_GEAR_RIGHT], 1e-12);
 }
 
+/* A braking, turning, reversing state on a wet runway. */
+static void busy_model(ts_model *m, ts_state *s)
+{
+  tt_a319(m, 62400, 30);
+  m->env.runway = TS_RWY_WET;
+  ts_schedule_constant(&m->ctl.steering, 6 * TT_DEG);
+  ts_schedule_constant(&m->ctl.brake_left, 1.0);
+  ts_schedule_constant(&m->ctl.brake_right, 0.4);
+  ts_schedule_constant(&m->ctl.reverse, 1.0);
+  tt_throttle(m, 0.05);
+  *s = (ts_state){ 1.0, 0, 0, 0, 40.0, -0.6, 0.05 };
+}
+
+static void load_transfer_loop_is_resolved(void **st)
+{
+  (void)st;
+  ts_model m;
+  ts_state s;
+  busy_model(&m, &s);
+  ts_forces f;
+  ts_dynamics_forces(&m, &s, &f);
+  /* the loads it used are those its own ground forces transfer (docs/model.md, L4) */
+  double gx = 0, gy = 0;
+  for (int g = 0; g < TS_GEAR_COUNT; g++) {
+    const double w = g == TS_GEAR_NOSE ? f.delta : 0.0;
+    gx += f.fx[g] * cos(w) - f.fy[g] * sin(w);
+    gy += f.fx[g] * sin(w) + f.fy[g] * cos(w);
+  }
+  const double v = hypot(s.vx, s.vy);
+  gx -= f.drag_runway * s.vx / v;
+  gy -= f.drag_runway * s.vy / v;
+  double fz[TS_GEAR_COUNT];
+  ts_loads_transfer(&m, f.aero.lift, f.thrust_left + f.thrust_right - f.thrust_reverse, gx, gy, fz);
+  const double w = m.mass * TS_G0;
+  for (int g = 0; g < TS_GEAR_COUNT; g++)
+    assert_near(f.fz[g], fz[g], 1e-5 * w);     /* measured 4e-6 W: one secant step */
+  assert_true(fz[TS_GEAR_NOSE] > 1.3 * w * m.lxm / (m.lxn + m.lxm));   /* and it is a real transfer */
+  assert_rel(f.fz[0] + f.fz[1] + f.fz[2], w - f.aero.lift, 1e-12);
+}
+
+static void forces_are_a_pure_function(void **st)
+{
+  (void)st;
+  ts_model m;
+  ts_state s, other = { 2.0, 5, 5, 0.3, 12.0, 0.4, -0.1 };
+  busy_model(&m, &s);
+  ts_forces a, b, c;
+  memset(&a, 0, sizeof a);
+  memset(&b, 0, sizeof b);
+  ts_dynamics_forces(&m, &s, &a);
+  ts_dynamics_forces(&m, &other, &c);
+  ts_dynamics_forces(&m, &s, &b);
+  assert_true(memcmp(&a, &b, sizeof a) == 0);   /* no state carried from call to call */
+}
+
+static void autobrake_regulates_the_deceleration(void **st)
+{
+  (void)st;
+  ts_model m;
+  tt_a319(&m, 62200, 21);
+  m.ctl.autobrake = TS_AUTOBRAKE_MED;
+  ts_schedule_constant(&m.ctl.reverse, 1.0);
+  ts_state s = { 10.0, 0, 0, 0, 50.0, 0, 0 };
+  ts_forces f;
+  ts_dynamics_forces(&m, &s, &f);
+  /* brakes + reverse + drag + rolling: 3.0 m/s^2 in all, whatever the reverse and drag give */
+  assert_rel(f.sum_fx, -3.0 * m.mass, 1e-12);
+  assert_true(f.thrust_reverse > 40e3 && f.brake[TS_GEAR_LEFT] > 0.0);
+  assert_near(f.brake[TS_GEAR_LEFT], f.brake[TS_GEAR_RIGHT], 1e-6);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -115,6 +189,9 @@ int main(void)
     cmocka_unit_test(engine_asymmetry_moment),
     cmocka_unit_test(steering_right_turns_right),
     cmocka_unit_test(mirror_state_mirrors_forces),
+    cmocka_unit_test(load_transfer_loop_is_resolved),
+    cmocka_unit_test(forces_are_a_pure_function),
+    cmocka_unit_test(autobrake_regulates_the_deceleration),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -4,6 +4,7 @@
 
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include <gsl/gsl_errno.h>
 
@@ -296,6 +297,60 @@ static void starts_from_rest_when_thrust_breaks_away(void **st)
   assert_true(end.s.vx > 1.0);
 }
 
+/* Bitwise equality of every field (not of the padding). */
+static int same_sample(const ts_sample *a, const ts_sample *b)
+{
+#define SAME(f) (memcmp(&a->f, &b->f, sizeof a->f) == 0)
+  return SAME(s) && SAME(delta) && SAME(alpha) && SAME(fx) && SAME(fy) && SAME(fz) && SAME(drag) && SAME(lift)
+      && SAME(thrust_left) && SAME(thrust_right) && SAME(at_rest) && SAME(brake) && SAME(brake_cmd) && SAME(slip)
+      && SAME(mu_x) && SAME(mu_y) && SAME(use) && SAME(flim) && SAME(at_limit) && SAME(planing)
+      && SAME(thrust_reverse) && SAME(drag_runway) && SAME(decel) && SAME(autobrake);
+#undef SAME
+}
+
+/* Every sample of a run with brakes, reverse, steering and a wet runway, twice: bit-identical. */
+static void deterministic_with_brakes(void **st)
+{
+  (void)st;
+  static ts_model m;
+  tt_a319(&m, 62400, 30);
+  m.env.runway = TS_RWY_STANDING_WATER;
+  m.env.contaminant_depth = 6.3e-3;
+  m.initial.vx = 40;
+  m.duration = 30;
+  m.ctl.autobrake = TS_AUTOBRAKE_MED;
+  m.ctl.autobrake_from = 1.0;
+  ts_schedule_constant(&m.ctl.reverse, 0.7);
+  const double pts[][2] = { { 0, 0 }, { 3, 0 }, { 4, 8 }, { 9, -8 } };
+  m.ctl.steering.n = 4;
+  for (int i = 0; i < 4; i++) {
+    m.ctl.steering.t[i] = pts[i][0];
+    m.ctl.steering.v[i] = pts[i][1] * TT_DEG;
+  }
+  static ts_sample a[1600];
+  size_t n = 0;
+  for (int run = 0; run < 2; run++) {
+    ts_sim sim;
+    assert_int_equal(ts_sim_init(&sim, &m), 0);
+    ts_sample s;
+    size_t i = 0;
+    while (ts_sim_next(&sim, &s) == TS_SIM_SAMPLE) {
+      assert_true(i < 1600);
+      if (run == 0)
+        a[i] = s;
+      else
+        assert_true(same_sample(&a[i], &s));
+      i++;
+    }
+    ts_sim_free(&sim);
+    if (run == 0)
+      n = i;
+    else
+      assert_int_equal(i, n);
+  }
+  assert_int_equal(n, 1501);
+}
+
 int main(void)
 {
   gsl_set_error_handler_off();
@@ -313,6 +368,7 @@ int main(void)
     cmocka_unit_test(rolls_to_a_clean_stop),
     cmocka_unit_test(straight_stop_distance),
     cmocka_unit_test(starts_from_rest_when_thrust_breaks_away),
+    cmocka_unit_test(deterministic_with_brakes),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

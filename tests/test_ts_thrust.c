@@ -1,8 +1,10 @@
-/* Bartel & Young lapse against its published form (physics-notes 4.1). */
+/* Bartel & Young lapse against its published form (physics-notes 4.1); reverse thrust against
+ * physics-notes-2 3.5. */
 #include "tt.h"
 
 #include <math.h>
 
+#include "ts_runway.h"
 #include "ts_thrust.h"
 
 static void static_sea_level_is_full_thrust(void **st)
@@ -46,6 +48,22 @@ static void engine_thrust_scales_with_throttle(void **st)
   assert_near(ts_thrust_engine(&m, 0.0, 50.0), 0.0, 0.0);
 }
 
+static void reverse_thrust(void **st)
+{
+  (void)st;
+  ts_model m;
+  tt_a319(&m, 62200, 21);
+  /* 25 % of 97.89 kN per engine at 60-130 kt: 2 x 24.5 = 49 kN, 0.79 m/s^2 at 62.2 t */
+  assert_near(ts_thrust_reverse(&m, 1.0, 100 * TS_KT), 0.25 * 97890, 1e-6);
+  assert_near(2 * ts_thrust_reverse(&m, 1.0, 130 * TS_KT) / 62200, 0.79, 0.005);
+  /* -0.25 T clamp((V - 30) / 40, 0, 1): half at 50 kt, nothing at or below 30 kt */
+  assert_near(ts_thrust_reverse(&m, 1.0, 50 * TS_KT), 0.5 * 0.25 * 97890, 1e-6);
+  assert_near(ts_thrust_reverse(&m, 1.0, 30 * TS_KT), 0.0, 1e-9);
+  assert_near(ts_thrust_reverse(&m, 1.0, 0.0), 0.0, 0);
+  assert_near(ts_thrust_reverse(&m, 0.4, 100 * TS_KT), 0.4 * 0.25 * 97890, 1e-6);
+  assert_near(ts_thrust_reverse(&m, 0.0, 100 * TS_KT), 0.0, 0);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -53,6 +71,7 @@ int main(void)
     cmocka_unit_test(sea_level_polynomial),
     cmocka_unit_test(lower_pressure_lowers_thrust),
     cmocka_unit_test(engine_thrust_scales_with_throttle),
+    cmocka_unit_test(reverse_thrust),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,5 +1,6 @@
 #include "tt.h"
 
+#include <stdio.h>
 #include <string.h>
 
 #include "tsc_aircraft.h"
@@ -43,11 +44,40 @@ static void missing_and_unknown_keys(void **st)
   assert_non_null(strstr(err.msg, "ac2.ini:3: [aircraft] wingspan: unknown key"));
 }
 
+static void old_tyre_law_key_is_pointed_to_the_scenario(void **st)
+{
+  (void)st;
+  /* the a319 file with the key it had before Physics II */
+  FILE *f = fopen(tt_source("assets/aircraft/a319.ini"), "r");
+  assert_non_null(f);
+  static char text[16384];
+  size_t n = fread(text, 1, sizeof text - 1, f);
+  fclose(f);
+  text[n] = '\0';
+  char *at = strstr(text, "[tyres]\n");
+  assert_non_null(at);
+  static char old[17000];
+  snprintf(old, sizeof old, "%.*s[tyres]\nlaw = linear\n%s", (int)(at - text), text, at + strlen("[tyres]\n"));
+  ts_aircraft ac;
+  tsc_aircraft_info info;
+  tsc_error err;
+  assert_int_equal(tsc_aircraft_load(tt_write("old.ini", old), &ac, &info, &err), -1);
+  assert_non_null(strstr(err.msg, "[tyres] law = linear: the tyre law is chosen by each scenario now ([aircraft] tyres"));
+  /* and a key of the new data out of range */
+  snprintf(old, sizeof old, "%.*s[tyres]\n%s", (int)(at - text), text, at + strlen("[tyres]\n"));
+  char *p = strstr(old, "main_pressure = 200");
+  assert_non_null(p);
+  memcpy(p, "main_pressure = 400", strlen("main_pressure = 400"));
+  assert_int_equal(tsc_aircraft_load(tt_write("hot.ini", old), &ac, &info, &err), -1);
+  assert_non_null(strstr(err.msg, "[tyres] main_pressure = 400: tyre pressure (the 14 CFR 25.109(c) range) out of range; allowed 50 to 300 psi"));
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(a319_file_loads_with_paper_numbers),
     cmocka_unit_test(missing_and_unknown_keys),
+    cmocka_unit_test(old_tyre_law_key_is_pointed_to_the_scenario),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -259,6 +259,84 @@ static void other_values(void **st)
   EXPECT(variant("rolling_resistance", "rolling_resistance = 0.9"), "bad.ini:20:", "0 to 0.5");
 }
 
+static void physics2_defaults(void **st)
+{
+  (void)st;
+  tsc_error err;
+  if (tsc_scenario_load(tt_write("ok.ini", base), NULL, &sc, &err) != 0)
+    fail_msg("%s", err.msg);
+  const ts_model *m = &sc.model;
+  assert_int_equal(m->tyres, TS_TYRE_SATURATING);
+  assert_int_equal(m->load_transfer, 1);
+  assert_int_equal(m->env.runway, TS_RWY_DRY);
+  assert_near(m->env.friction, 0, 0);
+  assert_int_equal(m->ctl.autobrake, TS_AUTOBRAKE_OFF);
+  assert_near(ts_schedule_max_abs(&m->ctl.brake_left), 0, 0);
+  assert_near(ts_schedule_max_abs(&m->ctl.reverse), 0, 0);
+  /* the aircraft file's new data, in SI */
+  assert_near(m->ac.cg_height, 3.0, 0);
+  assert_near(m->ac.thrust_height, 1.8, 0);
+  assert_near(m->ac.main_pressure, 200 * 6894.757, 1e-6);
+  assert_near(m->ac.antiskid_speed_min, 20 * 0.514444, 1e-12);
+  assert_near(m->ac.brake_deadband, 0.084, 1e-15);
+  assert_near(m->ac.reverse_fraction, 0.25, 1e-15);
+  assert_near(m->ac.autobrake[TS_AUTOBRAKE_MED].decel, 3.0, 0);
+}
+
+static void physics2_keys(void **st)
+{
+  (void)st;
+  tsc_error err;
+  const char *p = variant("flaps", "flaps = clean\ntyres = linear\nload_transfer = off");
+  if (tsc_scenario_load(p, NULL, &sc, &err) != 0)
+    fail_msg("%s", err.msg);
+  assert_int_equal(sc.model.tyres, TS_TYRE_LINEAR);
+  assert_int_equal(sc.model.load_transfer, 0);
+  p = variant("steering", "steering = 0\nbrake_left = 0:0, 5:100\nbrake_right = 40\nautobrake = med\n"
+                          "autobrake_from = 2.5\nreverse = 0:0, 3:80");
+  if (tsc_scenario_load(p, NULL, &sc, &err) != 0)
+    fail_msg("%s", err.msg);
+  assert_near(sc.model.ctl.brake_left.v[1], 1.0, 1e-15);
+  assert_near(sc.model.ctl.brake_right.v[0], 0.4, 1e-15);
+  assert_int_equal(sc.model.ctl.autobrake, TS_AUTOBRAKE_MED);
+  assert_near(sc.model.ctl.autobrake_from, 2.5, 0);
+  assert_near(sc.model.ctl.reverse.v[1], 0.8, 1e-15);
+  p = variant("rolling_resistance", "rolling_resistance = 0.02\nrunway_condition = slush\nfriction = 0.3");
+  if (tsc_scenario_load(p, NULL, &sc, &err) != 0)
+    fail_msg("%s", err.msg);
+  assert_int_equal(sc.model.env.runway, TS_RWY_SLUSH);
+  assert_near(sc.model.env.friction, 0.3, 0);
+  assert_near(sc.model.env.contaminant_depth, 12.7e-3, 1e-15);   /* the condition's default depth */
+  p = variant("rolling_resistance", "runway_condition = standing_water\ncontaminant_depth = 10");
+  if (tsc_scenario_load(p, NULL, &sc, &err) != 0)
+    fail_msg("%s", err.msg);
+  assert_near(sc.model.env.contaminant_depth, 10e-3, 1e-15);
+}
+
+static void physics2_bad_values(void **st)
+{
+  (void)st;
+  EXPECT(variant("flaps", "tyres = rankin"), "bad.ini:9: [aircraft] tyres = rankin: unknown tyre law; allowed: linear | saturating");
+  EXPECT(variant("flaps", "load_transfer = yes"), "bad.ini:9: [aircraft] load_transfer = yes:", "allowed: off | on");
+  EXPECT(variant("steering", "brake = 101"), "bad.ini:16: [controls] brake = 101: 101 % is outside the brake pedal travel (0 to 100 %)");
+  EXPECT(variant("steering", "brake = 0:0, 2:-5"), "bad.ini:16:", "point 2: -5 %");
+  EXPECT(variant("steering", "brake = 50\nbrake_left = 50"), "bad.ini:17: [controls] brake_left = 50:", "not both (brake is at line 16)");
+  EXPECT(variant("steering", "brake_right = 50"), "[controls] brake_left: required key missing", "go together");
+  EXPECT(variant("steering", "autobrake = high"), "bad.ini:16: [controls] autobrake = high: unknown autobrake mode; allowed: off | lo | med | max");
+  EXPECT(variant("steering", "autobrake_from = 3"), "bad.ini:16: [controls] autobrake_from = 3: needs autobrake = lo, med or max");
+  EXPECT(variant("steering", "autobrake = lo\nautobrake_from = 25"), "bad.ini:17: [controls] autobrake_from = 25:",
+         "0 to 20 s");
+  EXPECT(variant("steering", "reverse = 0:0, 4:120"), "bad.ini:16: [controls] reverse = 0:0, 4:120: point 2: 120 %",
+         "the reverse thrust range (0 to 100 %)");
+  EXPECT(variant("rolling_resistance", "runway_condition = mud"), "bad.ini:20: [environment] runway_condition = mud:",
+         "allowed: dry | wet | wet_grooved | standing_water | slush | compacted_snow | dry_snow | ice | wet_ice");
+  EXPECT(variant("rolling_resistance", "friction = 0.01"), "bad.ini:20: [environment] friction = 0.01:", "0.02 to 1");
+  EXPECT(variant("rolling_resistance", "friction = 1.5"), "bad.ini:20:", "0.02 to 1");
+  EXPECT(variant("rolling_resistance", "contaminant_depth = 5"), "bad.ini:20: [environment] contaminant_depth = 5:",
+         "standing_water, slush or dry_snow only");
+  EXPECT(variant("rolling_resistance", "runway_condition = slush\ncontaminant_depth = 60"), "bad.ini:21:", "0 to 50 mm");
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -278,6 +356,9 @@ int main(void)
     cmocka_unit_test(resource_limits),
     cmocka_unit_test(captions),
     cmocka_unit_test(other_values),
+    cmocka_unit_test(physics2_defaults),
+    cmocka_unit_test(physics2_keys),
+    cmocka_unit_test(physics2_bad_values),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

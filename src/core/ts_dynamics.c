@@ -129,6 +129,8 @@ void ts_dynamics_forces(const ts_model *m, const ts_state *s, ts_forces *f)
   double gx, gy;
   if (!m->load_transfer) {
     ts_gear_loads(m, f->aero.lift, f->fz);
+    for (int g = 0; g < TS_GEAR_COUNT; g++)
+      gi.in[g].fz_lock = f->fz[g];
     gear_forces(m, &gi, f->fz, f, bx, by, &gx, &gy);
   } else {
     /* L4: loads and tyre forces form an algebraic loop; two evaluations give a secant step, the
@@ -136,6 +138,9 @@ void ts_dynamics_forces(const ts_model *m, const ts_state *s, ts_forces *f)
     const double thrust = f->thrust_left + f->thrust_right - f->thrust_reverse;
     double g0x, g0y, g1x, g1y;
     ts_loads_transfer(m, f->aero.lift, thrust, 0.0, 0.0, f->fz);
+    /* the lock test sees these loads, not those its own forces transfer: no on-off loop (T2) */
+    for (int g = 0; g < TS_GEAR_COUNT; g++)
+      gi.in[g].fz_lock = f->fz[g];
     gear_forces(m, &gi, f->fz, f, bx, by, &g0x, &g0y);
     ts_loads_transfer(m, f->aero.lift, thrust, g0x, g0y, f->fz);
     gear_forces(m, &gi, f->fz, f, bx, by, &g1x, &g1y);

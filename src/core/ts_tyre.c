@@ -107,11 +107,15 @@ void ts_tyre_wheel(const ts_wheel_in *in, ts_wheel_out *out)
       const double cap = sf->mu_brake * fz;
       out->capped = out->limited = demand > cap;
       x = out->capped ? cap : demand;
-    } else if (demand > sf->mu_peak * fz) {
+    } else if (in->brake + in->mu_roll * in->fz_lock > sf->mu_peak * in->fz_lock) {
       out->locked = out->limited = 1;
       x = sf->slide * sf->mu_peak * fz;
     } else {
       x = demand;
+      if (x > sf->mu_peak * fz) {
+        x = sf->mu_peak * fz;   /* rolling at the peak: its load fell below the lock test's */
+        out->limited = 1;
+      }
     }
   } else {
     x = roll;

@@ -47,6 +47,8 @@ typedef struct ts_wheel_in {
   const ts_tyre_fit *fit;
   int n;                  /* tyres on the gear */
   double fz;              /* [N] gear load */
+  double fz_lock;         /* [N] the load the lock test uses: the gear's share before this instant's
+                             load transfer (docs/model.md, T2) */
   double alpha;           /* [rad] slip angle */
   double u;               /* [m/s] rolling speed along the wheel */
   double brake;           /* [N] brake demand: torque / rolling radius, all the gear's wheels, >= 0 */

@@ -74,6 +74,28 @@ fi
 # assets: an explicit directory without the aircraft is reported with the places searched
 expect_status "assets flag" 0 "$bin" simulate "$src/scenarios/takeoff_validation.ini" --assets "$src/assets" -o "$tmp/t.csv"
 
+# Physics II: the paper scenarios print no warning; a linear-law run past the friction bound says so
+# on one stderr line and in the summary, and still succeeds; a bad runway condition is exit 2
+expect_status "paper scenario, no warning" 0 "$bin" simulate "$src/scenarios/lane_change_heavy_fwd.ini" -o "$tmp/p.csv"
+[ ! -s "$tmp/err" ]; check "paper scenario: stderr empty" $?
+printf '[scenario]\nname = skid\nduration = 3\n[aircraft]\ntype = a319\nmass = 62400\ncg = 21\ntyres = linear\n[initial]\nvx = 30\n[controls]\nthrust = 0\nsteering = 0:0, 1:0, 1.02:75\n' >"$tmp/skid.ini"
+expect_status "linear law past the bound" 0 "$bin" simulate "$tmp/skid.ini" -o "$tmp/skid.csv" --summary "$tmp/skid.json"
+expect_stderr "friction warning" "taxisim: skid: warning: tyres = linear goes past the tyre friction bound (|F| <= mu Fz): nose gear from t = 1.02 s"
+[ "$(wc -l <"$tmp/err")" -eq 1 ]; check "friction warning: one line" $?
+grep -q '"kind":	"friction_exceeded"' "$tmp/skid.json" && grep -q 'tyres = linear goes past' "$tmp/skid.json"
+check "friction warning in the summary" $?
+sed 's/^tyres = linear/tyres = saturating/' "$tmp/skid.ini" >"$tmp/skid2.ini"
+expect_status "saturating law, same input" 0 "$bin" simulate "$tmp/skid2.ini" -o "$tmp/skid2.csv"
+[ ! -s "$tmp/err" ]; check "saturating law: no warning" $?
+expect_status "rto summary" 0 "$bin" simulate "$src/scenarios/rto_dry.ini" -o "$tmp/rto.csv" --summary "$tmp/rto.json"
+grep -q '"stop":	{' "$tmp/rto.json" && grep -q '"decel_mps2"' "$tmp/rto.json" && grep -q '"kind":	"autobrake_engaged"' "$tmp/rto.json"
+check "rto summary: stop, peak deceleration, events" $?
+printf '[scenario]\nname = r\nduration = 2\n[aircraft]\ntype = a319\nmass = 60000\ncg = 25\n[controls]\nthrust = 10\n[environment]\nrunway_condition = mud\n' >"$tmp/mud.ini"
+echo "precious" >"$tmp/keep2.csv"
+expect_status "bad runway condition" 2 "$bin" simulate "$tmp/mud.ini" -o "$tmp/keep2.csv"
+expect_stderr "bad runway condition message" "mud.ini:11: [environment] runway_condition = mud: unknown runway condition; allowed: dry | wet"
+[ "$(cat "$tmp/keep2.csv")" = "precious" ]; check "bad runway condition: output untouched" $?
+
 # ---- taxisim run -------------------------------------------------------------------------------
 lc="$src/scenarios/lane_change_heavy_fwd.ini"
 expect_status "help run" 0 "$bin" help run
