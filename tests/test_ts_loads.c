@@ -149,6 +149,18 @@ static void at_rest_the_loads_are_static(void **st)
     }
   ts_sim_free(&sim);
   assert_true(rest > 100);
+  /* held by the brakes against thrust T: the ground holds T at ground level, so the thrust line's
+   * height h_T pitches the nose down: FzN = (W lxM + h_T T) / l */
+  m.initial.vx = 0;
+  tt_throttle(&m, 0.2);
+  const double t = 2 * 0.2 * m.ac.max_thrust, l = m.lxn + m.lxm;
+  assert_int_equal(ts_sim_init(&sim, &m), 0);
+  while (ts_sim_next(&sim, &s) == TS_SIM_SAMPLE) {
+    assert_true(s.at_rest);
+    assert_rel(s.fz[TS_GEAR_NOSE], (62200 * TS_G0 * m.lxm + 1.8 * t) / l, 1e-12);
+    assert_rel(s.fx[TS_GEAR_LEFT], -0.5 * t, 1e-12);
+  }
+  ts_sim_free(&sim);
 }
 
 int main(void)

@@ -183,6 +183,10 @@ static void friction_override(void **st)
     assert_near(w.mu_peak, 0.5, 0);
     assert_near(w.mu_brake, 0.4, 1e-12);              /* wet keeps its 0.8 efficiency */
     assert_near(w.lateral, 0.5 / ts_runway_mu_dry(kt * KT, 200 * PSI), 1e-12);
+    /* dry keeps the ESDU efficiency (0.94 mu - 0.03) / mu of its own peak at that speed */
+    const double dry = ts_runway_mu_dry(kt * KT, 200 * PSI);
+    ts_surface d = ts_runway_surface(TS_RWY_DRY, 0.5, ISA, kt * KT, 200 * PSI);
+    assert_near(d.mu_brake, 0.5 * (0.94 * dry - 0.03) / dry, 1e-12);
     ts_surface s = ts_runway_surface(TS_RWY_STANDING_WATER, 0.3, ISA, kt * KT, 200 * PSI);
     assert_near(s.mu_peak, 0.3, 0);
     assert_true(s.planing == 0.0);                    /* the given friction holds at any speed */

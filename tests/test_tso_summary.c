@@ -56,12 +56,58 @@ static void summary_reports_peaks_and_resolved_model(void **st)
   assert_near(num(j, "model.max_thrust_per_engine_N"), 97890, 0);
   assert_near(num(j, "final.t_s"), 30, 1e-12);
   assert_true(cJSON_IsNull(cJSON_GetObjectItem(j, "stopped_at_s")));
+  assert_true(cJSON_IsNull(cJSON_GetObjectItem(j, "stop")));
+  assert_near(num(j, "peaks.decel_mps2"), stats.peak_decel, 0);
+  assert_int_equal(cJSON_GetArraySize(cJSON_GetObjectItem(j, "events")), 0);
+  assert_int_equal(cJSON_GetArraySize(cJSON_GetObjectItem(j, "warnings")), 0);
+  cJSON *model = cJSON_GetObjectItem(j, "model");
+  assert_string_equal(cJSON_GetObjectItem(model, "tyre_law")->valuestring, "linear");
+  assert_true(cJSON_IsFalse(cJSON_GetObjectItem(model, "load_transfer")));
+  assert_string_equal(cJSON_GetObjectItem(model, "runway_condition")->valuestring, "dry");
+  assert_near(num(j, "model.rwycc"), 6, 0);
+  assert_near(num(j, "model.hydroplaning_speed_mps.main"), 127.28 * 0.514444, 0.05);
+  cJSON_Delete(j);
+  free(txt);
+}
+
+static void summary_reports_the_stop_and_events(void **st)
+{
+  (void)st;
+  static tsc_scenario sc;
+  tsc_error err;
+  if (tsc_scenario_load(tt_source("scenarios/rto_wet.ini"), NULL, &sc, &err) != 0)
+    fail_msg("%s", err.msg);
+  ts_sim sim;
+  ts_sim_init(&sim, &sc.model);
+  ts_stats stats;
+  ts_stats_init(&stats);
+  ts_sample smp;
+  while (ts_sim_next(&sim, &smp) == TS_SIM_SAMPLE)
+    ts_stats_add(&stats, &smp);
+  ts_sim_free(&sim);
+  char *txt = tso_summary_json(&sc, &stats);
+  cJSON *j = cJSON_Parse(txt);
+  assert_non_null(j);
+  assert_true(stats.t_stop > 0);
+  assert_near(num(j, "stop.t_s"), stats.t_stop, 0);
+  assert_near(num(j, "stop.distance_m"), stats.stop_distance, 0);
+  assert_near(num(j, "peaks.decel_mps2"), stats.peak_decel, 0);
+  const cJSON *ev = cJSON_GetObjectItem(j, "events");
+  assert_int_equal(cJSON_GetArraySize(ev), stats.nevents);
+  const cJSON *last = cJSON_GetArrayItem(ev, stats.nevents - 1);
+  assert_string_equal(cJSON_GetObjectItem(last, "kind")->valuestring, "stop");
+  assert_near(cJSON_GetObjectItem(last, "distance_m")->valuedouble, stats.stop_distance, 0);
+  const cJSON *lim = cJSON_GetArrayItem(ev, 2);
+  assert_string_equal(cJSON_GetObjectItem(lim, "kind")->valuestring, "friction_limit");
+  assert_non_null(cJSON_GetObjectItem(lim, "gear"));
+  assert_string_equal(cJSON_GetObjectItem(cJSON_GetObjectItem(j, "model"), "autobrake")->valuestring, "max");
   cJSON_Delete(j);
   free(txt);
 }
 
 int main(void)
 {
-  const struct CMUnitTest tests[] = { cmocka_unit_test(summary_reports_peaks_and_resolved_model) };
+  const struct CMUnitTest tests[] = { cmocka_unit_test(summary_reports_peaks_and_resolved_model),
+                                      cmocka_unit_test(summary_reports_the_stop_and_events) };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
