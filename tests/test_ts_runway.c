@@ -8,6 +8,7 @@
 
 #include "ts_runway.h"
 #include "ts_sim.h"
+#include "ts_stats.h"
 
 #define KT TS_KT
 #define PSI TS_PSI
@@ -235,6 +236,44 @@ static void stop_distances_ordered(void **st)
   assert_true(ice > 3600 / (2 * 0.10 * TS_G0));
 }
 
+static void braking_while_hydroplaning(void **st)
+{
+  (void)st;
+  /* standing water from 70 m/s (136 kt): above V_P = 127 kt the mains brake at 0.05 at most */
+  static ts_model m;
+  tt_a319(&m, 62200, 21);
+  m.env.runway = TS_RWY_STANDING_WATER;
+  m.env.contaminant_depth = 6.3e-3;
+  m.initial.vx = 70;
+  m.duration = 10;
+  ts_schedule_constant(&m.ctl.brake_left, 1.0);
+  ts_schedule_constant(&m.ctl.brake_right, 1.0);
+  ts_sim sim;
+  assert_int_equal(ts_sim_init(&sim, &m), 0);
+  ts_stats stats;
+  ts_stats_init(&stats);
+  ts_sample s;
+  int planing = 0;
+  while (ts_sim_next(&sim, &s) == TS_SIM_SAMPLE) {
+    ts_stats_add(&stats, &s);
+    if (s.planing[TS_GEAR_LEFT] == 1.0) {
+      planing++;
+      const double bound = 0.05 * (s.fz[1] + s.fz[2]) + 0.02 * s.fz[0] + s.drag + s.drag_runway;
+      assert_true(m.mass * s.decel <= bound * (1 + 1e-9));
+      assert_near(s.mu_x[TS_GEAR_LEFT], 0.05 / 0.8, 1e-12);
+    }
+  }
+  ts_sim_free(&sim);
+  assert_true(planing > 10);
+  int events = 0;
+  for (int i = 0; i < stats.nevents; i++)
+    if (stats.events[i].kind == TS_EVENT_HYDROPLANING) {
+      assert_near(stats.events[i].t, 0.0, 0);
+      events++;
+    }
+  assert_int_equal(events, 3);   /* nose (180 psi, V_P 121 kt) and both mains */
+}
+
 int main(void)
 {
   gsl_set_error_handler_off();
@@ -247,6 +286,7 @@ int main(void)
     cmocka_unit_test(contaminant_drag_table),
     cmocka_unit_test(friction_override),
     cmocka_unit_test(stop_distances_ordered),
+    cmocka_unit_test(braking_while_hydroplaning),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

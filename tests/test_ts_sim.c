@@ -297,6 +297,25 @@ static void starts_from_rest_when_thrust_breaks_away(void **st)
   assert_true(end.s.vx > 1.0);
 }
 
+static void rolling_at_idle_slows_down(void **st)
+{
+  (void)st;
+  /* physics-notes-2 10.14: 62.2 t, dry, 2 x 5 kN idle (5.1 % of 97.89 kN) from 10 kt: a = -0.035 */
+  ts_model m;
+  tt_a319(&m, 62200, 21);
+  tt_throttle(&m, 0.051);
+  m.initial.vx = 10 * 0.514444;
+  m.duration = 10;
+  ts_sample p, end = run(&m, 5.0, &p);
+  const double a = (end.s.vx - m.initial.vx) / 10;
+  assert_near(a, -0.035, 0.005);   /* the notes take 10 kN; the lapse takes 1.6 % of it at Mach 0.015 */
+  const double v = p.s.vx;
+  const double expect = (2 * ts_thrust_engine(&m, 0.051, v) - 0.02 * (62200 * TS_G0 - ts_aero_eval(&m, v, 0).lift)
+                         - ts_aero_eval(&m, v, 0).drag) / 62200;
+  assert_rel(a, expect, 2e-3);
+  assert_true(!end.at_rest);
+}
+
 /* Bitwise equality of every field (not of the padding). */
 static int same_sample(const ts_sample *a, const ts_sample *b)
 {
@@ -369,6 +388,7 @@ int main(void)
     cmocka_unit_test(straight_stop_distance),
     cmocka_unit_test(starts_from_rest_when_thrust_breaks_away),
     cmocka_unit_test(deterministic_with_brakes),
+    cmocka_unit_test(rolling_at_idle_slows_down),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
