@@ -253,7 +253,8 @@ static void held_at_standstill(void **st)
   while (ts_sim_next(&sim, &s) == TS_SIM_SAMPLE) {
     assert_true(s.at_rest);
     assert_true(s.s.x == 0.0 && s.s.vx == 0.0 && s.s.vy == 0.0 && s.s.r == 0.0);
-    assert_rel(s.brake[TS_GEAR_LEFT], 0.5 * below * tmax, 1e-9);       /* the mains hold the thrust */
+    assert_rel(s.fx[TS_GEAR_LEFT], -0.5 * below * tmax, 1e-9);        /* the mains hold the thrust, */
+    assert_rel(s.brake[TS_GEAR_LEFT], ts_brake_pedal(&m.ac, 0.3), 1e-12); /* the brakes up to their demand */
   }
   ts_sim_free(&sim);
   tt_throttle(&m, above);

@@ -180,7 +180,7 @@ static void hold_at_rest(const ts_model *m, ts_forces *f)
     return;
   for (int g = TS_GEAR_LEFT; g <= TS_GEAR_RIGHT; g++) {
     f->fx[g] = -0.5 * net;
-    f->brake[g] = f->brake_cmd[g] > 0.0 ? 0.5 * fabs(net) : 0.0;
+    f->brake[g] = fmin(0.5 * fabs(net), f->brake_cmd[g]);   /* static rolling friction holds the rest */
   }
   if (m->load_transfer)
     ts_loads_transfer(m, f->aero.lift, net, -net, 0.0, f->fz);
