@@ -58,6 +58,9 @@ add_library(ts_core STATIC
   src/core/ts_aero.c
   src/core/ts_thrust.c
   src/core/ts_tyre.c
+  src/core/ts_runway.c
+  src/core/ts_brake.c
+  src/core/ts_loads.c
   src/core/ts_gear.c
   src/core/ts_schedule.c
   src/core/ts_model.c
@@ -192,6 +195,11 @@ target_link_libraries(bench_render PRIVATE tsp_pipeline)
 target_compile_definitions(bench_render PRIVATE BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(bench_render PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 taxisim_target_defaults(bench_render)
+add_executable(bench_physics bench/bench_physics.c)
+target_link_libraries(bench_physics PRIVATE ts_core tsc_scenario)
+target_compile_definitions(bench_physics PRIVATE BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(bench_physics PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+taxisim_target_defaults(bench_physics)
 add_executable(bench_diff bench/bench_diff.c)
 target_link_libraries(bench_diff PRIVATE tsp_pipeline tsd_imgdiff)
 target_compile_definitions(bench_diff PRIVATE BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

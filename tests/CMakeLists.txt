@@ -19,7 +19,8 @@ function(taxisim_unit_test module layer)
   add_test(NAME ${module} COMMAND test_${module})
 endfunction()
 
-foreach(m ts_atmosphere ts_thrust ts_tyre ts_gear ts_schedule ts_dynamics ts_sim ts_stats ts_trajectory ts_fields)
+foreach(m ts_atmosphere ts_thrust ts_tyre ts_runway ts_brake ts_loads ts_gear ts_schedule ts_dynamics ts_sim ts_stats
+          ts_trajectory ts_fields)
   taxisim_unit_test(${m} ts_core)
 endforeach()
 foreach(m tsc_value tsc_ini tsc_assets tsc_aircraft tsc_scenario tsc_outline tsc_render)
@@ -38,7 +39,7 @@ foreach(m tsd_diff tsd_set)
   taxisim_unit_test(${m} tsd_imgdiff)
 endforeach()
 # the pipeline and what crosses every layer: the paper's cases, the golden frames, fault injection
-foreach(m tsp_timeline tsp_show tsp_simulate tsp_render tsp_run tsp_plot paper_cases faults_alloc)
+foreach(m tsp_timeline tsp_show tsp_simulate tsp_render tsp_run tsp_plot paper_cases physics_cases faults_alloc)
   taxisim_unit_test(${m} tsp_pipeline)
 endforeach()
 taxisim_unit_test(render_golden "tsp_pipeline;tsd_imgdiff")

@@ -59,7 +59,10 @@ static void channels_and_units(void **st)
   assert_int_equal(ts_field_by_chart("speed"), -1);
   assert_int_equal(ts_field_by_chart("fz_n"), -1); /* a CSV column, not a channel */
   char list[256];
-  assert_string_equal(ts_field_chart_list(list, sizeof list), "psi, vx, vy, r, delta, alpha_n, alpha_l, alpha_r");
+  /* the paper's channels first, then the brakes' and the friction's */
+  assert_true(strncmp(ts_field_chart_list(list, sizeof list), "psi, vx, vy, r, delta, alpha_n, alpha_l, alpha_r, ", 50) == 0);
+  assert_non_null(strstr(list, "brake_l, brake_r"));      /* MAIN fields: the two main gears only */
+  assert_null(strstr(list, "brake_n"));
   assert_true(ts_fields[TS_F_psi].scale == 180.0 / TS_PI);
   assert_string_equal(ts_fields[TS_F_r].unit, "deg/s");
   assert_true(ts_fields[TS_F_vx].speed && !ts_fields[TS_F_r].speed);

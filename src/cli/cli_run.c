@@ -221,6 +221,12 @@ static void show_info(void *user, const char *gl)
     fprintf(stderr, "taxisim: %s%sOpenGL %s\n", ps->name ? ps->name : "", ps->name ? ": " : "", gl);
 }
 
+static void show_warning(void *user, const char *scenario, const char *warning)
+{
+  (void)user;
+  fprintf(stderr, "taxisim: %s: warning: %s\n", scenario, warning);
+}
+
 static int interrupted(void *user)
 {
   (void)user;
@@ -316,6 +322,7 @@ int cli_run(int argc, char **argv)
   o.render = (tsp_render_options){ .backend = backend, .msaa = isnan(v.msaa) ? 0 : (int)v.msaa,
                                    .threads = isnan(v.threads) ? 0 : (int)v.threads, .progress = show_progress,
                                    .interrupted = interrupted, .info = show_info, .user = &ps };
+  o.warn = show_warning;
 
   /* every scenario and every setting is checked before anything is written */
   tsc_scenario *sc = ts_calloc((size_t)n, sizeof *sc);

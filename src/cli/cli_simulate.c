@@ -61,7 +61,11 @@ int cli_simulate(int argc, char **argv)
   cli_install_signals();
   char msg[4400] = "";
   const tsp_sim_files files = { v.csv ? v.csv : "-", v.summary };
-  const int r = tsp_simulate(sc, &files, NULL, NULL, interrupted, NULL, msg, sizeof msg);
+  ts_stats st;
+  const int r = tsp_simulate(sc, &files, NULL, &st, interrupted, NULL, msg, sizeof msg);
+  char warning[512];
+  if (r == 0 && tso_summary_warning(&st, warning, sizeof warning))
+    fprintf(stderr, "taxisim: %s: warning: %s\n", sc->name, warning);
   ts_free(sc);
   if (r == 0)
     return CLI_OK;

@@ -6,7 +6,7 @@
 #include "ts_model.h"
 
 #define ROW(off, csv, cu, scale, unit, chart, speed, color, peak, gear, text) \
-  { off, csv, cu, scale, unit, chart, speed, color, peak, gear, text },
+  { off, csv, cu, scale, unit, chart, speed, color, peak, gear, 0, text },
 #define TS_ROW_STATE(m, csv, cu, scale, unit, chart, speed, color, peak, text) \
   ROW(offsetof(ts_sample, s.m), csv, cu, scale, unit, chart, speed, color, peak, -1, text)
 #define TS_ROW_VALUE(m, csv, cu, scale, unit, chart, speed, color, peak, text) \
@@ -18,6 +18,11 @@
   ROW(offsetof(ts_sample, m[0]), csv, cu, scale, unit, chart, speed, PICK0 colors, peak, 0, text) \
   ROW(offsetof(ts_sample, m[1]), csv, cu, scale, unit, chart, speed, PICK1 colors, peak, 1, text) \
   ROW(offsetof(ts_sample, m[2]), csv, cu, scale, unit, chart, speed, PICK2 colors, peak, 2, text)
+#define TS_ROW_MAIN(m, csv, cu, scale, unit, chart, speed, colors, peak, text)                    \
+  ROW(offsetof(ts_sample, m[1]), csv, cu, scale, unit, chart, speed, PICK1 colors, peak, 1, text) \
+  ROW(offsetof(ts_sample, m[2]), csv, cu, scale, unit, chart, speed, PICK2 colors, peak, 2, text)
+#define TS_ROW_FLAG(m, csv, cu, scale, unit, chart, speed, color, peak, text) \
+  { offsetof(ts_sample, m), csv, cu, scale, unit, chart, speed, color, peak, -1, 1, text },
 #define TS_ROW(kind, m, ...) TS_ROW_##kind(m, __VA_ARGS__)
 
 const ts_field ts_fields[TS_FIELD_COUNT] = { TS_SAMPLE_FIELDS(TS_ROW) };

@@ -8,14 +8,16 @@
  *
  *   F(kind, member, csv, csv_unit, scale, unit, chart, speed, color, peak, text)
  *     kind      STATE: a member of ts_state (integrated), VALUE: a double, GEAR: one double per
- *               gear, nose, left, right (names get _n, _l, _r)
+ *               gear, nose, left, right (names get _n, _l, _r), MAIN: the same member, its two
+ *               main gears only (the nose has no brakes), FLAG: a double that is 0 or 1, held from
+ *               the earlier sample rather than interpolated
  *     csv       CSV column stem, or NULL: not in the CSV; the column is csv[_gear]_csv_unit
  *     csv_unit  the unit as spelled in the column name ("deg", "mps", "N")
  *     scale     SI -> the CSV and display unit (180/pi for degrees, 1 otherwise)
  *     unit      display unit after scaling
  *     chart     strip chart / plot channel stem, or NULL: not a channel
  *     speed     1: a speed, shown in knots with --units aviation
- *     color     chart line colour 0xRRGGBBAA; for a GEAR field three, (nose, left, right)
+ *     color     chart line colour 0xRRGGBBAA; for GEAR and MAIN fields three, (nose, left, right)
  *     peak      summary key of the run's peak |value| (in `unit`), or NULL
  *     text      what it is, with its sign convention
  * The order is the CSV column order; new CSV columns go at the end of the table so that the
@@ -51,22 +53,44 @@
   F(VALUE, throttle_left, NULL, "", 100.0, "%", NULL, 0, 0u, NULL, "thrust setting, left engine, of maximum")  \
   F(VALUE, throttle_right, NULL, "", 100.0, "%", NULL, 0, 0u, NULL, "thrust setting, right engine, of maximum") \
   F(GEAR, gear_u, NULL, "", 1.0, "m/s", NULL, 1, (0u, 0u, 0u), NULL, "contact-point velocity forward (body x)")          \
-  F(GEAR, gear_v, NULL, "", 1.0, "m/s", NULL, 1, (0u, 0u, 0u), NULL, "contact-point velocity to the right (body y)")
+  F(GEAR, gear_v, NULL, "", 1.0, "m/s", NULL, 1, (0u, 0u, 0u), NULL, "contact-point velocity to the right (body y)") \
+  F(MAIN, brake, "brake", "N", 1.0, "N", "brake", 0, (0u, 0xff6b6bffu, 0xffa07affu), NULL,                       \
+    "brake force transmitted, against the rolling direction")                                                     \
+  F(MAIN, brake_cmd, "brake_cmd", "N", 1.0, "N", NULL, 0, (0u, 0u, 0u), NULL,                                    \
+    "brake demand (pedal or autobrake): brake torque / rolling radius")                                           \
+  F(MAIN, slip, "slip", "ratio", 1.0, "", "slip", 0, (0u, 0xe0a0ffffu, 0xa0c0ffffu), NULL,                       \
+    "wheel slip ratio: 0 free rolling, 1 locked")                                                                 \
+  F(GEAR, use, "use", "ratio", 1.0, "", "use", 0, (0xff4fd8ffu, 0xb8f05affu, 0x7ae2a0ffu), NULL,                  \
+    "friction use: the friction-ellipse norm of the tyre force, 1 at the limit")                                  \
+  F(GEAR, flim, "flim", "N", 1.0, "N", NULL, 0, (0u, 0u, 0u), NULL, "friction limit along the tyre force's direction") \
+  F(VALUE, thrust_reverse, "thrust_rev", "N", 1.0, "N", NULL, 0, 0u, NULL, "reverse thrust of both engines, aft") \
+  F(VALUE, drag_runway, "drag_rwy", "N", 1.0, "N", NULL, 0, 0u, NULL, "contaminant drag (displacement, spray)")  \
+  F(VALUE, decel, "decel", "mps2", 1.0, "m/s^2", "decel", 0, 0xffb347ffu, NULL,                                  \
+    "deceleration along the path, -dV/dt (V the ground speed)")                                                   \
+  F(FLAG, autobrake, "autobrake", "on", 1.0, "", NULL, 0, 0u, NULL, "1 while the autobrake is engaged")          \
+  F(GEAR, mu_x, NULL, "", 1.0, "", NULL, 0, (0u, 0u, 0u), NULL, "peak braking friction coefficient")            \
+  F(GEAR, mu_y, NULL, "", 1.0, "", NULL, 0, (0u, 0u, 0u), NULL, "peak lateral friction coefficient")            \
+  F(GEAR, planing, NULL, "", 1.0, "", NULL, 0, (0u, 0u, 0u), NULL, "hydroplaning weight: 0 none, 1 fully planing")
 
 /* Gear suffixes in ts_gear_id order (nose, left, right). */
 #define TS_GEAR_LETTERS "nlr"
 
-/* One id per scalar row; a GEAR field gives three (TS_F_alpha_n, TS_F_alpha_l, TS_F_alpha_r). */
+/* One id per scalar row; a GEAR field gives three (TS_F_alpha_n, TS_F_alpha_l, TS_F_alpha_r), a
+ * MAIN field two (TS_F_brake_l, TS_F_brake_r). */
 typedef enum ts_field_id {
 #define TS_FIELD_ID_STATE(m) TS_F_##m,
 #define TS_FIELD_ID_VALUE(m) TS_F_##m,
 #define TS_FIELD_ID_GEAR(m) TS_F_##m##_n, TS_F_##m##_l, TS_F_##m##_r,
+#define TS_FIELD_ID_MAIN(m) TS_F_##m##_l, TS_F_##m##_r,
+#define TS_FIELD_ID_FLAG(m) TS_F_##m,
 #define TS_FIELD_ID(kind, m, ...) TS_FIELD_ID_##kind(m)
   TS_SAMPLE_FIELDS(TS_FIELD_ID)
 #undef TS_FIELD_ID
 #undef TS_FIELD_ID_STATE
 #undef TS_FIELD_ID_VALUE
 #undef TS_FIELD_ID_GEAR
+#undef TS_FIELD_ID_MAIN
+#undef TS_FIELD_ID_FLAG
   TS_FIELD_COUNT
 } ts_field_id;
 
@@ -80,7 +104,8 @@ typedef struct ts_field {
   int speed;
   unsigned color;
   const char *peak;          /* summary key, NULL when none; the three rows of a GEAR field share it */
-  int gear;                  /* 0, 1, 2 on GEAR rows; -1 otherwise */
+  int gear;                  /* 0, 1, 2 on GEAR and MAIN rows; -1 otherwise */
+  int held;                  /* a FLAG: held from the earlier sample, not interpolated */
   const char *text;
 } ts_field;
 

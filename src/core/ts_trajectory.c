@@ -78,6 +78,8 @@ void ts_trajectory_at(const ts_trajectory *tr, double t, ts_sample *out)
   const double w = (t - a->s.t) / (b->s.t - a->s.t);
   *out = *a;
   for (int f = 0; f < TS_FIELD_COUNT; f++) {
+    if (ts_fields[f].held)
+      continue; /* a flag keeps the earlier sample's value */
     double *v = (double *)((char *)out + ts_fields[f].offset);
     *v = lerp(TS_FIELD_VALUE(a, f), TS_FIELD_VALUE(b, f), w);
   }

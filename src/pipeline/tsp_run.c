@@ -129,9 +129,13 @@ static int simulate_into(const tsc_scenario *sc, const tsp_run_options *o, char 
     return -1;
   remove_earlier_outputs(dir, sc->name);
   const tsp_sim_files files = { csv, sum };
-  const int r = tsp_simulate(sc, &files, tr, st, o->render.interrupted, o->render.user, err, cap);
+  ts_stats own;
+  const int r = tsp_simulate(sc, &files, tr, st ? st : &own, o->render.interrupted, o->render.user, err, cap);
   if (r != 0)
     remove_earlier_results(dir);
+  char warning[512];
+  if (r == 0 && o->warn && tso_summary_warning(st ? st : &own, warning, sizeof warning))
+    o->warn(o->render.user, sc->name, warning);
   return r;
 }
 

@@ -29,6 +29,8 @@ typedef struct tsp_run_options {
   int crf;                    /* -1: the codec's default */
   const char *preset;         /* x264 preset, NULL = veryfast */
   tsp_render_options render;  /* backend, msaa, threads, callbacks: zero = defaults */
+  /* told of what a run's summary warns about (linear tyres past the friction bound); may be NULL */
+  void (*warn)(void *user, const char *scenario, const char *warning);
 } tsp_run_options;
 
 tsp_run_options tsp_run_defaults(void);

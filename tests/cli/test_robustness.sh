@@ -64,8 +64,9 @@ if [ "$(id -u)" -eq 0 ] && command -v strace >/dev/null && command -v setpriv >/
     >"$tmp/out" 2>"$tmp/err" &
   job=$!
   for i in $(seq 1 100); do [ "$(grep -c "cannot start a process" "$tmp/err" 2>/dev/null)" -ge 2 ] && break; sleep 0.1; done
+  sleep 1   # the child is on its way to the FIFO
   pkill -INT -f "run $tmp/nproc/a.ini" 2>/dev/null
-  sleep 0.3
+  sleep 0.5
   timeout 10 cat "$tmp/nproc/out/nproc_a/trajectory.csv" >/dev/null  # lets the child see its SIGTERM and stop
   wait "$job"
   [ "$(grep -c "cannot start a process" "$tmp/err")" -eq 2 ]; check "-j 3 under RLIMIT_NPROC: the two failed forks reported" $?
@@ -75,7 +76,10 @@ if [ "$(id -u)" -eq 0 ] && command -v strace >/dev/null && command -v setpriv >/
   for target in $(sed -n 's/.*kill(\(-\{0,1\}[0-9][0-9]*\), SIG.*/\1/p' "$tmp/strace"); do
     echo "$children" | grep -qx -- "$target" || { bad=$((bad + 1)); echo "  kill($target) is not a child of taxisim"; }
   done
-  [ "$bad" -eq 0 ] && [ "$(grep -c " kill(" "$tmp/strace")" -ge 1 ]; check "-j interrupt: kill() only on the live child" $?
+  [ "$bad" -eq 0 ] && [ "$(grep -c " kill(" "$tmp/strace")" -ge 1 ]
+  r=$?
+  [ $r -eq 0 ] || { echo "  strace kill/clone lines:"; grep -E "kill\(|clone\(" "$tmp/strace" | head -10 | sed 's/^/    /'; sed 's/^/    stderr: /' "$tmp/err"; }
+  check "-j interrupt: kill() only on the live child" $r
 fi
 
 # ---- two scenarios with one name: refused before anything is written ----------------------------

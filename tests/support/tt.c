@@ -8,6 +8,7 @@
 
 #include "tsc_aircraft.h"
 #include "tsc_outline.h"
+#include "tsc_scenario.h"
 
 #ifndef TT_SOURCE_DIR
 #error "TT_SOURCE_DIR must name the source tree"
@@ -51,6 +52,15 @@ void tt_a319(ts_model *m, double mass, double cg_pct)
   m->duration = 10.0;
   if (ts_model_derive(m) != 0)
     fail_msg("model derive failed");
+}
+
+void tt_scenario_model(const char *rel, ts_model *m)
+{
+  static tsc_scenario sc;
+  tsc_error err;
+  if (tsc_scenario_load(tt_source(rel), NULL, &sc, &err) != 0)
+    fail_msg("%s", err.msg);
+  *m = sc.model;
 }
 
 void tt_outline(ts_outline *o)

@@ -25,6 +25,10 @@ const char *tt_source(const char *rel);
 /* A319 model at mass [kg], CG [% MAC], clean, sea-level ISA, derived and ready to simulate. */
 void tt_a319(ts_model *m, double mass, double cg_pct);
 
+/* The model of a shipped scenario (e.g. "scenarios/rto_wet.ini"), read by the scenario layer for
+ * tests of the layers below it. */
+void tt_scenario_model(const char *rel, ts_model *m);
+
 /* The A319 silhouette from the source tree's outline file. */
 #include "ts_outline.h"
 void tt_outline(ts_outline *o);
