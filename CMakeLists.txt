@@ -71,7 +71,8 @@ add_library(ts_core STATIC
   src/core/ts_outline.c
   src/core/ts_fields.c
   src/core/ts_camera.c
-  src/core/ts_alloc.c)
+  src/core/ts_alloc.c
+  src/core/ts_utf8.c)
 target_include_directories(ts_core PUBLIC src/core)
 target_link_libraries(ts_core PUBLIC PkgConfig::GSL m)
 taxisim_target_defaults(ts_core)

@@ -39,27 +39,41 @@
 enum { W = 320, H = 180 };
 #define MAX_DIFF_FRACTION 0.0005
 
+typedef void (*mutator)(tsc_scenario *sc);
+
 typedef struct golden_case {
   const char *scenario;
   ts_camera_mode camera;
   double t;
   const char *tag;
   int charts;      /* 1: strip charts of vx, r and delta */
+  mutator mutate;  /* NULL, or a change to the scenario */
 } golden_case;
 
+/* a caption in three scripts and with symbols: Latin with diacritics, Greek, Cyrillic, degree, arrow */
+static void utf8_caption(tsc_scenario *s)
+{
+  s->ncaptions = 1;
+  s->caption_t[0] = 2.0;
+  snprintf(s->caption_text[0], sizeof s->caption_text[0], "%s",
+           "D\xc3\xa9port lat\xc3\xa9ral: \xce\xb4 = 10\xc2\xb0 \xe2\x86\x92 \xd1\x81\xd0\xbc\xd1\x8f\xd0\xbd\xd0\xb0 \xd0\xbd\xd0\xb0 "
+           "\xd0\xbb\xd0\xb5\xd0\xbd\xd1\x82\xd0\xb0\xd1\x82\xd0\xb0");
+}
+
 static const golden_case cases[] = {
-  { "lane_change_heavy_fwd", TS_CAMERA_FOLLOW, 0.0, "follow_t00", 0 },
-  { "lane_change_heavy_fwd", TS_CAMERA_FOLLOW, 7.0, "follow_t07", 0 },
-  { "lane_change_heavy_fwd", TS_CAMERA_FOLLOW, 14.0, "follow_t14", 0 },
-  { "lane_change_heavy_fwd", TS_CAMERA_FOLLOW_NORTH, 7.0, "follow_north_t07", 0 },
-  { "lane_change_heavy_fwd", TS_CAMERA_OVERVIEW, 20.0, "overview_t20", 0 },
-  { "lane_change_heavy_fwd", TS_CAMERA_FOLLOW, 10.0, "caption_t10", 0 },
-  { "lane_change_heavy_fwd", TS_CAMERA_FOLLOW, 12.0, "charts_t12", 1 },
-  { "lane_change_light_fwd", TS_CAMERA_FOLLOW, 7.0, "follow_t07", 0 },
-  { "lane_change_light_rwd", TS_CAMERA_FOLLOW, 7.0, "follow_t07", 0 },
-  { "lane_change_heavy_rwd", TS_CAMERA_FOLLOW, 7.0, "follow_t07", 0 },
-  { "takeoff_validation", TS_CAMERA_FOLLOW, 15.0, "follow_t15", 0 },
-  { "takeoff_validation", TS_CAMERA_OVERVIEW, 30.0, "overview_t30", 0 },
+  { "lane_change_heavy_fwd", TS_CAMERA_FOLLOW, 0.0, "follow_t00", 0, NULL },
+  { "lane_change_heavy_fwd", TS_CAMERA_FOLLOW, 7.0, "follow_t07", 0, NULL },
+  { "lane_change_heavy_fwd", TS_CAMERA_FOLLOW, 14.0, "follow_t14", 0, NULL },
+  { "lane_change_heavy_fwd", TS_CAMERA_FOLLOW_NORTH, 7.0, "follow_north_t07", 0, NULL },
+  { "lane_change_heavy_fwd", TS_CAMERA_OVERVIEW, 20.0, "overview_t20", 0, NULL },
+  { "lane_change_heavy_fwd", TS_CAMERA_FOLLOW, 10.0, "caption_t10", 0, NULL },
+  { "lane_change_heavy_fwd", TS_CAMERA_FOLLOW, 12.0, "charts_t12", 1, NULL },
+  { "lane_change_light_fwd", TS_CAMERA_FOLLOW, 7.0, "follow_t07", 0, NULL },
+  { "lane_change_light_rwd", TS_CAMERA_FOLLOW, 7.0, "follow_t07", 0, NULL },
+  { "lane_change_heavy_rwd", TS_CAMERA_FOLLOW, 7.0, "follow_t07", 0, NULL },
+  { "takeoff_validation", TS_CAMERA_FOLLOW, 15.0, "follow_t15", 0, NULL },
+  { "takeoff_validation", TS_CAMERA_OVERVIEW, 30.0, "overview_t30", 0, NULL },
+  { "lane_change_heavy_fwd", TS_CAMERA_FOLLOW, 3.0, "caption_utf8_t03", 0, utf8_caption },
 };
 
 static int updating(void) { return getenv("TAXISIM_UPDATE_GOLDENS") && strcmp(getenv("TAXISIM_UPDATE_GOLDENS"), "1") == 0; }
@@ -77,7 +91,6 @@ static void mkdirs(const char *path)
   mkdir(buf, 0755);
 }
 
-typedef void (*mutator)(tsc_scenario *sc);
 static tsc_scenario sc;   /* the scenario of the last render_case */
 static tsv_camera last_cam;
 static ts_sample last_sample;
@@ -140,7 +153,7 @@ static const char *render_case_with(const golden_case *c, tsr_backend backend, u
 
 static const char *render_case(const golden_case *c, tsr_backend backend, uint8_t *rgba)
 {
-  return render_case_with(c, backend, rgba, NULL);
+  return render_case_with(c, backend, rgba, c->mutate);
 }
 
 /* Compares a bottom-up frame with a top-down reference as `taxisim diff` does; fills diff_img
@@ -167,6 +180,23 @@ static uint8_t *golden(const golden_case *c)
   return ref;
 }
 
+/* 1 when the PNG at path holds exactly this bottom-up frame */
+static int same_pixels(const char *path, const uint8_t *frame)
+{
+  uint8_t *ref;
+  int w, h, same = 0;
+  char err[600];
+  if (access(path, R_OK) != 0 || tso_png_read(path, &ref, &w, &h, err, sizeof err) != 0)
+    return 0;
+  if (w == W && h == H) {
+    same = 1;
+    for (int y = 0; y < H && same; y++)
+      same = memcmp(ref + (size_t)y * W * 4, frame + (size_t)(H - 1 - y) * W * 4, (size_t)W * 4) == 0;
+  }
+  free(ref);
+  return same;
+}
+
 static void golden_frames(void **st)
 {
   (void)st;
@@ -182,6 +212,10 @@ static void golden_frames(void **st)
     if (updating()) {
       mkdirs(dir);
       snprintf(path, sizeof path, "%s/%s.png", dir, c->tag);
+      if (same_pixels(path, frame)) { /* rewriting it would only churn its bytes (another deflate) */
+        printf("  kept  %s (same pixels)\n", path);
+        continue;
+      }
       if (tso_png_write(path, frame, W, H, 9, NULL, 0, err, sizeof err) != 0)
         fail_msg("%s", err);
       printf("  wrote %s\n", path);

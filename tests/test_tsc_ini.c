@@ -82,6 +82,17 @@ static void binary_garbage(void **st)
   tsc_ini_free(&ini);
 }
 
+/* a scenario saved as Latin-1 would draw its caption garbled: refused, naming the line and column */
+static void text_must_be_utf8(void **st)
+{
+  (void)st;
+  rejects("[scenario]\nname = x\ncaption = caf\xe9\n", "t.ini:3: byte 0xE9 (column 14) is not UTF-8; save the file as UTF-8");
+  tsc_ini ini;
+  tsc_error err;
+  assert_int_equal(load("\xef\xbb\xbf[scenario]\ncaption = \xce\xb4 10\xc2\xb0 \xe2\x86\x92 ok\n", &ini, &err), 0);
+  tsc_ini_free(&ini);
+}
+
 static void missing_file(void **st)
 {
   (void)st;
@@ -165,6 +176,7 @@ int main(void)
     cmocka_unit_test(continuation_lines_join),
     cmocka_unit_test(bad_files),
     cmocka_unit_test(binary_garbage),
+    cmocka_unit_test(text_must_be_utf8),
     cmocka_unit_test(missing_file),
     cmocka_unit_test(schema_names_the_allowed_keys),
     cmocka_unit_test(numbers_with_ranges),

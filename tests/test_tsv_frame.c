@@ -104,7 +104,7 @@ static void captions_show_for_their_window(void **st)
 {
   (void)st;
   static const double ct[2] = { 2.0, 9.0 };
-  static const char cx[2][64] = { "first", "second" };
+  static const char cx[2][TSV_TEXT_BYTES] = { "first", "second" };
   tsv_view v = { 0 };
   v.ncaptions = 2;
   v.caption_t = ct;

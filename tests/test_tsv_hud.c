@@ -49,8 +49,32 @@ static void hud_shows_values_with_units(void **st)
   tsv_scene_free(&sc);
 }
 
+/* a caption wider than the frame ends with an ellipsis inside the frame; one that fits is whole */
+static void caption_fits_the_frame(void **st)
+{
+  (void)st;
+  tsv_scene sc;
+  tsv_scene_init(&sc);
+  sc.cam = (tsv_camera){ 0, 0, 0, 0.1, 640, 360 };
+  const char *fits = "\xce\xb4 10\xc2\xb0 \xe2\x86\x92 ok";
+  tsv_hud_caption(&sc, fits, 0);
+  assert_true(has_text(&sc, fits));
+  tsv_scene_clear_frame(&sc);
+  sc.cam.w = 320; /* a 63-character caption, the longest a scenario may give, is wider than 320 px */
+  sc.cam.h = 180;
+  const char *wide = "Lane change, heavy, forward CG: \xce\xb4 10\xc2\xb0 \xe2\x86\x92 r 9.7\xc2\xb0/s at 12 m/s";
+  tsv_hud_caption(&sc, wide, 0);
+  assert_int_equal(sc.ntexts, 1);
+  const tsv_text *t = &sc.texts[0];
+  const size_t n = strlen(t->s);
+  assert_string_equal(t->s + n - 3, "\xe2\x80\xa6");
+  assert_true(strncmp(t->s, wide, n - 3) == 0);
+  assert_true(tsv_text_width_of(t->s, t->size) <= 320);
+  tsv_scene_free(&sc);
+}
+
 int main(void)
 {
-  const struct CMUnitTest tests[] = { cmocka_unit_test(hud_shows_values_with_units) };
+  const struct CMUnitTest tests[] = { cmocka_unit_test(hud_shows_values_with_units), cmocka_unit_test(caption_fits_the_frame) };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -72,6 +72,36 @@ static void text_items(void **st)
   tsv_scene_free(&sc);
 }
 
+/* captions are UTF-8: measured and cut by characters, never inside one, with an ellipsis to say so */
+static void text_is_measured_and_cut_by_characters(void **st)
+{
+  (void)st;
+  const char *greek = "\xce\xb4 = 10\xc2\xb0 \xe2\x86\x92 ok"; /* "δ = 10° → ok": 12 characters, 16 bytes */
+  assert_near(tsv_text_width_of(greek, 10), tsv_text_width(12, 10), 1e-12);
+  char buf[TSV_TEXT_BYTES];
+  assert_string_equal(tsv_text_fit(buf, sizeof buf, greek, 12), greek);
+  assert_string_equal(tsv_text_fit(buf, sizeof buf, greek, 8), "\xce\xb4 = 10\xc2\xb0\xe2\x80\xa6");
+  assert_string_equal(tsv_text_fit(buf, sizeof buf, greek, 1), "\xe2\x80\xa6");
+  assert_string_equal(tsv_text_fit(buf, sizeof buf, greek, 0), "");
+  /* a buffer too small for the next character stops before it, still whole */
+  char small[5];
+  tsv_text_fit(small, sizeof small, greek, 100);
+  assert_string_equal(small, "\xce\xb4 =");
+  /* a formatted text longer than its storage is cut at a character, with an ellipsis */
+  tsv_scene sc;
+  tsv_scene_init(&sc);
+  char longs[400] = "";
+  for (int i = 0; i < 150; i++)
+    strcat(longs, "\xce\xb1"); /* 150 alphas, 300 bytes */
+  const tsv_text *t = tsv_text_add(&sc, TSV_SCREEN, 0, 0, 10, TSV_LEFT, 0xffffffffu, "%s", longs);
+  assert_true(strlen(t->s) < TSV_TEXT_BYTES);
+  const size_t n = strlen(t->s);
+  assert_string_equal(t->s + n - 3, "\xe2\x80\xa6");
+  for (size_t i = 0; i + 3 < n; i += 2)
+    assert_memory_equal(t->s + i, "\xce\xb1", 2);
+  tsv_scene_free(&sc);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -79,6 +109,7 @@ int main(void)
     cmocka_unit_test(convex_fill_is_a_fan),
     cmocka_unit_test(arc_runs_between_its_bearings),
     cmocka_unit_test(text_items),
+    cmocka_unit_test(text_is_measured_and_cut_by_characters),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

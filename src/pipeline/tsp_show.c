@@ -12,21 +12,23 @@ tsp_show tsp_show_one(const tsc_scenario *sc, const ts_trajectory *tr, const ts_
 }
 
 /* The title card: the scenario's set-up. */
-static int title_lines(const tsc_scenario *sc, char (*l)[96])
+static int title_lines(const tsc_scenario *sc, char (*l)[TSV_TEXT_BYTES])
 {
   const ts_model *m = &sc->model;
   int n = 0;
-  snprintf(l[n++], 96, "%.60s", sc->name);
-  if (sc->description[0])
-    snprintf(l[n++], 96, "%.90s", sc->description);
-  snprintf(l[n++], 96, "%.50s, %.40s", sc->aircraft.name, sc->aircraft.engine);
-  snprintf(l[n++], 96, "mass %.0f kg   CG %.1f %% MAC   flaps %s", m->mass, 100 * m->cg,
+  tsv_text_fit(l[n++], TSV_TEXT_BYTES, sc->name, 60);
+  if (sc->description[0]) /* the card cuts it further to its width, with an ellipsis */
+    tsv_text_fit(l[n++], TSV_TEXT_BYTES, sc->description, 120);
+  char craft[TSV_TEXT_BYTES], engine[TSV_TEXT_BYTES]; /* cut by characters: these are UTF-8 */
+  snprintf(l[n++], TSV_TEXT_BYTES, "%s, %s", tsv_text_fit(craft, sizeof craft, sc->aircraft.name, 50),
+           tsv_text_fit(engine, sizeof engine, sc->aircraft.engine, 40));
+  snprintf(l[n++], TSV_TEXT_BYTES, "mass %.0f kg   CG %.1f %% MAC   flaps %s", m->mass, 100 * m->cg,
            m->flaps == TS_FLAPS_CONF1F ? "1+F" : "clean");
   const ts_schedule *tl = &m->ctl.throttle_left, *trr = &m->ctl.throttle_right;
   if (tl->n == 1 && trr->n == 1)
-    snprintf(l[n++], 96, "thrust %.1f %% left, %.1f %% right (of maximum)", 100 * tl->v[0], 100 * trr->v[0]);
+    snprintf(l[n++], TSV_TEXT_BYTES, "thrust %.1f %% left, %.1f %% right (of maximum)", 100 * tl->v[0], 100 * trr->v[0]);
   else
-    snprintf(l[n++], 96, "thrust: a schedule (%d and %d points)", tl->n, trr->n);
+    snprintf(l[n++], TSV_TEXT_BYTES, "thrust: a schedule (%d and %d points)", tl->n, trr->n);
   char steer[96] = "steering (s:deg)";
   for (int i = 0; i < m->ctl.steering.n; i++) {
     char pt[32];
@@ -37,26 +39,26 @@ static int title_lines(const tsc_scenario *sc, char (*l)[96])
     }
     strcat(steer, pt);
   }
-  snprintf(l[n++], 96, "%s", steer);
-  snprintf(l[n++], 96, "from %.1f m/s, %g s", m->initial.vx, m->duration);
+  snprintf(l[n++], TSV_TEXT_BYTES, "%s", steer);
+  snprintf(l[n++], TSV_TEXT_BYTES, "from %.1f m/s, %g s", m->initial.vx, m->duration);
   return n;
 }
 
 /* The end card: the run's key figures. */
-static int end_lines(const ts_stats *st, char (*l)[96])
+static int end_lines(const ts_stats *st, char (*l)[TSV_TEXT_BYTES])
 {
   const double d = 180.0 / TS_PI;
   const ts_state *s = &st->last.s;
   int n = 0;
-  snprintf(l[n++], 96, "summary");
-  snprintf(l[n++], 96, "peak yaw rate %.2f deg/s   peak |Vy| %.3f m/s", st->peak[TS_F_r] * d, st->peak[TS_F_vy]);
-  snprintf(l[n++], 96, "peak heading change %.1f deg", st->peak[TS_F_psi] * d);
-  snprintf(l[n++], 96, "slip peaks: nose %.1f, left %.1f, right %.1f deg", st->peak[TS_F_alpha_n] * d,
+  snprintf(l[n++], TSV_TEXT_BYTES, "summary");
+  snprintf(l[n++], TSV_TEXT_BYTES, "peak yaw rate %.2f deg/s   peak |Vy| %.3f m/s", st->peak[TS_F_r] * d, st->peak[TS_F_vy]);
+  snprintf(l[n++], TSV_TEXT_BYTES, "peak heading change %.1f deg", st->peak[TS_F_psi] * d);
+  snprintf(l[n++], TSV_TEXT_BYTES, "slip peaks: nose %.1f, left %.1f, right %.1f deg", st->peak[TS_F_alpha_n] * d,
            st->peak[TS_F_alpha_l] * d, st->peak[TS_F_alpha_r] * d);
-  snprintf(l[n++], 96, "at %.1f s: x %.1f m, y %.1f m, heading %.1f deg, Vx %.2f m/s", s->t, s->x, s->y, s->psi * d,
+  snprintf(l[n++], TSV_TEXT_BYTES, "at %.1f s: x %.1f m, y %.1f m, heading %.1f deg, Vx %.2f m/s", s->t, s->x, s->y, s->psi * d,
            s->vx);
   if (st->t_stop >= 0)
-    snprintf(l[n++], 96, "came to rest at %.1f s", st->t_stop);
+    snprintf(l[n++], TSV_TEXT_BYTES, "came to rest at %.1f s", st->t_stop);
   return n;
 }
 
@@ -105,22 +107,24 @@ void tsp_view_of(tsp_view *pv, const tsp_show *show)
     v->compare_name = pv->name;
     if (title_s > 0) {
       int n = 0;
-      snprintf(pv->title[n++], 96, "compare: %d cases", show->ncases);
-      for (int j = 0; j < show->ncases && n < 8; j++)
-        snprintf(pv->title[n++], 96, "%.40s: %.0f kg, CG %.1f %% MAC", pv->name[j], pv->model[j]->mass,
-                 100 * pv->model[j]->cg);
+      snprintf(pv->title[n++], TSV_TEXT_BYTES, "compare: %d cases", show->ncases);
+      for (int j = 0; j < show->ncases && n < 8; j++) {
+        char name[TSV_TEXT_BYTES];
+        snprintf(pv->title[n++], TSV_TEXT_BYTES, "%s: %.0f kg, CG %.1f %% MAC",
+                 tsv_text_fit(name, sizeof name, pv->name[j], 40), pv->model[j]->mass, 100 * pv->model[j]->cg);
+      }
       v->ntitle = n;
     }
   } else if (title_s > 0) {
     v->ntitle = title_lines(sc, pv->title);
   }
   if (v->ntitle > 0) {
-    v->title_lines = (const char (*)[96])pv->title;
+    v->title_lines = (const char (*)[TSV_TEXT_BYTES])pv->title;
     v->title_until = show->timeline.start + title_s * speed; /* video seconds -> simulated */
   }
   if (look->end_card_s > 0 && show->ncases == 1 && show->cases[0].stats) {
     v->nend = end_lines(show->cases[0].stats, pv->ending);
-    v->end_lines = (const char (*)[96])pv->ending;
+    v->end_lines = (const char (*)[TSV_TEXT_BYTES])pv->ending;
     v->end_from = show->timeline.end - look->end_card_s * speed;
   }
 }

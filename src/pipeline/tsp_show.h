@@ -46,7 +46,7 @@ typedef struct tsp_view {
   const ts_model *model[TSP_MAX_CASES];
   const ts_outline *outline[TSP_MAX_CASES];
   const char *name[TSP_MAX_CASES];
-  char title[8][96], ending[8][96];
+  char title[8][TSV_TEXT_BYTES], ending[8][TSV_TEXT_BYTES];
 } tsp_view;
 
 /* Fills v for `show` at the first case's frame size. v must stay put while in use (the view

@@ -9,6 +9,7 @@
 #include "ts_alloc.h"
 #include "tsr_font.h"
 #include "tsv_hud.h"
+#include "ts_utf8.h"
 
 extern const char tsr_shader_scene_vert[];
 extern const char tsr_shader_solid_frag[];
@@ -139,7 +140,7 @@ static int make_fonts(tsr_renderer *r, char *err, size_t cap)
   const int px[2] = { r->opt.text_px > 0 ? r->opt.text_px : (int)tsv_hud_text_px(r->opt.height), BIG_PX };
   gl->GenTextures(2, r->tex);
   for (int i = 0; i < 2; i++) {
-    if (tsr_font_load(&r->font[i], FONT_FAMILY, px[i], err, cap) != 0)
+    if (tsr_font_load(&r->font[i], FONT_FAMILY, px[i], i == 0 ? TSR_COVER_TEXT : TSR_COVER_LATIN, err, cap) != 0)
       return -1;
     gl->BindTexture(GL_TEXTURE_2D, r->tex[i]);
     gl->PixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -274,15 +275,15 @@ static void layout_text(tsr_renderer *r, const tsv_scene *sc, const tsv_text *t)
   }
   const double k = size_px / f->px;
   double width = 0.0;
-  for (const unsigned char *p = (const unsigned char *)t->s; *p; p++)
-    width += f->g[*p].advance * k;
+  for (const char *p = t->s; *p;)
+    width += tsr_font_glyph(f, ts_utf8_next(&p, NULL))->advance * k;
   double pen = t->align == TSV_CENTER ? -0.5 * width : t->align == TSV_RIGHT ? -width : 0.0;
   /* the baseline runs along the text's right-hand direction: screen (cos rot, -sin rot) */
   const double ux = cos(rot), uy = -sin(rot), vx = sin(rot), vy = cos(rot);
   const uint8_t rgba[4] = { (uint8_t)(t->color >> 24), (uint8_t)(t->color >> 16), (uint8_t)(t->color >> 8),
                             (uint8_t)t->color };
-  for (const unsigned char *p = (const unsigned char *)t->s; *p; p++) {
-    const tsr_glyph *g = &f->g[*p];
+  for (const char *p = t->s; *p;) {
+    const tsr_glyph *g = tsr_font_glyph(f, ts_utf8_next(&p, NULL));
     if (g->w > 0 && g->h > 0) {
       const double x0 = pen + g->left * k, x1 = x0 + g->w * k;
       const double y1 = g->top * k, y0 = y1 - g->h * k;

@@ -9,6 +9,7 @@
 #include <ini.h>
 
 #include "ts_alloc.h"
+#include "ts_utf8.h"
 
 typedef struct reader {
   const char *buf;
@@ -199,6 +200,16 @@ int tsc_ini_parse(tsc_ini *ini, const char *path, const char *buf, size_t len, t
     for (const char *p = buf; p < nul; p++)
       line += *p == '\n';
     return tsc_fail(err, "%s:%d: NUL byte: this is a binary file, not an INI text file", path, line);
+  }
+  const long bad_at = ts_utf8_invalid_at(buf, len);
+  if (bad_at >= 0) { /* captions and descriptions are drawn as UTF-8: a Latin-1 file would come out garbled */
+    int line = 1, col = 1;
+    for (long i = 0; i < bad_at; i++) {
+      col = buf[i] == '\n' ? 1 : col + 1;
+      line += buf[i] == '\n';
+    }
+    return tsc_fail(err, "%s:%d: byte 0x%02X (column %d) is not UTF-8; save the file as UTF-8", path, line,
+                    (unsigned char)buf[bad_at], col);
   }
   reader rd = { .buf = buf, .len = len, .ini = ini };
   int bad = ini_parse_stream(read_line, &rd, on_value, &rd);

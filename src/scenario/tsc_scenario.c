@@ -6,6 +6,7 @@
 
 #include "ts_runway.h"
 #include "ts_sim.h"
+#include "ts_utf8.h"
 #include "tsc_assets.h"
 #include "tsc_ini.h"
 #include "tsc_outline.h"
@@ -47,8 +48,9 @@ static int read_captions(tsc_ini *ini, tsc_scenario *sc, tsc_error *err)
     if (tsc_parse_number(e->key, &t, why, sizeof why) != 0 || t < 0 || t > sc->model.duration)
       return tsc_ini_fail(ini, e, err, "a caption's key is its time: a number of seconds from 0 to %g (the duration)",
                           sc->model.duration);
-    if (strlen(e->value) >= sizeof sc->caption_text[0])
-      return tsc_ini_fail(ini, e, err, "a caption is at most %zu characters", sizeof sc->caption_text[0] - 1);
+    if (ts_utf8_chars(e->value) > TSC_CAPTION_CHARS || strlen(e->value) >= sizeof sc->caption_text[0])
+      return tsc_ini_fail(ini, e, err, "a caption is at most %d characters (it has %zu)", TSC_CAPTION_CHARS,
+                          ts_utf8_chars(e->value));
     if (sc->ncaptions == TSC_MAX_CAPTIONS)
       return tsc_ini_fail(ini, e, err, "more than %d captions", TSC_MAX_CAPTIONS);
     if (sc->ncaptions > 0 && !(t > sc->caption_t[sc->ncaptions - 1]))
@@ -86,7 +88,9 @@ static int read_name(tsc_ini *ini, tsc_scenario *sc, tsc_error *err)
   size_t n = strlen(e->value);
   if (n == 0 || n >= sizeof sc->name || e->value[0] == '.'
       || strspn(e->value, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") != n)
-    return tsc_ini_fail(ini, e, err, "a name is 1 to %zu letters, digits, '_', '-' or '.', not starting with '.'",
+    return tsc_ini_fail(ini, e, err,
+                        "a name is 1 to %zu ASCII letters, digits, '_', '-' or '.', not starting with '.' (it names "
+                        "the output folder; description and captions take any UTF-8 text)",
                         sizeof sc->name - 1);
   strcpy(sc->name, e->value);
   sc->name_line = e->line;

@@ -15,6 +15,8 @@
 #define TSC_MAX_SAMPLES 1000000L              /* the trajectory of a run is held in memory: 240 MB */
 #define TSC_MAX_CAPTIONS 64
 #define TSC_CAPTION_SECONDS 3.0               /* [s] of simulated time a caption stays up */
+#define TSC_CAPTION_CHARS 63                  /* characters of a caption */
+#define TSC_CAPTION_BYTES 256                 /* its UTF-8 storage (the scene's TSV_TEXT_BYTES) */
 
 typedef struct tsc_scenario {
   char name[64];              /* [scenario] name: letters, digits, '_', '-', '.' */
@@ -29,7 +31,7 @@ typedef struct tsc_scenario {
   tsc_render render;
   int ncaptions;              /* [captions] "t = text": shown from t for TSC_CAPTION_SECONDS */
   double caption_t[TSC_MAX_CAPTIONS];              /* [s], increasing */
-  char caption_text[TSC_MAX_CAPTIONS][64];
+  char caption_text[TSC_MAX_CAPTIONS][TSC_CAPTION_BYTES]; /* UTF-8, at most TSC_CAPTION_CHARS characters */
   int has_location;           /* [location] given: where the sim's origin is on the Earth */
   double latitude, longitude; /* [deg] of the sim's origin (X = Y = 0) */
   double location_heading;    /* [rad] true bearing of the sim's X axis (a runway's direction) */

@@ -125,7 +125,7 @@ void tsv_gear_vectors_draw(tsv_scene *sc, tsv_layer *l, const ts_model *m, const
     const double side = sin(mid - sc->cam.up) >= 0 ? 1.0 : -1.0;
     const double deg = s->alpha[g] * 180.0 / TS_PI;
     tsv_text_add(sc, TSV_SCREEN, px + side * 4.0, py - 0.35 * label_px, label_px, side > 0 ? TSV_LEFT : TSV_RIGHT,
-                 TSV_COLOR_SLIP, "%+.1f\xb0", fabs(deg) < 0.05 ? 0.0 : deg);
+                 TSV_COLOR_SLIP, "%+.1f\xc2\xb0", fabs(deg) < 0.05 ? 0.0 : deg);
   }
 }
 

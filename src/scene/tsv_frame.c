@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "tsv_hud.h"
+#include "ts_utf8.h"
 
 static const tsv_rgba compare_colors[TSV_CHART_CASES] = { 0x3d8bffffu, 0xff8c1affu, 0x3ddc84ffu,
                                                            0xe05cffffu, 0xffd83dffu, 0x2ee6e6ffu };
@@ -146,11 +147,15 @@ static int build_compare(tsv_frames *f, double t, tsv_scene *sc, double fs)
   for (int j = 0; j < v->ncompare; j++) {
     ts_sample s;
     ts_trajectory_at(v->compare_traj[j], t, &s);
-    snprintf(line[j], sizeof line[j], "%-22.22s %6.0f kg CG %4.1f %%  Vx %5.2f  r %+6.2f  psi %+6.1f",
-             v->compare_name[j], v->compare_model[j]->mass, 100 * v->compare_model[j]->cg, s.s.vx,
+    char name[TSV_TEXT_BYTES];
+    tsv_text_fit(name, sizeof name, v->compare_name[j], 22);
+    for (size_t k = ts_utf8_chars(name); k < 22 && strlen(name) + 1 < sizeof name; k++)
+      strcat(name, " "); /* pad by characters, not bytes */
+    snprintf(line[j], sizeof line[j], "%s %6.0f kg CG %4.1f %%  Vx %5.2f  r %+6.2f  psi %+6.1f",
+             name, v->compare_model[j]->mass, 100 * v->compare_model[j]->cg, s.s.vx,
              fabs(s.s.r) < 5e-5 ? 0.0 : s.s.r * 180 / TS_PI, s.s.psi * 180 / TS_PI);
-    if (strlen(line[j]) > wmax)
-      wmax = strlen(line[j]);
+    if (ts_utf8_chars(line[j]) > wmax)
+      wmax = ts_utf8_chars(line[j]);
   }
   const double w = tsv_text_width(wmax, fs) + 3.0 * fs, h = (v->ncompare + 1) * lh + 2 * pad;
   const double top = v->height - pad;

@@ -34,13 +34,13 @@ typedef struct tsv_view {
   const char *const *compare_name;
   int ncaptions;              /* captions: caption_text[i] shown for caption_seconds from caption_t[i] */
   const double *caption_t;    /* [s] simulated time, increasing */
-  const char (*caption_text)[64];
+  const char (*caption_text)[TSV_TEXT_BYTES]; /* UTF-8 */
   double caption_seconds;     /* [s] simulated time; 0 = 3 */
   int ntitle;                 /* title card lines (the first is the heading), shown while t < title_until */
-  const char (*title_lines)[96];
+  const char (*title_lines)[TSV_TEXT_BYTES];
   double title_until;         /* [s] simulated time */
   int nend;                   /* end card lines, shown from t >= end_from */
-  const char (*end_lines)[96];
+  const char (*end_lines)[TSV_TEXT_BYTES];
   double end_from;            /* [s] simulated time */
 } tsv_view;
 

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "tsv_camera.h"
+#include "ts_utf8.h"
 
 #define DEG (180.0 / TS_PI)
 #define PANEL 0x0d1117c0u
@@ -46,15 +47,16 @@ static void telemetry(tsv_scene *sc, const tsv_hud_info *in, double fs)
   snprintf(lines[n++], 64, "thrust R %5.1f kN %4.1f %%", s->thrust_right / 1e3, 100.0 * s->throttle_right);
   snprintf(lines[n++], 64, "mass %6.0f kg  CG %4.1f %% MAC", m->mass, 100.0 * m->cg);
   const double lh = 1.3 * fs, pad = 0.6 * fs;
-  char title[96];
+  char title[TSV_TEXT_BYTES + 16], name[TSV_TEXT_BYTES];
+  tsv_text_fit(name, sizeof name, in->scenario, 60); /* UTF-8: cut by characters */
   if (in->speed > 0 && in->speed != 1.0)
-    snprintf(title, sizeof title, "%.60s  %gx", in->scenario, in->speed);
+    snprintf(title, sizeof title, "%s  %gx", name, in->speed);
   else
-    snprintf(title, sizeof title, "%.60s", in->scenario);
-  size_t wmax = strlen(title);
+    snprintf(title, sizeof title, "%s", name);
+  size_t wmax = ts_utf8_chars(title);
   for (int i = 0; i < n; i++)
-    if (strlen(lines[i]) > wmax)
-      wmax = strlen(lines[i]);
+    if (ts_utf8_chars(lines[i]) > wmax)
+      wmax = ts_utf8_chars(lines[i]);
   const double w = tsv_text_width(wmax, fs) + 2 * pad;
   const double top = sc->cam.h - pad, h = (n + 1) * lh + 2 * pad + 0.3 * fs;
   panel(sc, pad, top - h, pad + w, top);
@@ -84,8 +86,8 @@ static void legend(tsv_scene *sc, const tsv_hud_info *in, double fs)
   const double lh = 1.3 * fs, pad = 0.6 * fs, sw = 2.2 * fs;
   size_t wmax = 0;
   for (int i = 0; i < 6; i++)
-    if (strlen(lines[i]) > wmax)
-      wmax = strlen(lines[i]);
+    if (ts_utf8_chars(lines[i]) > wmax)
+      wmax = ts_utf8_chars(lines[i]);
   const double w = sw + 0.6 * fs + tsv_text_width(wmax, fs) + 2 * pad, h = 6 * lh + 2 * pad;
   panel(sc, pad, pad, pad + w, pad + h);
   for (int i = 0; i < 6; i++) {
@@ -111,7 +113,7 @@ static void scale_bar(tsv_scene *sc, const tsv_hud_info *in, double fs)
   const double x1 = c->w - 2 * pad, x0 = x1 - len_px, y = 2 * pad + 0.6 * fs;
   char grid[48];
   snprintf(grid, sizeof grid, "grid %g %s", in->grid / unit, uname);
-  const double w = fmax(len_px, tsv_text_width(strlen(grid), fs)) + 2 * pad;
+  const double w = fmax(len_px, tsv_text_width_of(grid, fs)) + 2 * pad;
   panel(sc, x1 + pad - w, pad, x1 + pad, pad + 3.6 * fs);
   tsv_rect(&sc->screen, x0, y, x1, y + 0.35 * fs, TEXT);
   tsv_rect(&sc->screen, x0, y, x0 + 2, y + 0.8 * fs, TEXT);
@@ -144,29 +146,38 @@ void tsv_hud_draw(tsv_scene *sc, const tsv_hud_info *in)
 void tsv_hud_caption(tsv_scene *sc, const char *text, int bottom)
 {
   const double fs = 1.25 * tsv_hud_text_px(sc->cam.h), pad = 0.5 * fs;
-  const double w = tsv_text_width(strlen(text), fs) + 2 * pad, cx = 0.5 * sc->cam.w;
+  /* a caption wider than the frame ends with an ellipsis */
+  char fit[TSV_TEXT_BYTES];
+  const double room = 0.96 * sc->cam.w - 2 * pad;
+  text = tsv_text_fit(fit, sizeof fit, text, (size_t)fmax(1.0, floor(room / tsv_text_width(1, fs))));
+  const double w = tsv_text_width_of(text, fs) + 2 * pad, cx = 0.5 * sc->cam.w;
   const double top = bottom ? 2.6 * fs : sc->cam.h - 0.6 * fs;
   tsv_rect(&sc->screen, cx - 0.5 * w, top - 1.6 * fs, cx + 0.5 * w, top, 0x1a2a44e0u);
   tsv_text_add(sc, TSV_SCREEN, cx, top - 1.15 * fs, fs, TSV_CENTER, 0xffffffffu, "%s", text);
 }
 
-void tsv_hud_card(tsv_scene *sc, const char (*lines)[96], int n)
+void tsv_hud_card(tsv_scene *sc, const char (*lines)[TSV_TEXT_BYTES], int n)
 {
   if (n <= 0)
     return;
   const double fs = tsv_hud_text_px(sc->cam.h), big = 1.8 * fs, lh = 1.45 * fs, pad = 1.2 * fs;
   size_t wmax = 0;
   for (int i = 1; i < n; i++)
-    if (strlen(lines[i]) > wmax)
-      wmax = strlen(lines[i]);
-  double w = fmax(tsv_text_width(wmax, fs), tsv_text_width(strlen(lines[0]), big)) + 2 * pad;
+    if (ts_utf8_chars(lines[i]) > wmax)
+      wmax = ts_utf8_chars(lines[i]);
+  double w = fmax(tsv_text_width(wmax, fs), tsv_text_width_of(lines[0], big)) + 2 * pad;
   if (w > 0.96 * sc->cam.w)
     w = 0.96 * sc->cam.w;
   const double h = big + 0.6 * fs + (n - 1) * lh + 2 * pad;
   const double x0 = 0.5 * (sc->cam.w - w), y1 = 0.5 * (sc->cam.h + h);
   tsv_rect(&sc->screen, x0, y1 - h, x0 + w, y1, 0x0d1117d8u);
-  tsv_text_add(sc, TSV_SCREEN, x0 + pad, y1 - pad - big * 0.8, big, TSV_LEFT, 0xffffffffu, "%s", lines[0]);
+  /* lines wider than the card (the frame) end with an ellipsis */
+  char fit[TSV_TEXT_BYTES];
+  const double room = w - 2 * pad;
+  tsv_text_add(sc, TSV_SCREEN, x0 + pad, y1 - pad - big * 0.8, big, TSV_LEFT, 0xffffffffu, "%s",
+               tsv_text_fit(fit, sizeof fit, lines[0], (size_t)fmax(1.0, floor(room / tsv_text_width(1, big)))));
   double y = y1 - pad - big - 0.6 * fs - 0.8 * fs;
   for (int i = 1; i < n; i++, y -= lh)
-    tsv_text_add(sc, TSV_SCREEN, x0 + pad, y, fs, TSV_LEFT, 0xd8dee6ffu, "%s", lines[i]);
+    tsv_text_add(sc, TSV_SCREEN, x0 + pad, y, fs, TSV_LEFT, 0xd8dee6ffu, "%s",
+                 tsv_text_fit(fit, sizeof fit, lines[i], (size_t)fmax(1.0, floor(room / tsv_text_width(1, fs)))));
 }

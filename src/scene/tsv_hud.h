@@ -23,7 +23,7 @@ double tsv_hud_text_px(int h);
 void tsv_hud_draw(tsv_scene *sc, const tsv_hud_info *info);
 
 /* A card in the middle of the frame: lines[0] large, the rest below it. */
-void tsv_hud_card(tsv_scene *sc, const char (*lines)[96], int n);
+void tsv_hud_card(tsv_scene *sc, const char (*lines)[TSV_TEXT_BYTES], int n);
 
 /* A caption banner at the top (or bottom) centre of the frame. */
 void tsv_hud_caption(tsv_scene *sc, const char *text, int bottom);

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "tsv_camera.h"
+#include "ts_utf8.h"
 
 #define INK 0x202428ffu
 #define GRID 0xd8dce0ffu
@@ -113,8 +114,8 @@ void tsv_plot_build(tsv_scene *sc, const tsv_plot *p, int w, int h)
   /* legend, top right inside the plot */
   size_t wmax = 0;
   for (int i = 0; i < p->ns; i++)
-    if (p->s[i].label && strlen(p->s[i].label) > wmax)
-      wmax = strlen(p->s[i].label);
+    if (p->s[i].label && ts_utf8_chars(p->s[i].label) > wmax)
+      wmax = ts_utf8_chars(p->s[i].label);
   if (wmax > 0) {
     const double lw = tsv_text_width(wmax, fs) + 3.5 * fs, lh = 1.35 * fs;
     const double lx1 = X1 - 0.6 * fs, ly1 = Y1 - 0.6 * fs, lx0 = lx1 - lw, ly0 = ly1 - p->ns * lh - 0.6 * fs;

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "ts_alloc.h"
+#include "ts_utf8.h"
 
 void tsv_scene_init(tsv_scene *sc)
 {
@@ -214,9 +215,44 @@ tsv_text *tsv_text_add(tsv_scene *sc, tsv_space space, double x, double y, doubl
   t->color = c;
   va_list ap;
   va_start(ap, fmt);
-  vsnprintf(t->s, sizeof t->s, fmt, ap);
+  const int n = vsnprintf(t->s, sizeof t->s, fmt, ap);
   va_end(ap);
+  if (n >= (int)sizeof t->s) { /* cut: not in the middle of a character, and say so */
+    char full[sizeof t->s];
+    memcpy(full, t->s, sizeof full);
+    tsv_text_fit(t->s, sizeof t->s, full, ts_utf8_chars(full) - 1);
+  }
   return t;
 }
 
 double tsv_text_width(size_t n, double size) { return (double)n * TSV_MONO_ADVANCE * size; }
+
+double tsv_text_width_of(const char *s, double size) { return tsv_text_width(ts_utf8_chars(s), size); }
+
+const char *tsv_text_fit(char *buf, size_t cap, const char *s, size_t max_chars)
+{
+  static const char ellipsis[] = "\xe2\x80\xa6"; /* U+2026 */
+  if (cap == 0)
+    return buf;
+  const size_t total = ts_utf8_chars(s);
+  const int cut = total > max_chars;
+  const size_t keep = cut ? (max_chars > 0 ? max_chars - 1 : 0) : total;
+  const char *p = s;
+  size_t used = 0;
+  for (size_t i = 0; i < keep; i++) {
+    const char *q = p;
+    ts_utf8_next(&q, NULL);
+    const size_t len = (size_t)(q - p);
+    if (used + len + (cut ? sizeof ellipsis - 1 : 0) + 1 > cap)
+      break;
+    memcpy(buf + used, p, len);
+    used += len;
+    p = q;
+  }
+  if (cut && max_chars > 0 && used + sizeof ellipsis <= cap) {
+    memcpy(buf + used, ellipsis, sizeof ellipsis - 1);
+    used += sizeof ellipsis - 1;
+  }
+  buf[used] = '\0';
+  return buf;
+}

@@ -17,6 +17,7 @@
 #define TSV_MONO_ADVANCE 0.6021   /* advance of the monospace font, in ems (DejaVu Sans Mono) */
 #define TSV_KT 0.514444444444     /* [m/s] per knot: display units only, the data stay SI */
 #define TSV_FT 0.3048             /* [m] per foot */
+#define TSV_TEXT_BYTES 256        /* storage of one line of UTF-8 text (captions, card lines) */
 
 typedef uint32_t tsv_rgba;        /* 0xRRGGBBAA */
 
@@ -45,7 +46,7 @@ typedef struct tsv_text {
   tsv_align align;
   tsv_rgba color;
   int big;                        /* use the large glyph atlas (world text, titles) */
-  char s[100];
+  char s[TSV_TEXT_BYTES];         /* UTF-8 */
 } tsv_text;
 
 typedef struct tsv_scene {
@@ -87,5 +88,14 @@ tsv_text *tsv_text_add(tsv_scene *sc, tsv_space space, double x, double y, doubl
 
 /* Width of a monospace text of n characters at em size `size`. */
 double tsv_text_width(size_t n, double size);
+
+/* --- UTF-8 text (decoded with ts_utf8) ------------------------------------------------------- */
+
+/* Width of s in the monospace font at em size `size`: its characters, not its bytes. */
+double tsv_text_width_of(const char *s, double size);
+
+/* s cut to at most max_chars characters into buf (cap bytes), ending with an ellipsis when it was
+ * cut; never in the middle of a character. Returns buf. */
+const char *tsv_text_fit(char *buf, size_t cap, const char *s, size_t max_chars);
 
 #endif

@@ -65,7 +65,9 @@ if [ "$(id -u)" -eq 0 ] && command -v strace >/dev/null && command -v setpriv >/
   job=$!
   for i in $(seq 1 100); do [ "$(grep -c "cannot start a process" "$tmp/err" 2>/dev/null)" -ge 2 ] && break; sleep 0.1; done
   sleep 1   # the child is on its way to the FIFO
-  pkill -INT -f "run $tmp/nproc/a.ini" 2>/dev/null
+  # the interrupt goes to taxisim alone (strace's child), not to its child: that one must hear it from taxisim
+  tracer=$(pgrep -f "^strace -f -qq -e trace=kill,clone,fork,vfork -o $tmp/strace" | head -n 1)
+  kill -INT "$(pgrep -P "$tracer" | head -n 1)" 2>/dev/null
   sleep 0.5
   timeout 10 cat "$tmp/nproc/out/nproc_a/trajectory.csv" >/dev/null  # lets the child see its SIGTERM and stop
   wait "$job"
@@ -151,6 +153,23 @@ check "an indented key: exit 2 naming its line" $?
 printf '[scenario]\nname = ini\nduration = 1\n[aircraft]\ntype = a319\nmass = 60000\ncg = 25\n[controls]\nthrust = 10\n[aircraft]\nflaps = 1+F\n' >"$tmp/twice.ini"
 [ "$(st "$bin" simulate "$tmp/twice.ini" -o "$tmp/i.csv")" -eq 2 ] && has "twice.ini:10: [aircraft] is given twice (first at line 4)"
 check "a repeated section: exit 2" $?
+
+# ---- UTF-8: text in any script, paths with it; a Latin-1 file refused with its line and column ---------
+u8="$tmp/D\303\251port"   # "Déport"
+mkdir "$(printf "$u8")" && u8="$(printf "$u8")"
+cap63="$(printf '\320\241\320\274\321\217\320\275\320\260 \320\275\320\260 \320\273\320\265\320\275\321\202\320\260\321\202\320\260: \316\264 = 10\302\260 \342\206\222 r 9.7\302\260/s; \303\274ber 12 m/s, \303\251cart 3.5 m.')"   # 63 characters, 84 bytes
+printf '[scenario]\nname = u8\ndescription = Spurwechsel \342\200\224 \316\264 and \317\210\nduration = 2\n[aircraft]\ntype = a319\nmass = 60000\ncg = 25\n[initial]\nvx = 10\n[controls]\nthrust = 10\n[captions]\n0.5 = %s\n' "$cap63" >"$u8/$(printf '\321\201\320\274\321\217\320\275\320\260').ini"
+delta="$(printf '\316\264')"
+[ "$(st "$bin" run "$u8"/*.ini -o "$u8/$delta" $small --title-card 0.4)" -eq 0 ] \
+  && [ "$(ls "$u8/$delta/u8/frames" | wc -l)" -ge 10 ] && grep -qF "$(printf '"description":\t"Spurwechsel \342\200\224 \316\264 and \317\210"')" "$u8/$delta/u8/summary.json"
+check "UTF-8 folder, file name, description and a 63-character caption: exit 0, frames, the text kept in JSON" $?
+printf '[scenario]\nname = l1\nduration = 2\n[aircraft]\ntype = a319\nmass = 60000\ncg = 25\n[controls]\nthrust = 10\n[captions]\n1 = caf\351\n' >"$tmp/latin1.ini"
+[ "$(st "$bin" run "$tmp/latin1.ini" -o "$tmp/l1" $small)" -eq 2 ] && has "latin1.ini:11: byte 0xE9 (column 8) is not UTF-8" \
+  && [ ! -e "$tmp/l1" ]
+check "a Latin-1 caption: exit 2 naming line and column, nothing written" $?
+printf '[scenario]\nname = long\nduration = 2\n[aircraft]\ntype = a319\nmass = 60000\ncg = 25\n[controls]\nthrust = 10\n[captions]\n1 = %s!\n' "$cap63" >"$tmp/long.ini"
+[ "$(st "$bin" simulate "$tmp/long.ini" -o "$tmp/long.csv")" -eq 2 ] && has "a caption is at most 63 characters (it has 64)"
+check "a 64-character caption: exit 2, counted in characters, not bytes" $?
 
 # ---- a run ends exactly at its duration ---------------------------------------------------------------
 minimal() { printf '[scenario]\nname = dur\nduration = %s\n[aircraft]\ntype = a319\nmass = 60000\ncg = 25\n[initial]\nvx = 10\n[controls]\nthrust = 10\n' "$1"; }
