@@ -15,3 +15,13 @@ finish() {
   echo "$SUITE: $pass passed, $fail failed"
   [ "$fail" -eq 0 ]
 }
+# update_golden NEW GOLDEN: with TAXISIM_UPDATE_GOLDENS=1, copies NEW over GOLDEN unless their
+# pixels are the same (a golden is then kept byte for byte: no churn from another deflate)
+update_golden() {
+  mkdir -p "$(dirname "$2")"
+  if [ -f "$2" ] && "$bin" diff "$2" "$1" --threshold 0 >/dev/null 2>&1; then
+    echo "$SUITE: kept $2 (same pixels)"
+  else
+    cp "$1" "$2" && echo "$SUITE: wrote $2"
+  fi
+}

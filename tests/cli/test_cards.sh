@@ -16,10 +16,8 @@ run none --title-card 0 --end-card 0
 run end --title-card 0 --end-card 1
 f() { echo "$tmp/$1/lane_change_heavy_fwd/frames/frame_00000$2.png"; }
 if [ "${TAXISIM_UPDATE_GOLDENS:-0}" = 1 ]; then
-  mkdir -p "$g"
-  cp "$(f title 1)" "$g/title_t0.5.png"
-  cp "$(f end 6)" "$g/end_t3.png"
-  echo "cards: wrote $g/title_t0.5.png and $g/end_t3.png"
+  update_golden "$(f title 1)" "$g/title_t0.5.png"
+  update_golden "$(f end 6)" "$g/end_t3.png"
 fi
 same "$(f title 1)" "$g/title_t0.5.png"; check "title card at 0.5 s matches its golden" $?
 same "$(f end 6)" "$g/end_t3.png"; check "end card at 3 s matches its golden" $?

@@ -16,9 +16,7 @@ for n in lane_change_heavy_fwd lane_change_light_rwd short_case; do
   [ -s "$tmp/c/$n/trajectory.csv" ]; check "$n: its own trajectory" $?
 done
 if [ "${TAXISIM_UPDATE_GOLDENS:-0}" = 1 ]; then
-  mkdir -p "$g"
-  cp "$tmp/c/compare/frames/frame_000010.png" "$g/five_cases_t10.png"
-  echo "compare: wrote $g/five_cases_t10.png"
+  update_golden "$tmp/c/compare/frames/frame_000010.png" "$g/five_cases_t10.png"
 fi
 "$bin" diff "$g/five_cases_t10.png" "$tmp/c/compare/frames/frame_000010.png" --max-diff-ratio 0.0005 --quiet >/dev/null
 check "compare frame at 10 s matches its golden" $?

@@ -13,9 +13,7 @@ for f in vx vy r psi xy delta alpha_n alpha_l alpha_r; do
   check "$f.png: a 640x400 PNG" $?
 done
 if [ "${TAXISIM_UPDATE_GOLDENS:-0}" = 1 ]; then
-  mkdir -p "$g"
-  cp "$tmp/p/r.png" "$g/r_640x400.png"
-  echo "plot: wrote $g/r_640x400.png"
+  update_golden "$tmp/p/r.png" "$g/r_640x400.png"
 fi
 "$bin" diff "$g/r_640x400.png" "$tmp/p/r.png" --max-diff-ratio 0.0005 --quiet >/dev/null; check "r.png matches its golden" $?
 "$bin" plot "$src/scenarios/takeoff_validation.ini" -o "$tmp/q" --width 100 2>/dev/null; [ $? -eq 2 ]; check "--width 100: exit 2" $?

@@ -84,6 +84,22 @@ if [ "$(id -u)" -eq 0 ] && command -v strace >/dev/null && command -v setpriv >/
   check "-j interrupt: kill() only on the live child" $r
 fi
 
+# ---- a second Ctrl-C ends a run that cannot stop cleanly (blocked on a FIFO nobody reads) -----------
+mkfifo "$tmp/stuck"
+"$bin" simulate "$lc" -o "$tmp/stuck" 2>"$tmp/err" &
+job=$!
+sleep 0.5
+kill -INT "$job"
+sleep 0.5
+kill -0 "$job" 2>/dev/null; check "first SIGINT, blocked on a FIFO: still waiting for a reader" $?
+t0=$(date +%s%N)
+kill -INT "$job"
+wait "$job"
+status=$?
+ms=$(( ($(date +%s%N) - t0) / 1000000 ))
+[ "$status" -eq 130 ] && [ "$ms" -lt 2000 ] && [ -p "$tmp/stuck" ]
+check "second SIGINT: ended at once (exit $status, $ms ms), the FIFO still a FIFO" $?
+
 # ---- two scenarios with one name: refused before anything is written ----------------------------
 sed 's/^description = .*/description = the other one/' "$lc" >"$tmp/twin.ini"
 [ "$(st "$bin" run "$lc" "$tmp/twin.ini" -o "$tmp/twins" $small)" -eq 2 ] && [ ! -e "$tmp/twins" ]
