@@ -16,14 +16,13 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "tsp_show.h"
 #include "ts_trajectory.h"
-#include "tsc_outline.h"
 #include "tsc_scenario.h"
 #include "tsd_diff.h"
 #include "tso_png.h"
-#include "tsr_renderer.h"
-#include "tsv_frame.h"
+#include "tso_sink.h"
+#include "tsp_render.h"
+#include "tsp_show.h"
 
 #ifndef BENCH_SOURCE_DIR
 #define BENCH_SOURCE_DIR "."
@@ -88,20 +87,11 @@ int main(int argc, char **argv)
   ts_trajectory tr = { 0 };
   ts_trajectory_simulate(&sc.model, &tr);
   char err[600];
-  tsr_options ro = { W, H, TSR_BACKEND_OSMESA, 0, 0 };
-  tsr_renderer *r = tsr_renderer_create(&ro, err, sizeof err);
-  if (!r) {
-    fprintf(stderr, "bench_diff: %s\n", err);
-    return 1;
-  }
   sc.render.width = W;
   sc.render.height = H;
-  const tsp_show show = tsp_show_one(&sc, &tr, NULL);
-  tsp_view v;
-  tsv_frames fb;
-  tsp_frames_init(&fb, &show, &v);
-  tsv_scene scene;
-  tsv_scene_init(&scene);
+  /* the frames come from the pipeline `taxisim run` uses: 61 frames from 7 s at 30 frames/s */
+  tsp_show show = tsp_show_one(&sc, &tr, NULL);
+  show.timeline = (tsp_timeline){ 7.0, 9.0, 30.0, 1.0 };
 
   char dir[256];
   snprintf(dir, sizeof dir, "%s/taxisim-bench-diff-%d", access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp", (int)getpid());
@@ -111,24 +101,29 @@ int main(int argc, char **argv)
   mkdir(dir, 0755);
   mkdir(da, 0755);
   mkdir(db, 0755);
-  uint8_t *fa = malloc((size_t)W * H * 4), *fbuf = malloc((size_t)W * H * 4), *diff = malloc((size_t)W * H * 4);
-  /* folders: frame k of the run against frame k+1, 60 pairs */
-  for (int k = 0; k <= 60; k++) {
-    tsv_frames_build(&fb, 7.0 + k / 30.0, &scene);
-    tsr_renderer_draw(r, &scene, fbuf, err, sizeof err);
-    char path[400];
-    if (k < 60) {
-      snprintf(path, sizeof path, "%s/f%02d.png", da, k);
-      tso_png_write(path, fbuf, W, H, 1, NULL, 0, err, sizeof err);
-    }
-    if (k > 0) {
-      snprintf(path, sizeof path, "%s/f%02d.png", db, k - 1);
-      tso_png_write(path, fbuf, W, H, 1, NULL, 0, err, sizeof err);
+  tso_sink *png = tso_sink_png_folder(da, "bench_diff", W, H, 1, err, sizeof err);
+  const tsp_render_options ro = { .backend = TSR_BACKEND_OSMESA };
+  if (!png || tsp_render(&show, &ro, &png, 1, err, sizeof err) != 0) {
+    fprintf(stderr, "bench_diff: %s\n", err);
+    return 1;
+  }
+  /* folders: frame k of the run against frame k+1, 60 pairs (b's files are hard links to a's) */
+  for (int k = 0; k < 60; k++) {
+    char from[400], to[400];
+    snprintf(from, sizeof from, "%s/frame_%06d.png", da, k + 1);
+    snprintf(to, sizeof to, "%s/frame_%06d.png", db, k);
+    if (link(from, to) != 0) {
+      perror(to);
+      return 1;
     }
   }
+  char last[400];
+  snprintf(last, sizeof last, "%s/frame_%06d.png", da, 60);
+  unlink(last);
+  uint8_t *diff = malloc((size_t)W * H * 4);
   char pa[400], pb[400];
-  snprintf(pa, sizeof pa, "%s/f00.png", da);
-  snprintf(pb, sizeof pb, "%s/f00.png", db);
+  snprintf(pa, sizeof pa, "%s/frame_000000.png", da);
+  snprintf(pb, sizeof pb, "%s/frame_000000.png", db);
   int w, h;
   uint8_t *ia, *ib;
   double t[REPS];
@@ -169,11 +164,7 @@ int main(int argc, char **argv)
     fprintf(stderr, "bench_diff: could not remove %s\n", dir);
   free(ia);
   free(ib);
-  free(fa);
-  free(fbuf);
   free(diff);
-  tsv_scene_free(&scene);
-  tsr_renderer_destroy(r);
   ts_trajectory_free(&tr);
   return 0;
 }
