@@ -1,5 +1,6 @@
 #include "tt.h"
 
+#include <stdlib.h>
 #include <string.h>
 
 #include "ts_utf8.h"
@@ -57,6 +58,13 @@ static void first_invalid_byte_is_found(void **st)
   const char cut[] = "ab\xe2\x86\x92";
   assert_int_equal(ts_utf8_invalid_at(cut, 4), 2);
   assert_int_equal(ts_utf8_invalid_at(cut, 5), -1);
+  /* a lead byte last in an unterminated buffer: found without reading past the buffer (the fuzzer's
+   * heap overflow; AddressSanitizer catches a read past the exact-size copy) */
+  char *exact = malloc(3);
+  assert_non_null(exact);
+  memcpy(exact, "w \xec", 3);
+  assert_int_equal(ts_utf8_invalid_at(exact, 3), 2);
+  free(exact);
 }
 
 int main(void)

@@ -44,8 +44,12 @@ long ts_utf8_invalid_at(const char *s, size_t len)
       p++;
       continue;
     }
+    const unsigned c = (unsigned char)*p;
+    const long need = c < 0x80 ? 1 : (c & 0xe0) == 0xc0 ? 2 : (c & 0xf0) == 0xe0 ? 3 : (c & 0xf8) == 0xf0 ? 4 : 1;
+    if (need > end - p) /* a sequence cut off by the end of an unterminated buffer: never read past it */
+      return (long)(at - s);
     ts_utf8_next(&p, &bad);
-    if (bad || p > end)
+    if (bad)
       return (long)(at - s);
   }
   return -1;
