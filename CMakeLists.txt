@@ -144,6 +144,8 @@ add_library(tso_output STATIC
 # posix_spawn_file_actions_addclosefrom_np and mkostemp: GNU extensions, used to keep every
 # descriptor out of the ffmpeg child
 set_source_files_properties(src/output/tso_spawn.c src/output/tso_file.c src/output/tso_png.c PROPERTIES COMPILE_DEFINITIONS _GNU_SOURCE)
+# MAP_ANONYMOUS (the -j progress table shared with the children) and TIOCGWINSZ are BSD/SVID names
+set_source_files_properties(src/pipeline/tsp_run.c src/cli/cli_progress.c PROPERTIES COMPILE_DEFINITIONS _DEFAULT_SOURCE)
 target_include_directories(tso_output PUBLIC src/output)
 target_link_libraries(tso_output PUBLIC ts_core PkgConfig::CJSON PkgConfig::PNG PkgConfig::DEFLATE PkgConfig::ISAL Threads::Threads)
 taxisim_target_defaults(tso_output)
@@ -170,6 +172,10 @@ taxisim_target_defaults(tsp_pipeline)
 add_library(cli_opts STATIC src/cli/cli_opts.c)
 target_include_directories(cli_opts PUBLIC src/cli)
 taxisim_target_defaults(cli_opts)
+add_library(cli_progress STATIC src/cli/cli_progress.c)
+target_include_directories(cli_progress PUBLIC src/cli)
+target_link_libraries(cli_progress PUBLIC tsp_pipeline)
+taxisim_target_defaults(cli_progress)
 
 add_executable(taxisim
   src/cli/main.c
@@ -179,7 +185,7 @@ add_executable(taxisim
   src/cli/cli_plot.c)
 target_include_directories(taxisim PRIVATE src/cli)
 target_compile_definitions(taxisim PRIVATE TAXISIM_VERSION="${PROJECT_VERSION}")
-target_link_libraries(taxisim PRIVATE cli_opts tsp_pipeline tsd_imgdiff)
+target_link_libraries(taxisim PRIVATE cli_opts cli_progress tsp_pipeline tsd_imgdiff)
 taxisim_target_defaults(taxisim)
 
 install(TARGETS taxisim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

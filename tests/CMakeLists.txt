@@ -44,6 +44,7 @@ foreach(m tsp_timeline tsp_show tsp_simulate tsp_render tsp_run tsp_plot paper_c
 endforeach()
 taxisim_unit_test(render_golden "tsp_pipeline;tsd_imgdiff")
 taxisim_unit_test(cli_opts cli_opts)
+taxisim_unit_test(cli_progress cli_progress)
 
 # Video: decoded frames against the PNG frames, then the CLI's video behaviour end to end.
 add_executable(test_video_frames test_video_frames.c)

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "cli_progress.h"
 #include "ts_alloc.h"
 #include "tsd_set.h"
 
@@ -43,11 +44,12 @@ const cli_command cli_diff_command = {
 static void show_progress(void *user, long done, long total)
 {
   (void)user;
+  char line[96];
   if (total > 0)
-    fprintf(stderr, "\rdiff: %ld/%ld pairs   ", done, total);
+    snprintf(line, sizeof line, "diff: %ld/%ld pairs", done, total);
   else
-    fprintf(stderr, "\rdiff: %ld frames   ", done);
-  fflush(stderr);
+    snprintf(line, sizeof line, "diff: %ld frames", done);
+  cli_progress_line(line, 0);
 }
 
 int cli_diff(int argc, char **argv)

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "cli_progress.h"
 #include "ts_alloc.h"
 #include "tsp_run.h"
 
@@ -191,6 +192,7 @@ static int apply_overrides(const run_values *v, const tsp_run_options *o, const 
 typedef struct progress_state {
   const char *name;
   int show, verbose;
+  const char *const *names; /* -j: each scenario's name */
 } progress_state;
 
 /* rendered / total, then what each output has written; the slowest output sets the pace */
@@ -199,19 +201,23 @@ static void show_progress(void *user, const tsp_progress *p)
   progress_state *ps = user;
   if (!ps->show)
     return;
-  long slowest = p->nsinks ? p->done[0] : p->rendered;
-  char outs[160] = "";
-  for (int i = 0; i < p->nsinks; i++) {
-    if (p->done[i] < slowest)
-      slowest = p->done[i];
-    const size_t n = strlen(outs);
-    snprintf(outs + n, sizeof outs - n, ", %ld %s", p->done[i], p->sink_name[i]);
-  }
-  const double fps = p->elapsed_s > 0 ? slowest / p->elapsed_s : 0.0;
-  const double left = fps > 0 ? (p->total - slowest) / fps : 0.0;
-  fprintf(stderr, "\r%s: rendered %ld/%ld%s  %.1f frames/s  %.0f s left   %s", ps->name, p->rendered, p->total, outs,
-          fps, left, p->final ? "\n" : "");
-  fflush(stderr);
+  char line[512];
+  cli_progress_run(line, sizeof line, ps->name, p);
+  cli_progress_line(line, p->final);
+}
+
+/* -j: one line for all the scenarios; the children's own lines are off */
+static void show_cases(void *user, const tsp_case_progress *c, int n, int final)
+{
+  progress_state *ps = user;
+  if (!ps->names)
+    return;
+  char line[1024];
+  cli_progress_cases(line, sizeof line, c, ps->names, n);
+  if (final)
+    fprintf(stderr, "\r\033[K"); /* the output paths, printed by each case, say the rest */
+  else
+    cli_progress_line(line, 0);
 }
 
 static void show_info(void *user, const char *gl)
@@ -257,8 +263,11 @@ typedef struct parallel_ctx {
 static void child_done(void *user, int i, int rc, const char *err)
 {
   const parallel_ctx *c = user;
-  if (rc == 0 && !c->v->quiet)
-    printf("%s: done\n", c->sc[i].name);
+  if (rc == 0 && !c->v->quiet) {
+    if (isatty(STDERR_FILENO) && isatty(STDOUT_FILENO))
+      fprintf(stderr, "\r\033[K"); /* over the parent's progress line */
+    say_done(c->o, c->v, &c->sc[i]);
+  }
   else if (rc == -2)
     fprintf(stderr, "taxisim: %s: interrupted\n", c->sc[i].name);
   else if (rc != 0)
@@ -294,7 +303,7 @@ int cli_run(int argc, char **argv)
     fprintf(stderr, "taxisim run: %s\n", err);
     return CLI_USAGE;
   }
-  progress_state ps = { NULL, !v.quiet && isatty(STDERR_FILENO), v.verbose };
+  progress_state ps = { .show = !v.quiet && isatty(STDERR_FILENO), .verbose = v.verbose };
   tsp_run_options o = tsp_run_defaults();
   if (v.out)
     o.out_dir = v.out;
@@ -396,7 +405,14 @@ int cli_run(int argc, char **argv)
     if (rc == CLI_OK && failures)
       rc = CLI_RUNTIME;
   } else if (rc == CLI_OK) {
-    ps.show = 0; /* one progress line per child would garble the terminal */
+    ps.show = 0; /* one progress line per child would garble the terminal: the parent draws one */
+    const char *names[MAX_SCENARIOS];
+    for (int i = 0; i < n; i++)
+      names[i] = sc[i].name;
+    if (!v.quiet && isatty(STDERR_FILENO)) {
+      ps.names = names;
+      o.cases_progress = show_cases;
+    }
     const parallel_ctx ctx = { sc, &o, &v };
     const int failures = tsp_run_parallel(sc, n, jobs, &o, child_done, (void *)&ctx);
     if (failures < 0)

@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <time.h>
@@ -254,6 +255,49 @@ int tsp_run_compare(const tsc_scenario *sc, int n, const tsp_run_options *o, cha
   return r;
 }
 
+/* A child's render callbacks: its progress goes to its slot of the shared table, the rest to the
+ * caller's own callbacks. */
+typedef struct child_report {
+  tsp_case_progress *slot;
+  tsp_render_options orig;
+} child_report;
+
+static void child_progress(void *user, const tsp_progress *p)
+{
+  const child_report *c = user;
+  long slowest = p->nsinks ? p->done[0] : p->rendered;
+  for (int i = 1; i < p->nsinks; i++)
+    if (p->done[i] < slowest)
+      slowest = p->done[i];
+  /* the parent reads while we write: each field is one aligned store, a torn line is never shown */
+  __atomic_store_n(&c->slot->total, p->total, __ATOMIC_RELAXED);
+  __atomic_store_n(&c->slot->done, slowest, __ATOMIC_RELAXED);
+  double el = p->elapsed_s;
+  __atomic_store(&c->slot->elapsed_s, &el, __ATOMIC_RELAXED);
+  if (c->orig.progress)
+    c->orig.progress(c->orig.user, p);
+}
+
+static int child_interrupted(void *user)
+{
+  const child_report *c = user;
+  return c->orig.interrupted ? c->orig.interrupted(c->orig.user) : 0;
+}
+
+static void child_info(void *user, const char *gl)
+{
+  const child_report *c = user;
+  if (c->orig.info)
+    c->orig.info(c->orig.user, gl);
+}
+
+static double now_s(void)
+{
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
 int tsp_run_parallel(const tsc_scenario *sc, int n, int jobs, const tsp_run_options *o,
                      void (*done)(void *user, int i, int rc, const char *err), void *user)
 {
@@ -261,14 +305,32 @@ int tsp_run_parallel(const tsc_scenario *sc, int n, int jobs, const tsp_run_opti
   int next = 0, running = 0, interrupted = 0, failures = 0;
   if (n > 64)
     n = 64;
+  /* shared with the children, which write their own slot only; without it, no progress shown */
+  tsp_case_progress *cases = mmap(NULL, (size_t)n * sizeof *cases, PROT_READ | PROT_WRITE,
+                                  MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+  if (cases == MAP_FAILED)
+    cases = NULL;
+  else
+    memset(cases, 0, (size_t)n * sizeof *cases);
+  double shown = now_s() - 1.0; /* the first line at once, when the first cases start */
   fflush(stdout);
   fflush(stderr);
   while (next < n || running > 0) {
     while (!interrupted && running < jobs && next < n) {
+      if (cases)
+        cases[next].state = TSP_CASE_RUNNING;
       const pid_t p = fork();
       if (p == 0) {
         char err[4600] = "";
-        const int r = tsp_run_one(&sc[next], o, err, sizeof err);
+        tsp_run_options oc = *o;
+        child_report rep = { cases ? &cases[next] : NULL, o->render };
+        if (cases) {
+          oc.render.progress = child_progress;
+          oc.render.interrupted = child_interrupted;
+          oc.render.info = child_info;
+          oc.render.user = &rep;
+        }
+        const int r = tsp_run_one(&sc[next], &oc, err, sizeof err);
         if (done)
           done(user, next, r, err);
         fflush(stdout);
@@ -280,6 +342,8 @@ int tsp_run_parallel(const tsc_scenario *sc, int n, int jobs, const tsp_run_opti
         snprintf(err, sizeof err, "cannot start a process: %s", strerror(errno));
         if (done)
           done(user, next, -1, err);
+        if (cases)
+          cases[next].state = TSP_CASE_FAILED;
         failures++;
       } else {
         pid[next] = p;
@@ -300,8 +364,11 @@ int tsp_run_parallel(const tsc_scenario *sc, int n, int jobs, const tsp_run_opti
         if (pid[i] == gone) {
           pid[i] = 0;
           running--;
-          if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+          const int ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+          if (!ok)
             failures++;
+          if (cases)
+            cases[i].state = ok ? TSP_CASE_DONE : TSP_CASE_FAILED;
         }
     } else if (gone < 0 && errno == ECHILD) {
       running = 0; /* nothing left to wait for */
@@ -309,6 +376,15 @@ int tsp_run_parallel(const tsc_scenario *sc, int n, int jobs, const tsp_run_opti
       const struct timespec pause = { 0, 20 * 1000 * 1000 };
       nanosleep(&pause, NULL);
     }
+    if (cases && o->cases_progress && now_s() - shown >= 0.25) {
+      shown = now_s();
+      o->cases_progress(o->render.user, cases, n, 0);
+    }
+  }
+  if (cases) {
+    if (o->cases_progress)
+      o->cases_progress(o->render.user, cases, n, 1);
+    munmap(cases, (size_t)n * sizeof *cases);
   }
   return interrupted ? -1 : failures;
 }

@@ -14,6 +14,13 @@
 #include "tsp_render.h"
 #include "tsp_show.h"
 
+/* One scenario of tsp_run_parallel, as its child last reported it. */
+typedef struct tsp_case_progress {
+  enum { TSP_CASE_WAITING, TSP_CASE_RUNNING, TSP_CASE_DONE, TSP_CASE_FAILED } state;
+  long done, total;           /* frames the slowest output has taken, of the timeline's; 0, 0 before the first report */
+  double elapsed_s;           /* [s] since that case's first frame */
+} tsp_case_progress;
+
 /* What to make and how. Start from tsp_run_defaults() and change what differs. */
 typedef struct tsp_run_options {
   const char *out_dir;        /* "out" */
@@ -31,6 +38,9 @@ typedef struct tsp_run_options {
   tsp_render_options render;  /* backend, msaa, threads, callbacks: zero = defaults */
   /* told of what a run's summary warns about (linear tyres past the friction bound); may be NULL */
   void (*warn)(void *user, const char *scenario, const char *warning);
+  /* tsp_run_parallel only: every case's progress, in the parent, about every 0.25 s and once
+   * more (final = 1) when all have ended; render.user is passed. May be NULL. */
+  void (*cases_progress)(void *user, const tsp_case_progress *cases, int n, int final);
 } tsp_run_options;
 
 tsp_run_options tsp_run_defaults(void);
@@ -49,7 +59,8 @@ int tsp_run_one(const tsc_scenario *sc, const tsp_run_options *o, char *err, siz
 int tsp_run_compare(const tsc_scenario *sc, int n, const tsp_run_options *o, char *err, size_t cap);
 
 /* n scenarios, up to `jobs` at once, each in a child process (own GL context). done(user, i, rc,
- * err) is called in the child after scenario i ran. Interrupting (interrupted() turning true in
+ * err) is called in the child after scenario i ran. The children report their progress to the
+ * parent through shared memory; o->cases_progress shows it. Interrupting (interrupted() turning true in
  * the parent) stops the children (SIGTERM) and no new ones start. Returns the number of scenarios
  * that failed, or -1 when interrupted. Call it before this process has made a GL context: a
  * child forked from a process with renderer threads could inherit a lock held by one. */

@@ -181,4 +181,26 @@ expect_status "acmi slow motion" 0 "$bin" run "$lc" -o "$tmp/acmi2" --width 64 -
 a2="$tmp/acmi2/lane_change_heavy_fwd/lane_change_heavy_fwd.acmi"
 [ "$(grep -c '^#' "$a2")" -eq 41 ] && [ "$(grep '^#' "$a2" | tail -n 1)" = "#4.0000" ]; check "acmi at --speed 0.5: 41 frames on the video's 4 s clock" $?
 
+# progress on a terminal (a pseudo-terminal from script(1), 50 columns): one line, cut to fit,
+# no estimate before one is known; -j shows every scenario in it and ends with the output paths
+on_tty() { script -qec "stty cols 50; $*" /dev/null; }
+# the widest progress line: split at carriage returns, drop the erase-line sequence
+widest() { tr '\r' '\n' <"$1" | sed 's/\x1b\[K//g' | awk '{ if (length($0) > w) w = length($0) } END { print w + 0 }'; }
+on_tty "'$bin' run '$lc' '$src/scenarios/rto_dry.ini' -j 2 -o '$tmp/tty' --width 320 --height 180 --fps 10 --end 3 --no-video" >"$tmp/tty.log" 2>&1
+grep -q '/2 done; ' "$tmp/tty.log"; check "progress -j: one line for the scenarios" $?
+! tr '\r' '\n' <"$tmp/tty.log" | grep -q '^.*done;.*done;'; check "progress -j: one line at a time" $?
+grep -q 'rto_dry: .*tty/rto_dry/ (trajectory.csv' "$tmp/tty.log" && grep -q 'lane_change_heavy_fwd: .*tty/lane_change_heavy_fwd/ (' "$tmp/tty.log"
+check "progress -j: ends with each scenario's output paths" $?
+on_tty "'$bin' run '$lc' -o '$tmp/tty1' --width 320 --height 180 --fps 10 --end 3 --no-video" >"$tmp/tty1.log" 2>&1
+grep -q 'lane_change_heavy_fwd: rendered' "$tmp/tty1.log"; check "progress: shown on a terminal" $?
+! grep -q ' 0 s left' "$tmp/tty1.log" "$tmp/tty.log"; check "progress: no '0 s left'" $?
+on_tty "'$bin' diff '$tmp/tty/rto_dry/frames' '$tmp/tty/rto_dry/frames'" >"$tmp/tty2.log" 2>&1
+grep -q 'diff: [0-9]*/31 pairs' "$tmp/tty2.log"; check "progress: diff of folders" $?
+for f in tty tty1 tty2; do
+  # output path lines go to stdout and may be longer; progress lines are the ones with \r before them
+  w=$(tr '\n' '\r' <"$tmp/$f.log" | tr '\r' '\n' | grep -E 'rendered|done|diff:' | grep -v '(trajectory' | sed 's/\x1b\[K//g' |
+      awk '{ if (length($0) > w) w = length($0) } END { print w + 0 }')
+  [ "$w" -le 49 ] && [ "$w" -gt 10 ]; check "progress fits 50 columns ($f: widest $w)" $?
+done
+
 finish
