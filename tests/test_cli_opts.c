@@ -105,7 +105,10 @@ static void help_comes_from_the_table(void **st)
   assert_non_null(strstr(buf, "usage: taxisim demo FILE... [options]"));
   for (size_t i = 0; i < sizeof opts / sizeof opts[0]; i++) {
     assert_non_null(strstr(buf, opts[i].name));
-    assert_non_null(strstr(buf, strtok(strdup(opts[i].help), "\n")));
+    char first[256]; /* the help's first line */
+    snprintf(first, sizeof first, "%s", opts[i].help);
+    first[strcspn(first, "\n")] = '\0';
+    assert_non_null(strstr(buf, first));
   }
   assert_non_null(strstr(buf, "-o, --output DIR"));
   assert_non_null(strstr(buf, "\n                         second line\n")); /* continuation lines indented */
