@@ -25,7 +25,8 @@ static void lines_labels_and_equal_aspect(void **st)
 {
   (void)st;
   const double x[3] = { 0, 100, 200 }, y[3] = { 0, 50, 100 };
-  tsv_plot p = { "title", "east Y [m]", "north X [m]", { { x, y, 3, 0xff0000ffu, "case one" } }, 1, 1 };
+  tsv_plot p = { .title = "title", .xlabel = "east Y [m]", .ylabel = "north X [m]",
+                 .s = { { x, y, 3, 0xff0000ffu, "case one" } }, .ns = 1, .equal_aspect = 1 };
   tsv_scene sc;
   tsv_scene_init(&sc);
   tsv_plot_build(&sc, &p, 800, 500);

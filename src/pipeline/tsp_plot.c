@@ -73,7 +73,8 @@ int tsp_plot_figures(const tsc_scenario *sc, int n, const char *dir, int w, int 
   for (size_t f = 0; f < sizeof figures / sizeof figures[0] && rc == 0; f++) {
     const figure *fg = &figures[f];
     const int ch = fg->channel ? ts_field_by_chart(fg->channel) : -1;
-    tsv_plot p = { fg->title, ch < 0 ? "east Y [m]" : "t [s]", fg->ylabel, { { 0 } }, n, ch < 0 };
+    tsv_plot p = { .title = fg->title, .xlabel = ch < 0 ? "east Y [m]" : "t [s]", .ylabel = fg->ylabel, .ns = n,
+                   .equal_aspect = ch < 0 };
     for (int i = 0; i < n; i++) {
       for (size_t k = 0; k < tr[i].n; k++) {
         const ts_sample *s = &tr[i].s[k];

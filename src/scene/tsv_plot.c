@@ -34,6 +34,11 @@ static void range(const tsv_plot *p, int which, double *lo, double *hi)
       *lo = fmin(*lo, v);
       *hi = fmax(*hi, v);
     }
+  for (int i = 0; i < p->nb; i++)
+    for (int k = 0; k < p->b[i].n; k++) {
+      *lo = fmin(*lo, which ? p->b[i].lo[k] : p->b[i].x[k]);
+      *hi = fmax(*hi, which ? p->b[i].hi[k] : p->b[i].x[k]);
+    }
 }
 
 static void label_value(char *buf, size_t cap, double v, double step)
@@ -96,8 +101,20 @@ void tsv_plot_build(tsv_scene *sc, const tsv_plot *p, int w, int h)
     yl_t->y = Y1 + 0.6 * fs;
     yl_t->align = TSV_LEFT;
   }
-  tsv_text_add(sc, TSV_SCREEN, 0.5 * w, h - 1.6 * fs, 1.3 * fs, TSV_CENTER, INK, "%s", p->title);
-  /* the lines, clipped to the plot area by construction (the axes hold all the data) */
+  char title[TSV_TEXT_BYTES];
+  tsv_text_add(sc, TSV_SCREEN, 0.5 * w, h - 1.6 * fs, 1.3 * fs, TSV_CENTER, INK, "%s",
+               tsv_text_fit(title, sizeof title, p->title, (size_t)((w - 2 * fs) / tsv_text_width(1, 1.3 * fs))));
+  /* the bands, then the lines, clipped to the plot area by construction (the axes hold all the data) */
+  for (int i = 0; i < p->nb; i++) {
+    const tsv_band *b = &p->b[i];
+    for (int k = 0; k + 1 < b->n; k++) {
+      const double qx[4] = { X0 + (b->x[k] - x0) * sx, X0 + (b->x[k + 1] - x0) * sx, X0 + (b->x[k + 1] - x0) * sx,
+                             X0 + (b->x[k] - x0) * sx };
+      const double qy[4] = { Y0 + (b->lo[k] - y0) * sy, Y0 + (b->lo[k + 1] - y0) * sy, Y0 + (b->hi[k + 1] - y0) * sy,
+                             Y0 + (b->hi[k] - y0) * sy };
+      tsv_convex(&sc->screen, qx, qy, 4, b->color);
+    }
+  }
   for (int i = 0; i < p->ns; i++) {
     const tsv_series *s = &p->s[i];
     double px[2048], py[2048];
@@ -110,15 +127,48 @@ void tsv_plot_build(tsv_scene *sc, const tsv_plot *p, int w, int h)
     px[k] = X0 + (s->x[s->n - 1] - x0) * sx;
     py[k] = Y0 + (s->y[s->n - 1] - y0) * sy;
     tsv_polyline(&sc->screen, px, py, k + 1, 2.0, s->color);
+    if (p->markers)
+      for (int j = 0; j < s->n && j < 2048; j++)
+        tsv_disc(&sc->screen, X0 + (s->x[j] - x0) * sx, Y0 + (s->y[j] - y0) * sy, 3.5, s->color);
   }
   /* legend, top right inside the plot */
   size_t wmax = 0;
   for (int i = 0; i < p->ns; i++)
     if (p->s[i].label && ts_utf8_chars(p->s[i].label) > wmax)
       wmax = ts_utf8_chars(p->s[i].label);
+  int nbl = 0;
+  for (int i = 0; i < p->nb; i++)
+    if (p->b[i].label) {
+      nbl++;
+      if (ts_utf8_chars(p->b[i].label) > wmax)
+        wmax = ts_utf8_chars(p->b[i].label);
+    }
   if (wmax > 0) {
     const double lw = tsv_text_width(wmax, fs) + 3.5 * fs, lh = 1.35 * fs;
-    const double lx1 = X1 - 0.6 * fs, ly1 = Y1 - 0.6 * fs, lx0 = lx1 - lw, ly0 = ly1 - p->ns * lh - 0.6 * fs;
+    const double lhh = (p->ns + nbl) * lh + 0.6 * fs;
+    /* the corner that covers the fewest points of the data: top right, top left, bottom right, bottom left */
+    int best = 0, fewest = -1;
+    for (int corner = 0; corner < 4; corner++) {
+      const double cx1 = corner & 1 ? X0 + 0.6 * fs + lw : X1 - 0.6 * fs, cy1 = corner & 2 ? Y0 + 0.6 * fs + lhh : Y1 - 0.6 * fs;
+      int count = 0;
+      for (int i = 0; i < p->ns; i++)
+        for (int k = 0; k < p->s[i].n; k++) {
+          const double X = X0 + (p->s[i].x[k] - x0) * sx, Y = Y0 + (p->s[i].y[k] - y0) * sy;
+          count += X >= cx1 - lw && X <= cx1 && Y >= cy1 - lhh && Y <= cy1;
+        }
+      for (int i = 0; i < p->nb; i++)
+        for (int k = 0; k < p->b[i].n; k++) {
+          const double X = X0 + (p->b[i].x[k] - x0) * sx;
+          const double Ylo = Y0 + (p->b[i].lo[k] - y0) * sy, Yhi = Y0 + (p->b[i].hi[k] - y0) * sy;
+          count += X >= cx1 - lw && X <= cx1 && Yhi >= cy1 - lhh && Ylo <= cy1;
+        }
+      if (fewest < 0 || count < fewest) {
+        fewest = count;
+        best = corner;
+      }
+    }
+    const double lx1 = best & 1 ? X0 + 0.6 * fs + lw : X1 - 0.6 * fs, ly1 = best & 2 ? Y0 + 0.6 * fs + lhh : Y1 - 0.6 * fs;
+    const double lx0 = lx1 - lw, ly0 = ly1 - lhh;
     tsv_rect(&sc->screen, lx0, ly0, lx1, ly1, 0xffffffe8u);
     const double lbx[5] = { lx0, lx1, lx1, lx0, lx0 }, lby[5] = { ly0, ly0, ly1, ly1, ly0 };
     tsv_polyline(&sc->screen, lbx, lby, 5, 1.0, GRID);
@@ -126,6 +176,13 @@ void tsv_plot_build(tsv_scene *sc, const tsv_plot *p, int w, int h)
       const double y = ly1 - 0.3 * fs - (i + 0.5) * lh;
       tsv_stroke(&sc->screen, lx0 + 0.5 * fs, y, lx0 + 2.3 * fs, y, 2.5, p->s[i].color);
       tsv_text_add(sc, TSV_SCREEN, lx0 + 2.8 * fs, y - 0.35 * fs, fs, TSV_LEFT, INK, "%s", p->s[i].label ? p->s[i].label : "");
+    }
+    for (int i = 0, row = p->ns; i < p->nb; i++) {
+      if (!p->b[i].label)
+        continue;
+      const double y = ly1 - 0.3 * fs - (row++ + 0.5) * lh;
+      tsv_rect(&sc->screen, lx0 + 0.5 * fs, y - 0.4 * fs, lx0 + 2.3 * fs, y + 0.4 * fs, p->b[i].color);
+      tsv_text_add(sc, TSV_SCREEN, lx0 + 2.8 * fs, y - 0.35 * fs, fs, TSV_LEFT, INK, "%s", p->b[i].label);
     }
   }
 }

@@ -1,0 +1,456 @@
+#include "tsp_sweep_plot.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "ts_alloc.h"
+#include "tso_png.h"
+#include "tsp_run.h"
+#include "tsr_renderer.h"
+#include "tsv_charts.h"
+#include "tsv_heatmap.h"
+#include "tsv_plot.h"
+
+#define MAX_BYTES (256L << 20) /* a million cases of a dozen columns fit with room to spare */
+#define MAX_POINTS 4096
+
+/* --- statistics ---------------------------------------------------------------------------------- */
+
+static int cmp_double(const void *a, const void *b)
+{
+  const double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* type 7: h = (n - 1) p, between the order statistics floor(h) and floor(h) + 1 */
+static double quantile(const double *sorted, int n, double p)
+{
+  const double h = (n - 1) * p;
+  const int i = (int)floor(h);
+  return i + 1 < n ? sorted[i] + (h - i) * (sorted[i + 1] - sorted[i]) : sorted[n - 1];
+}
+
+typedef struct row_ref {
+  double x, y, z;
+} row_ref;
+
+static int cmp_row(const void *a, const void *b)
+{
+  const row_ref *p = a, *q = b;
+  if (p->x != q->x)
+    return (p->x > q->x) - (p->x < q->x);
+  if (p->y != q->y)
+    return (p->y > q->y) - (p->y < q->y);
+  return (p->z > q->z) - (p->z < q->z);
+}
+
+int tsp_sweep_points(const double *x, const double *y, const double *z, int n, int flag, tsp_sweep_point *out, int cap)
+{
+  row_ref *r = ts_malloc((size_t)(n > 0 ? n : 1) * sizeof *r);
+  double *zs = ts_malloc((size_t)(n > 0 ? n : 1) * sizeof *zs);
+  if (!r || !zs) {
+    ts_free(r);
+    ts_free(zs);
+    return -1;
+  }
+  for (int i = 0; i < n; i++)
+    r[i] = (row_ref){ x[i], y ? y[i] : 0.0, z[i] };
+  qsort(r, (size_t)n, sizeof *r, cmp_row); /* groups, each sorted by z */
+  int np = 0;
+  for (int i = 0; i < n && np < cap;) {
+    int j = i;
+    double sum = 0;
+    while (j < n && r[j].x == r[i].x && r[j].y == r[i].y) {
+      zs[j - i] = r[j].z;
+      sum += r[j].z;
+      j++;
+    }
+    const int m = j - i;
+    tsp_sweep_point *p = &out[np++];
+    *p = (tsp_sweep_point){ r[i].x, r[i].y, m, zs[0], quantile(zs, m, 0.1), quantile(zs, m, 0.5),
+                            quantile(zs, m, 0.9), zs[m - 1], sum / m, NAN, NAN };
+    if (flag) { /* Wilson score interval, z = 1.96: sound at 0 and 1 and for few runs */
+      const double k = 1.959963984540054, ph = p->mean, d = 1 + k * k / m;
+      const double c = (ph + k * k / (2.0 * m)) / d, hw = k * sqrt(ph * (1 - ph) / m + k * k / (4.0 * m * m)) / d;
+      p->lo95 = fmax(0.0, c - hw);
+      p->hi95 = fmin(1.0, c + hw);
+    }
+    i = j;
+  }
+  ts_free(r);
+  ts_free(zs);
+  return np;
+}
+
+/* --- results.csv --------------------------------------------------------------------------------- */
+
+typedef struct table {
+  char *text;                 /* the file, cut into fields in place */
+  char **cell;                /* rows x cols pointers into text; row 0 the header */
+  long rows;
+  int cols;
+} table;
+
+static void table_free(table *t)
+{
+  ts_free(t->text);
+  ts_free(t->cell);
+  memset(t, 0, sizeof *t);
+}
+
+/* RFC 4180 fields: quoted ones may hold commas, quotes (doubled) and newlines */
+static int table_read(table *t, const char *path, char *err, size_t cap)
+{
+  memset(t, 0, sizeof *t);
+  FILE *f = fopen(path, "rb");
+  if (!f) {
+    snprintf(err, cap, "%s: cannot open: %s", path, strerror(errno));
+    return -2;
+  }
+  size_t len = 0, room = 1 << 16;
+  t->text = ts_malloc(room);
+  for (;;) {
+    if (!t->text) {
+      fclose(f);
+      snprintf(err, cap, "%s: out of memory reading the file", path);
+      return -1;
+    }
+    len += fread(t->text + len, 1, room - len - 1, f);
+    if (len < room - 1)
+      break;
+    if ((long)room > MAX_BYTES) {
+      fclose(f);
+      snprintf(err, cap, "%s: larger than %ld MiB; is this a sweep's results.csv?", path, MAX_BYTES >> 20);
+      return -2;
+    }
+    char *g = ts_realloc(t->text, room * 2);
+    if (!g)
+      ts_free(t->text);
+    t->text = g;
+    room *= 2;
+  }
+  const int bad = ferror(f);
+  fclose(f);
+  if (bad) {
+    snprintf(err, cap, "%s: read failed", path);
+    return -2;
+  }
+  t->text[len] = '\0';
+  size_t ncell = 0, cells_cap = 0;
+  int col = 0;
+  char *w = t->text, *p = t->text;
+  while (*p || col > 0) { /* col > 0: a last empty field after a final comma */
+    char *start = w;
+    if (*p == '"') { /* quoted: copy down, undoubling quotes */
+      p++;
+      for (; *p; p++) {
+        if (*p == '"' && p[1] != '"')
+          break;
+        if (*p == '"')
+          p++; /* a doubled quote stands for one */
+        *w++ = *p;
+      }
+      if (*p == '"')
+        p++;
+    } else {
+      while (*p && *p != ',' && *p != '\n' && *p != '\r')
+        *w++ = *p++;
+    }
+    const char end = *p;
+    if (*p == '\r')
+      p++;
+    if (*p == ',' || *p == '\n')
+      p++;
+    *w++ = '\0';
+    if (ncell == cells_cap) {
+      cells_cap = cells_cap ? 2 * cells_cap : 1024;
+      char **c = ts_realloc(t->cell, cells_cap * sizeof *c);
+      if (!c) {
+        snprintf(err, cap, "%s: out of memory reading the file", path);
+        return -1;
+      }
+      t->cell = c;
+    }
+    t->cell[ncell++] = start;
+    col++;
+    if (end != ',') { /* the end of a row */
+      if (t->rows == 0)
+        t->cols = col;
+      else if (col != t->cols) {
+        snprintf(err, cap, "%s:%ld: %d fields; the header has %d", path, t->rows + 1, col, t->cols);
+        return -2;
+      }
+      t->rows++;
+      col = 0;
+    }
+  }
+  if (t->rows < 1 || t->cols < 2) {
+    snprintf(err, cap, "%s: no header row; is this a sweep's results.csv?", path);
+    return -2;
+  }
+  return 0;
+}
+
+/* KEY itself, or KEY with a unit suffix ("aircraft.mass" finds "aircraft.mass_kg") */
+static int find_column(const table *t, const char *key, const char *path, const char *option, char *err, size_t cap)
+{
+  int found = -1, matches = 0;
+  const size_t n = strlen(key);
+  for (int c = 0; c < t->cols; c++) {
+    const char *name = t->cell[c];
+    if (strcmp(name, key) == 0)
+      return c;
+    if (strncmp(name, key, n) == 0 && name[n] == '_' && !strchr(name + n + 1, '.')) {
+      found = c;
+      matches++;
+    }
+  }
+  if (matches == 1)
+    return found;
+  int len = snprintf(err, cap, "%s %s: %s in %s; its columns: ", option, key,
+                     matches ? "more than one column starts so" : "no such column", path);
+  for (int c = 1; c < t->cols && len > 0 && (size_t)len < cap; c++)
+    if (strcmp(t->cell[c], "error") != 0)
+      len += snprintf(err + len, cap - (size_t)len, "%s%s", c > 1 ? ", " : "", t->cell[c]);
+  return -1;
+}
+
+static int number(const char *s, double *v)
+{
+  char *end;
+  errno = 0;
+  *v = strtod(s, &end);
+  return s[0] != '\0' && *end == '\0' && errno == 0 && isfinite(*v);
+}
+
+/* --- the figure ---------------------------------------------------------------------------------- */
+
+static int render(const tsv_scene *scene, const char *path, int w, int h, tsr_backend backend, char *err, size_t cap)
+{
+  uint8_t *rgba = ts_malloc((size_t)w * h * 4);
+  if (!rgba) {
+    snprintf(err, cap, "out of memory for a %dx%d figure", w, h);
+    return -1;
+  }
+  tsr_options ro = { w, h, backend, 0, 0 };
+  tsr_renderer *r = tsr_renderer_create(&ro, err, cap);
+  int rc = r && tsr_renderer_draw(r, scene, rgba, err, cap) == 0 && tso_png_write(path, rgba, w, h, 9, NULL, 0, err, cap) == 0
+             ? 0
+             : -1;
+  tsr_renderer_destroy(r);
+  ts_free(rgba);
+  return rc;
+}
+
+static void file_name(char *buf, size_t cap, const tsp_sweep_plot_options *o, const char *dir)
+{
+  char stem[512];
+  snprintf(stem, sizeof stem, "%s_by_%s%s%s", o->metric, o->x, o->y ? "_and_" : "", o->y ? o->y : "");
+  for (char *c = stem; *c; c++)
+    if (!((*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9') || *c == '.' || *c == '-'))
+      *c = '_';
+  snprintf(buf, cap, "%s/%s.png", dir, stem);
+}
+
+/* distinct values of v (sorted in place), as axis values */
+static int distinct(double *v, int n)
+{
+  qsort(v, (size_t)n, sizeof *v, cmp_double);
+  int m = 0;
+  for (int i = 0; i < n; i++)
+    if (m == 0 || v[i] != v[m - 1])
+      v[m++] = v[i];
+  return m;
+}
+
+static int figure(const tsp_sweep_plot_options *o, const tsp_sweep_point *pt, int np, int flag, const char *xname,
+                  const char *yname, const char *zname, const char *path, char *err, size_t cap)
+{
+  const int w = o->width > 0 ? o->width : 1600, h = o->height > 0 ? o->height : 1000;
+  tsv_scene scene;
+  tsv_scene_init(&scene);
+  const double pc = flag ? 100.0 : 1.0;
+  char title[600], zlabel[300];
+  int minn = pt[0].n, maxn = pt[0].n;
+  for (int i = 1; i < np; i++) {
+    minn = pt[i].n < minn ? pt[i].n : minn;
+    maxn = pt[i].n > maxn ? pt[i].n : maxn;
+  }
+  char runs[64];
+  if (minn == maxn)
+    snprintf(runs, sizeof runs, "%d run%s a point", minn, minn == 1 ? "" : "s");
+  else
+    snprintf(runs, sizeof runs, "%d to %d runs a point", minn, maxn);
+  snprintf(zlabel, sizeof zlabel, flag ? "P(%s) [%%]" : "%s", zname);
+  int rc = 0;
+  double *buf = ts_malloc((size_t)np * 8 * sizeof *buf);
+  if (!buf) {
+    snprintf(err, cap, "out of memory");
+    return -1;
+  }
+  if (!o->y) {
+    double *xs = buf, *med = buf + np, *lo = buf + 2 * np, *hi = buf + 3 * np, *p10 = buf + 4 * np, *p90 = buf + 5 * np;
+    for (int i = 0; i < np; i++) {
+      xs[i] = pt[i].x;
+      med[i] = pc * (flag ? pt[i].mean : pt[i].median);
+      lo[i] = pc * (flag ? pt[i].lo95 : pt[i].min);
+      hi[i] = pc * (flag ? pt[i].hi95 : pt[i].max);
+      p10[i] = pt[i].p10;
+      p90[i] = pt[i].p90;
+    }
+    snprintf(title, sizeof title, flag ? "probability of %s, %s" : "%s, %s", zname, runs);
+    tsv_plot p = { .title = title, .xlabel = xname, .ylabel = zlabel, .ns = 1, .markers = 1 };
+    p.s[0] = (tsv_series){ xs, med, np, tsv_compare_color(0), flag ? "probability" : maxn > 1 ? "median" : NULL };
+    if (maxn > 1) {
+      p.b[p.nb++] = (tsv_band){ xs, lo, hi, np, 0x4c8bf540u, flag ? "95 % interval (Wilson)" : "min to max" };
+      if (!flag && minn >= 10)
+        p.b[p.nb++] = (tsv_band){ xs, p10, p90, np, 0x4c8bf560u, "10th to 90th percentile" };
+    }
+    tsv_plot_build(&scene, &p, w, h);
+  } else {
+    double *xs = buf, *ys = buf + np;
+    for (int i = 0; i < np; i++) {
+      xs[i] = pt[i].x;
+      ys[i] = pt[i].y;
+    }
+    const int nx = distinct(xs, np), ny = distinct(ys, np);
+    double *z = ts_malloc((size_t)nx * ny * sizeof *z);
+    if (!z || nx > 512 || ny > 512) {
+      snprintf(err, cap, z ? "%d x %d cells: a heat map takes at most 512 values an axis" : "out of memory", nx, ny);
+      ts_free(z);
+      ts_free(buf);
+      return z ? -2 : -1;
+    }
+    for (int k = 0; k < nx * ny; k++)
+      z[k] = NAN;
+    for (int i = 0; i < np; i++) {
+      const double *xi = bsearch(&pt[i].x, xs, (size_t)nx, sizeof *xs, cmp_double);
+      const double *yj = bsearch(&pt[i].y, ys, (size_t)ny, sizeof *ys, cmp_double);
+      z[(yj - ys) * nx + (xi - xs)] = pc * (flag ? pt[i].mean : pt[i].median);
+    }
+    snprintf(title, sizeof title, "%s%s, %s", flag ? "probability of " : maxn > 1 ? "median of " : "", zname, runs);
+    tsv_heatmap m = { .title = title, .xlabel = xname, .ylabel = yname, .zlabel = zlabel, .x = xs, .y = ys,
+                      .nx = nx, .ny = ny, .z = z, .zmin = flag ? 0 : 1, .zmax = flag ? 100 : 0 };
+    tsv_heatmap_build(&scene, &m, w, h);
+    ts_free(z);
+  }
+  ts_free(buf);
+  if (tsv_scene_failed(&scene)) {
+    snprintf(err, cap, "out of memory building the figure");
+    rc = -1;
+  }
+  if (rc == 0)
+    rc = render(&scene, path, w, h, o->backend, err, cap);
+  tsv_scene_free(&scene);
+  return rc;
+}
+
+int tsp_sweep_plot(const tsp_sweep_plot_options *o, char *path, size_t pcap, tsp_sweep_plot_counts *counts, char *err,
+                   size_t cap)
+{
+  *counts = (tsp_sweep_plot_counts){ 0, 0 };
+  long *left_out = &counts->left_out;
+  table t;
+  int rc = table_read(&t, o->results, err, cap);
+  if (rc != 0) {
+    table_free(&t);
+    return rc;
+  }
+  const int cx = find_column(&t, o->x, o->results, "--x", err, cap);
+  const int cy = cx >= 0 && o->y ? find_column(&t, o->y, o->results, "--y", err, cap) : -1;
+  const int cz = cx >= 0 && (cy >= 0 || !o->y) ? find_column(&t, o->metric, o->results, "--metric", err, cap) : -1;
+  int ce = -1;
+  for (int c = 0; c < t.cols; c++)
+    if (strcmp(t.cell[c], "error") == 0)
+      ce = c;
+  if (cx < 0 || (o->y && cy < 0) || cz < 0) {
+    table_free(&t);
+    return -2;
+  }
+  const long nrows = t.rows - 1;
+  double *v = ts_malloc((size_t)(nrows > 0 ? nrows : 1) * 3 * sizeof *v);
+  tsp_sweep_point *pt = ts_malloc(MAX_POINTS * sizeof *pt);
+  if (!v || !pt) {
+    snprintf(err, cap, "out of memory");
+    rc = -1;
+  }
+  int n = 0, flag = 1;
+  for (long r = 1; r <= nrows && rc == 0; r++) {
+    char **row = t.cell + r * t.cols;
+    if (ce >= 0 && row[ce][0] != '\0') {
+      (*left_out)++;
+      continue;
+    }
+    double x, y = 0, z;
+    if (row[cz][0] == '\0') { /* a metric the case did not produce (no stop, say): left out too */
+      (*left_out)++;
+      continue;
+    }
+    const int bad = !number(row[cx], &x) ? cx : (o->y && !number(row[cy], &y)) ? cy : !number(row[cz], &z) ? cz : -1;
+    if (bad >= 0) {
+      snprintf(err, cap, "%s:%ld: %s = '%.40s' is not a number; plot --sweep takes numeric columns", o->results,
+               r + 1, t.cell[bad], row[bad]);
+      rc = -2;
+      break;
+    }
+    v[3 * n] = x;
+    v[3 * n + 1] = y;
+    v[3 * n + 2] = z;
+    flag &= z == 0.0 || z == 1.0;
+    n++;
+  }
+  if (rc == 0 && n == 0) {
+    snprintf(err, cap, "%s: no case with a value of %s to plot (%ld left out with an error or no value)", o->results,
+             t.cell[cz], *left_out);
+    rc = -2;
+  }
+  counts->plotted = n;
+  int np = 0;
+  if (rc == 0) {
+    double *xs = ts_malloc((size_t)n * 3 * sizeof *xs);
+    if (!xs) {
+      snprintf(err, cap, "out of memory");
+      rc = -1;
+    } else {
+      double *ys = xs + n, *zs = xs + 2 * n;
+      for (int i = 0; i < n; i++) {
+        xs[i] = v[3 * i];
+        ys[i] = v[3 * i + 1];
+        zs[i] = v[3 * i + 2];
+      }
+      np = tsp_sweep_points(xs, o->y ? ys : NULL, zs, n, flag, pt, MAX_POINTS);
+      ts_free(xs);
+      if (np < 0) {
+        snprintf(err, cap, "out of memory");
+        rc = -1;
+      } else if (np == MAX_POINTS) {
+        snprintf(err, cap, "%s: more than %d distinct points; plot fewer axis values", o->results, MAX_POINTS - 1);
+        rc = -2;
+      }
+    }
+  }
+  if (rc == 0) {
+    char dir[4096];
+    if (o->out_dir) {
+      snprintf(dir, sizeof dir, "%s", o->out_dir);
+    } else {
+      snprintf(dir, sizeof dir, "%s", o->results);
+      char *slash = strrchr(dir, '/');
+      if (slash)
+        *slash = '\0';
+      else
+        snprintf(dir, sizeof dir, ".");
+    }
+    file_name(path, pcap, o, dir);
+    rc = tsp_make_dir(dir, err, cap);
+    if (rc == 0)
+      rc = figure(o, pt, np, flag, t.cell[cx], o->y ? t.cell[cy] : "", t.cell[cz], path, err, cap);
+  }
+  ts_free(v);
+  ts_free(pt);
+  table_free(&t);
+  return rc;
+}
