@@ -72,7 +72,8 @@ add_library(ts_core STATIC
   src/core/ts_fields.c
   src/core/ts_camera.c
   src/core/ts_alloc.c
-  src/core/ts_utf8.c)
+  src/core/ts_utf8.c
+  src/core/ts_rng.c)
 target_include_directories(ts_core PUBLIC src/core)
 target_link_libraries(ts_core PUBLIC PkgConfig::GSL m)
 taxisim_target_defaults(ts_core)
@@ -86,7 +87,8 @@ add_library(tsc_scenario STATIC
   src/scenario/tsc_aircraft.c
   src/scenario/tsc_outline.c
   src/scenario/tsc_render.c
-  src/scenario/tsc_scenario.c)
+  src/scenario/tsc_scenario.c
+  src/scenario/tsc_plan.c)
 target_include_directories(tsc_scenario PUBLIC src/scenario)
 target_link_libraries(tsc_scenario PUBLIC ts_core PkgConfig::INIH)
 target_compile_definitions(tsc_scenario PRIVATE

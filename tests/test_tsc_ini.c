@@ -139,6 +139,32 @@ static void numbers_with_ranges(void **st)
   tsc_ini_free(&ini);
 }
 
+/* an override replaces a value or adds one (and its section); errors then name its file and line */
+static void set_overrides_with_their_own_line(void **st)
+{
+  (void)st;
+  tsc_ini ini;
+  tsc_error err;
+  double v = -1;
+  assert_int_equal(load("[s]\nd = 5\n", &ini, &err), 0);
+  const tsc_range r = { 0, 10, 1, "s", "duration" };
+  assert_int_equal(tsc_ini_set(&ini, &(tsc_override){ "s", "d", "12", "plan.ini", 7 }, &err), 0);
+  assert_int_equal(tsc_ini_set(&ini, &(tsc_override){ "u", "k", "3", "plan.ini", 9 }, &err), 0);
+  assert_int_equal(tsc_ini_number(&ini, "s", "d", 1, r, &v, &err), -1);
+  assert_non_null(strstr(err.msg, "plan.ini:7: [s] d = 12: duration out of range"));
+  assert_int_equal(tsc_ini_number(&ini, "u", "k", 1, r, &v, &err), 1);
+  assert_near(v, 3, 0);
+  assert_int_equal(tsc_ini_section_line(&ini, "u"), 9);
+  assert_int_equal(ini.count, 2);
+  const tsc_schema schema[] = { { "s", (const char *const[]){ "d", NULL }, NULL } };
+  assert_int_equal(tsc_ini_check_schema(&ini, schema, 1, &err), -1);  /* [u] is unknown */
+  tsc_ini_set(&ini, &(tsc_override){ "s", "x", "1", "plan.ini", 11 }, &err);
+  const tsc_schema schema2[] = { { "s", (const char *const[]){ "d", NULL }, NULL }, { "u", NULL, NULL } };
+  assert_int_equal(tsc_ini_check_schema(&ini, schema2, 2, &err), -1);
+  assert_non_null(strstr(err.msg, "plan.ini:11: [s] x: unknown key"));
+  tsc_ini_free(&ini);
+}
+
 /* an indented line continues only a schedule or a text: "type = a319\n  mass = 60000" once became
  * the type "a319 mass = 60000", and the error then named the wrong key and line */
 static void indented_line_continues_only_multiline_keys(void **st)
@@ -180,6 +206,7 @@ int main(void)
     cmocka_unit_test(missing_file),
     cmocka_unit_test(schema_names_the_allowed_keys),
     cmocka_unit_test(numbers_with_ranges),
+    cmocka_unit_test(set_overrides_with_their_own_line),
     cmocka_unit_test(indented_line_continues_only_multiline_keys),
     cmocka_unit_test(repeated_section_is_refused),
   };

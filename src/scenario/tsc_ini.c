@@ -272,6 +272,59 @@ int tsc_ini_section_line(const tsc_ini *ini, const char *section)
   return 0;
 }
 
+static const char *entry_path(const tsc_ini *ini, const tsc_entry *e)
+{
+  return e->file ? e->file : ini->path;
+}
+
+int tsc_ini_set(tsc_ini *ini, const tsc_override *o, tsc_error *err)
+{
+  const char *file = o->file ? o->file : ini->path;
+  if (strlen(o->section) >= sizeof ini->entries[0].section || strlen(o->key) >= sizeof ini->entries[0].key)
+    return tsc_fail(err, "%s:%d: [%s] %s: section or key name too long", file, o->line, o->section, o->key);
+  const size_t n = strlen(o->value);
+  if (n > TSC_INI_MAX_VALUE)
+    return tsc_fail(err, "%s:%d: [%s] %s: value longer than %d characters", file, o->line, o->section, o->key,
+                    TSC_INI_MAX_VALUE);
+  char *v = ts_malloc(n + 1);
+  if (!v)
+    return tsc_fail(err, "%s:%d: out of memory", file, o->line);
+  memcpy(v, o->value, n + 1);
+  if (!tsc_ini_section_line(ini, o->section)) {
+    if (ini->nsections == ini->section_cap) {
+      int cap = ini->section_cap ? 2 * ini->section_cap : 8;
+      tsc_section *s = ts_realloc(ini->sections, (size_t)cap * sizeof *s);
+      if (!s) { ts_free(v); return tsc_fail(err, "%s:%d: out of memory", file, o->line); }
+      ini->sections = s;
+      ini->section_cap = cap;
+    }
+    tsc_section *s = &ini->sections[ini->nsections++];
+    copy_name(s->name, sizeof s->name, o->section, strlen(o->section));
+    s->line = o->line;
+  }
+  tsc_entry *e = tsc_ini_find(ini, o->section, o->key);
+  if (!e) {
+    if (ini->count == ini->cap) {
+      int cap = ini->cap ? 2 * ini->cap : 32;
+      tsc_entry *grown = ts_realloc(ini->entries, (size_t)cap * sizeof *grown);
+      if (!grown) { ts_free(v); return tsc_fail(err, "%s:%d: out of memory", file, o->line); }
+      ini->entries = grown;
+      ini->cap = cap;
+    }
+    e = &ini->entries[ini->count++];
+    memset(e, 0, sizeof *e);
+    copy_name(e->section, sizeof e->section, o->section, strlen(o->section));
+    copy_name(e->key, sizeof e->key, o->key, strlen(o->key));
+  } else {
+    ts_free(e->value);
+  }
+  e->value = v;
+  e->line = o->line;
+  e->cont_line = 0;
+  e->file = o->file;
+  return 0;
+}
+
 static int is_known(const char *name, const char *const *list)
 {
   for (; *list; list++)
@@ -316,7 +369,7 @@ int tsc_ini_check_schema(const tsc_ini *ini, const tsc_schema *schema, int n, ts
     const tsc_schema *s = schema_section(schema, n, e->section);
     if (s && s->keys && !is_known(e->key, s->keys)) {
       join(allowed, sizeof allowed, s->keys, "", "");
-      return tsc_fail(err, "%s:%d: [%s] %s: unknown key (a typo?); keys of [%s]: %s", ini->path, e->line,
+      return tsc_fail(err, "%s:%d: [%s] %s: unknown key (a typo?); keys of [%s]: %s", entry_path(ini, e), e->line,
                       e->section, e->key, e->section, allowed);
     }
     /* an indented "mass = 60000" under "type = a319" would silently become part of the type */
@@ -343,7 +396,7 @@ int tsc_ini_fail(const tsc_ini *ini, const tsc_entry *e, tsc_error *err, const c
     memcpy(shown, e->value, n + 1);
   else
     snprintf(shown, sizeof shown, "%.80s...", e->value);
-  return tsc_fail(err, "%s:%d: [%s] %s = %s: %s", ini->path, e->line, e->section, e->key, shown, what);
+  return tsc_fail(err, "%s:%d: [%s] %s = %s: %s", entry_path(ini, e), e->line, e->section, e->key, shown, what);
 }
 
 int tsc_ini_fail_missing(const tsc_ini *ini, const char *section, const char *key, const char *what,

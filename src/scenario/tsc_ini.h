@@ -23,6 +23,7 @@ typedef struct tsc_entry {
   char *value;
   int line;
   int cont_line;   /* first indented line that continued the value, 0 if none */
+  const char *file; /* the file the value came from when not ini->path (an override), else NULL */
 } tsc_entry;
 
 typedef struct tsc_section {
@@ -51,6 +52,20 @@ tsc_entry *tsc_ini_find(tsc_ini *ini, const char *section, const char *key);
 
 /* Line of the section's header, or 0 if the section is absent. */
 int tsc_ini_section_line(const tsc_ini *ini, const char *section);
+
+/* A value given from outside the file (a sweep plan's [vary] line): section.key = value, and the
+ * file and line that messages name. */
+typedef struct tsc_override {
+  const char *section, *key, *value;
+  const char *file;   /* must outlive the ini; NULL: the ini's own path */
+  int line;
+} tsc_override;
+
+/* Sets section/key to o->value as if the file held it at o->file:o->line: an existing entry's
+ * value is replaced, else the entry (and its section, if absent) is added. The validation that
+ * follows sees it like any other value and names o's file and line. Returns 0, or -1 (out of
+ * memory, or a name too long) with err filled. */
+int tsc_ini_set(tsc_ini *ini, const tsc_override *o, tsc_error *err);
 
 /* The sections a file may have and the keys each may hold. */
 typedef struct tsc_schema {

@@ -305,6 +305,16 @@ int tsc_scenario_parse(const char *name, const char *text, size_t len, const cha
   return build(&ini, rc, name, assets_dir, sc, err);
 }
 
+int tsc_scenario_parse_with(const char *name, const char *text, size_t len, const char *assets_dir,
+                            const tsc_override *ov, int nov, tsc_scenario *sc, tsc_error *err)
+{
+  tsc_ini ini;
+  int rc = tsc_ini_parse(&ini, name, text, len, err);
+  for (int i = 0; rc == 0 && i < nov; i++)
+    rc = tsc_ini_set(&ini, &ov[i], err);
+  return build(&ini, rc, name, assets_dir, sc, err);
+}
+
 /* Validates a parsed file into sc; frees ini. rc is the parse result. */
 static int build(tsc_ini *ini_p, int rc, const char *path, const char *assets_dir, tsc_scenario *sc, tsc_error *err)
 {

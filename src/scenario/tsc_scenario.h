@@ -10,6 +10,7 @@
 #include "ts_outline.h"
 #include "tsc_aircraft.h"
 #include "tsc_error.h"
+#include "tsc_ini.h"
 #include "tsc_render.h"
 
 #define TSC_MAX_SAMPLES 1000000L              /* the trajectory of a run is held in memory: 240 MB */
@@ -44,5 +45,11 @@ int tsc_scenario_load(const char *path, const char *assets_dir, tsc_scenario *sc
 /* The same for a scenario held in memory (len bytes); `name` stands for the file in messages. */
 int tsc_scenario_parse(const char *name, const char *text, size_t len, const char *assets_dir, tsc_scenario *sc,
                        tsc_error *err);
+
+/* The same with overrides (a sweep case): each section.key = value is set after parsing and before
+ * validation (tsc_ini_set), so it is checked like a value of the file and its errors name the
+ * override's file and line. */
+int tsc_scenario_parse_with(const char *name, const char *text, size_t len, const char *assets_dir,
+                            const tsc_override *ov, int nov, tsc_scenario *sc, tsc_error *err);
 
 #endif
