@@ -163,7 +163,9 @@ add_library(tsp_pipeline STATIC
   src/pipeline/tsp_simulate.c
   src/pipeline/tsp_render.c
   src/pipeline/tsp_run.c
-  src/pipeline/tsp_plot.c)
+  src/pipeline/tsp_plot.c
+  src/pipeline/tsp_sweep.c
+  src/pipeline/tsp_sweep_merge.c)
 target_include_directories(tsp_pipeline PUBLIC src/pipeline)
 target_link_libraries(tsp_pipeline PUBLIC ts_core tsc_scenario tsv_scene tsr_render tso_output)
 taxisim_target_defaults(tsp_pipeline)
@@ -178,7 +180,8 @@ add_executable(taxisim
   src/cli/cli_simulate.c
   src/cli/cli_run.c
   src/cli/cli_diff.c
-  src/cli/cli_plot.c)
+  src/cli/cli_plot.c
+  src/cli/cli_sweep.c)
 target_include_directories(taxisim PRIVATE src/cli)
 target_compile_definitions(taxisim PRIVATE TAXISIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(taxisim PRIVATE cli_opts tsp_pipeline tsd_imgdiff)

@@ -7,11 +7,13 @@
 
 enum { CLI_OK = 0, CLI_RUNTIME = 1, CLI_USAGE = 2 };
 
-extern const cli_command cli_run_command, cli_simulate_command, cli_diff_command, cli_plot_command;
+extern const cli_command cli_run_command, cli_simulate_command, cli_diff_command, cli_plot_command,
+    cli_sweep_command;
 int cli_run(int argc, char **argv);
 int cli_simulate(int argc, char **argv);
 int cli_diff(int argc, char **argv);
 int cli_plot(int argc, char **argv);
+int cli_sweep(int argc, char **argv);
 
 /* Set by SIGINT/SIGTERM; long loops poll it and clean up. */
 int cli_interrupted(void);

@@ -59,6 +59,7 @@ static const command commands[] = {
   { &cli_simulate_command, cli_simulate },
   { &cli_diff_command, cli_diff },
   { &cli_plot_command, cli_plot },
+  { &cli_sweep_command, cli_sweep },
 };
 enum { NCOMMANDS = sizeof commands / sizeof commands[0] };
 

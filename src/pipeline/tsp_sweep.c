@@ -1,0 +1,332 @@
+#include "tsp_sweep.h"
+
+#include <errno.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cJSON.h>
+
+#include "ts_alloc.h"
+#include "tsc_scenario.h"
+#include "tso_file.h"
+#include "tso_summary.h"
+#include "tsp_run.h"
+#include "tsp_simulate.h"
+
+static char *read_all(const char *path, size_t *len, char *err, size_t cap)
+{
+  FILE *f = fopen(path, "rb");
+  if (!f) {
+    snprintf(err, cap, "%s: cannot open: %s", path, strerror(errno));
+    return NULL;
+  }
+  size_t n = 0, room = 4096;
+  char *buf = ts_malloc(room + 1);
+  while (buf) {
+    n += fread(buf + n, 1, room - n, f);
+    if (n < room)
+      break;
+    char *grown = ts_realloc(buf, 2 * room + 1);
+    if (!grown) {
+      ts_free(buf);
+      buf = NULL;
+      break;
+    }
+    buf = grown;
+    room *= 2;
+  }
+  const int bad = ferror(f);
+  fclose(f);
+  if (!buf || bad) {
+    ts_free(buf);
+    snprintf(err, cap, "%s: %s", path, bad ? "cannot read" : "out of memory");
+    return NULL;
+  }
+  buf[n] = '\0';
+  *len = n;
+  return buf;
+}
+
+/* base with the one override (or none) through the scenario reader */
+static int check_one(const tsp_sweep *s, const char *assets, const tsc_override *ov, int n, char *err, size_t cap)
+{
+  tsc_scenario *sc = ts_malloc(sizeof *sc);
+  if (!sc) {
+    snprintf(err, cap, "out of memory");
+    return -1;
+  }
+  tsc_error e;
+  const int rc = tsc_scenario_parse_with(s->plan.base, s->base_text, s->base_len, assets, ov, n, sc, &e);
+  ts_free(sc);
+  if (rc != 0)
+    snprintf(err, cap, "%s", e.msg);
+  return rc;
+}
+
+int tsp_sweep_open(tsp_sweep *s, const char *plan_path, const tsp_sweep_options *o, char *err, size_t cap)
+{
+  memset(s, 0, sizeof *s);
+  tsc_error e;
+  if (tsc_plan_load(plan_path, &s->plan, &e) != 0) {
+    snprintf(err, cap, "%s", e.msg);
+    return -1;
+  }
+  s->base_text = read_all(s->plan.base, &s->base_len, err, cap);
+  if (!s->base_text || check_one(s, o->assets, NULL, 0, err, cap) != 0)
+    return -1;
+  for (int i = 0; i < s->plan.naxes; i++) {
+    const tsc_axis *a = &s->plan.axes[i];
+    for (long j = 0; j < a->n; j++) {
+      char v[TSC_PLAN_VALUE];
+      if (a->kind == TSC_AXIS_LIST) {
+        snprintf(v, sizeof v, "%s", a->item[j]);
+      } else {
+        if (j != 0 && j != a->n - 1)
+          continue;
+        tsc_format_number(j == 0 ? a->p[0] : a->p[0] + (double)j * a->p[1], v, sizeof v);
+      }
+      const tsc_override ov = { a->section, a->key, v, s->plan.path, a->line };
+      if (check_one(s, o->assets, &ov, 1, err, cap) != 0)
+        return -1;
+    }
+  }
+  const char *out = o->out_dir ? o->out_dir : "out";
+  if (snprintf(s->dir, sizeof s->dir, "%s/%s", out, s->plan.name) >= (int)sizeof s->dir) {
+    snprintf(err, cap, "%.200s...: path too long", out);
+    return -1;
+  }
+  return 0;
+}
+
+void tsp_sweep_close(tsp_sweep *s)
+{
+  tsc_plan_free(&s->plan);
+  ts_free(s->base_text);
+  s->base_text = NULL;
+}
+
+static char *manifest(const tsp_sweep *s)
+{
+  cJSON *root = cJSON_CreateObject();
+  cJSON_AddStringToObject(root, "name", s->plan.name);
+  cJSON_AddNumberToObject(root, "cases", (double)s->plan.ncases);
+  cJSON_AddNumberToObject(root, "runs", (double)s->plan.runs);
+  char seed[32];
+  snprintf(seed, sizeof seed, "%llu", (unsigned long long)s->plan.seed);
+  cJSON_AddStringToObject(root, "seed", seed);
+  cJSON *cols = cJSON_AddArrayToObject(root, "values");
+  for (int i = 0; i < s->plan.naxes; i++)
+    cJSON_AddItemToArray(cols, cJSON_CreateString(s->plan.axes[i].column));
+  cJSON *met = cJSON_AddArrayToObject(root, "metrics");
+  for (int i = 0; i < s->plan.nmetrics; i++)
+    cJSON_AddItemToArray(met, cJSON_CreateString(s->plan.metrics[i]));
+  char *txt = cJSON_Print(root);
+  cJSON_Delete(root);
+  return txt;
+}
+
+static int write_text(const char *path, const char *text, char *err, size_t cap)
+{
+  tso_file f = { 0 };
+  if (tso_file_open(&f, path, err, cap) != 0)
+    return -1;
+  if (fputs(text, f.f) < 0 || fputc('\n', f.f) < 0) {
+    snprintf(err, cap, "%s: write failed: %s", path, strerror(errno));
+    tso_file_abort(&f);
+    return -1;
+  }
+  return tso_file_commit(&f, err, cap);
+}
+
+int tsp_sweep_prepare(tsp_sweep *s, const tsp_sweep_options *o, char *err, size_t cap)
+{
+  char path[4200];
+  snprintf(path, sizeof path, "%s/cases", s->dir);
+  if (tsp_make_dir(path, err, cap) != 0)
+    return -1;
+  char *txt = manifest(s);
+  if (!txt) {
+    snprintf(err, cap, "out of memory");
+    return -1;
+  }
+  snprintf(path, sizeof path, "%s/sweep.json", s->dir);
+  size_t n = 0;
+  char why[64];
+  char *old = access(path, F_OK) == 0 ? read_all(path, &n, why, sizeof why) : NULL;
+  int rc = 0;
+  if (old && !o->force && (n != strlen(txt) + 1 || memcmp(old, txt, n - 1) != 0)) {
+    snprintf(err, cap, "%s: the folder holds another plan's sweep (cases, values or metrics differ); use --force to "
+             "replace its results, or another -o", path);
+    rc = -2;
+  } else if (!old || o->force) {
+    rc = write_text(path, txt, err, cap);
+  }
+  ts_free(old);
+  cJSON_free(txt);
+  return rc;
+}
+
+static cJSON *sweep_object(const tsp_sweep *s, long k, char values[][TSC_PLAN_VALUE])
+{
+  cJSON *sw = cJSON_CreateObject();
+  cJSON_AddNumberToObject(sw, "case", (double)k);
+  cJSON *vals = cJSON_AddObjectToObject(sw, "values");
+  for (int i = 0; i < s->plan.naxes; i++)
+    cJSON_AddStringToObject(vals, s->plan.axes[i].column, values[i]);
+  return sw;
+}
+
+char *tsp_sweep_case_json(const tsp_sweep *s, long k, const char *assets, int (*interrupted)(void *user), void *user,
+                          int *failed)
+{
+  char values[TSC_PLAN_MAX_AXES][TSC_PLAN_VALUE];
+  tsc_override ov[TSC_PLAN_MAX_AXES];
+  *failed = 0;
+  if (tsc_plan_case(&s->plan, k, values) != 0)
+    return NULL;
+  tsc_plan_overrides(&s->plan, values, ov);
+  tsc_scenario *sc = ts_malloc(sizeof *sc);
+  if (!sc)
+    return NULL;
+  char msg[1200] = "";
+  tsc_error e;
+  cJSON *root = NULL;
+  if (tsc_scenario_parse_with(s->plan.base, s->base_text, s->base_len, assets, ov, s->plan.naxes, sc, &e) != 0) {
+    snprintf(msg, sizeof msg, "%s", e.msg);
+  } else {
+    ts_stats st;
+    const int r = tsp_simulate(sc, NULL, NULL, &st, interrupted, user, msg, sizeof msg);
+    if (r == -2) {
+      ts_free(sc);
+      *failed = -2;
+      return NULL;
+    }
+    if (r == 0) {
+      const tso_summary_meta meta = tsp_summary_meta(sc);
+      char *txt = tso_summary_json(&meta, &sc->model, &st);
+      root = txt ? cJSON_Parse(txt) : NULL;
+      ts_free(txt);
+      if (!root) {
+        ts_free(sc);
+        return NULL;
+      }
+    }
+  }
+  ts_free(sc);
+  cJSON *sw = sweep_object(s, k, values);
+  if (!root) {
+    *failed = 1;
+    root = cJSON_CreateObject();
+    cJSON_AddStringToObject(sw, "error", msg);
+  }
+  cJSON_AddItemToObject(root, "sweep", sw);
+  char *txt = cJSON_Print(root);
+  cJSON_Delete(root);
+  if (!txt)
+    return NULL;
+  const size_t n = strlen(txt);
+  char *out = ts_malloc(n + 1);
+  if (out)
+    memcpy(out, txt, n + 1);
+  cJSON_free(txt);
+  return out;
+}
+
+typedef struct pool {
+  tsp_sweep *s;
+  const tsp_sweep_options *o;
+  pthread_mutex_t lock;
+  long next, last;
+  tsp_sweep_counts counts;
+  int rc;                     /* 0, or the first failure: -1 write, -2 interrupted */
+  char err[1200];
+} pool;
+
+static int run_case(pool *p, long k, int *status, char *err, size_t cap)
+{
+  char dir[4300], path[4400];
+  snprintf(dir, sizeof dir, "%s/cases/%ld", p->s->dir, k);
+  snprintf(path, sizeof path, "%s/summary.json", dir);
+  if (!p->o->force && access(path, F_OK) == 0) {
+    *status = 2;
+    return 0;
+  }
+  int failed = 0;
+  char *txt = tsp_sweep_case_json(p->s, k, p->o->assets, p->o->interrupted, p->o->user, &failed);
+  if (failed == -2) {
+    snprintf(err, cap, "interrupted");
+    return -2;
+  }
+  if (!txt) {
+    snprintf(err, cap, "case %ld: out of memory", k);
+    return -1;
+  }
+  int rc = tsp_make_dir(dir, err, cap);
+  if (rc == 0)
+    rc = write_text(path, txt, err, cap);
+  ts_free(txt);
+  *status = failed;
+  return rc;
+}
+
+static void *worker(void *arg)
+{
+  pool *p = arg;
+  for (;;) {
+    pthread_mutex_lock(&p->lock);
+    const long k = p->rc == 0 && p->next <= p->last ? p->next++ : -1;
+    pthread_mutex_unlock(&p->lock);
+    if (k < 0)
+      return NULL;
+    int status = 0;
+    char err[1200] = "";
+    const int rc = run_case(p, k, &status, err, sizeof err);
+    pthread_mutex_lock(&p->lock);
+    if (rc != 0) {
+      if (p->rc == 0) {
+        p->rc = rc;
+        snprintf(p->err, sizeof p->err, "%s", err);
+      }
+    } else {
+      if (status == 2)
+        p->counts.skipped++;
+      else if (status == 1)
+        p->counts.failed++;
+      else
+        p->counts.ran++;
+      if (p->o->done)
+        p->o->done(p->o->user, k, status, NULL);
+    }
+    pthread_mutex_unlock(&p->lock);
+  }
+}
+
+int tsp_sweep_run(tsp_sweep *s, long first, long last, const tsp_sweep_options *o, tsp_sweep_counts *c, char *err,
+                  size_t cap)
+{
+  pool p = { .s = s, .o = o, .next = first, .last = last };
+  pthread_mutex_init(&p.lock, NULL);
+  int jobs = o->jobs > 1 ? o->jobs : 1;
+  if (jobs > last - first + 1)
+    jobs = (int)(last - first + 1);
+  pthread_t th[256];
+  int started = 0;
+  if (jobs > 256)
+    jobs = 256;
+  for (int i = 1; i < jobs; i++)
+    if (pthread_create(&th[started], NULL, worker, &p) == 0)
+      started++;
+  worker(&p);
+  for (int i = 0; i < started; i++)
+    pthread_join(th[i], NULL);
+  pthread_mutex_destroy(&p.lock);
+  if (c)
+    *c = p.counts;
+  if (p.rc != 0)
+    snprintf(err, cap, "%s", p.err);
+  return p.rc;
+}

@@ -1,0 +1,70 @@
+/* tsp_sweep.h: `taxisim sweep` as library calls: a plan's cases (tsc_plan) simulated, summary
+ * only, each to its own file, on N threads of this process or one case per call for a scheduler.
+ *
+ *   DIR/NAME/sweep.json            the plan's shape: case count, value columns, metrics
+ *   DIR/NAME/cases/K/summary.json  case K: the run's summary plus "sweep": {case, values[, error]}
+ *   DIR/NAME/results.csv           tsp_sweep_merge: one row per case
+ *
+ * Every file is written under a temporary name and renamed (tso_file), so a killed case leaves
+ * no summary.json and a re-run (which skips cases that have one, unless forced) completes it.
+ * A case whose scenario fails validation or integration is a result too: its summary.json holds
+ * the error, and its row in results.csv an `error` text. Case K is the same scenario whatever
+ * ran it (tsc_plan.h), and a case's file depends only on the case: -j 2, GNU parallel and a
+ * Slurm array give the same bytes. */
+#ifndef TSP_SWEEP_H
+#define TSP_SWEEP_H
+
+#include <stddef.h>
+
+#include "tsc_plan.h"
+
+typedef struct tsp_sweep_options {
+  const char *out_dir;        /* NULL: "out" */
+  const char *assets;         /* aircraft search folder, may be NULL */
+  int jobs;                   /* threads; 0 or 1: this one */
+  int force;                  /* run cases that have a result already */
+  int (*interrupted)(void *user);  /* polled during each case; may be NULL */
+  void *user;
+  /* told of each case, one call at a time: status 0 ran, 1 failed (a row with an error), 2 skipped */
+  void (*done)(void *user, long k, int status, const char *msg);
+} tsp_sweep_options;
+
+typedef struct tsp_sweep {
+  tsc_plan plan;
+  char *base_text;            /* the base scenario's bytes, parsed once per case with overrides */
+  size_t base_len;
+  char dir[4096];             /* DIR/NAME */
+} tsp_sweep;
+
+typedef struct tsp_sweep_counts {
+  long ran, failed, skipped;
+} tsp_sweep_counts;
+
+/* Loads and checks the plan: its base alone, then each list value and each range's ends alone,
+ * through the scenario reader (errors name the plan's line). Returns 0, or -1 with the message
+ * (bad input). Close either way. */
+int tsp_sweep_open(tsp_sweep *s, const char *plan_path, const tsp_sweep_options *o, char *err, size_t cap);
+void tsp_sweep_close(tsp_sweep *s);
+
+/* Makes DIR/NAME and writes sweep.json; a folder that holds another plan's sweep.json is refused
+ * unless o->force. Returns 0, -1 runtime failure, -2 another sweep's folder. */
+int tsp_sweep_prepare(tsp_sweep *s, const tsp_sweep_options *o, char *err, size_t cap);
+
+/* Runs cases first .. last (inclusive) on o->jobs threads. Returns 0 (cases that failed are
+ * counted, not errors), -1 when a result could not be written, -2 when interrupted. */
+int tsp_sweep_run(tsp_sweep *s, long first, long last, const tsp_sweep_options *o, tsp_sweep_counts *c, char *err,
+                  size_t cap);
+
+/* The JSON of case k into a new string (ts_free it): the summary and "sweep", or the error. NULL
+ * when out of memory. *failed is set when the case failed; -2 in *failed when interrupted. */
+char *tsp_sweep_case_json(const tsp_sweep *s, long k, const char *assets, int (*interrupted)(void *user), void *user,
+                          int *failed);
+
+/* DIR/NAME/results.csv from sweep.json and every cases/K/summary.json there:
+ *   case,<value columns>,<metrics>,error
+ * Numbers round-trip (shortest %.17g), booleans 1 or 0, an absent or null metric an empty cell.
+ * Returns 0 when every case was there, 1 when some were missing (their rows are left out and
+ * "missing cases: 3, 7-9" is in err; results.csv is still written), -1 on failure. */
+int tsp_sweep_merge(const char *dir, long *rows, char *err, size_t cap);
+
+#endif
