@@ -1,0 +1,147 @@
+#!/bin/sh
+# taxisim sweep: -j 2, GNU parallel (--index env from PARALLEL_SEQ) and a Slurm-style loop
+# (SLURM_ARRAY_TASK_ID) give byte-identical results.csv; a killed sweep re-run gives the same
+# table; same seed same draws, another seed other draws; a failed case is a row; exit codes.
+# Usage: test_sweep.sh TAXISIM SOURCE_DIR
+SUITE=sweep
+. "$(dirname "$0")/common.sh" "$@"
+base="$src/scenarios/lane_change_heavy_fwd.ini"
+# 3 masses x 2 CGs x 2 draws of the initial speed = 12 cases; a speed drawn below 0 (the
+# scenario allows 0 to 120 m/s) is a failed case
+plan() { # plan FILE NAME SEED [EXTRA VARY LINE]
+  cat >"$1" <<EOT
+[sweep]
+name = $2
+base = $base
+seed = $3
+runs = 2
+metrics = final.y_m, peaks.abs_yaw_rate_degps, final.at_rest, stop.distance_m
+[vary]
+scenario.duration = 20
+aircraft.mass = 50000, 60000, 70000
+aircraft.cg = 20, 30
+initial.vx = normal(5, 5)
+${4:-}
+EOT
+}
+plan "$tmp/p.ini" mc 7
+n=12
+
+"$bin" sweep "$tmp/p.ini" --list >"$tmp/list" 2>"$tmp/err"; check "--list: exit 0" $?
+head -1 "$tmp/list" | grep -q "mc: 12 cases (6 grid points x 2 runs), seed 7"; check "--list: the count" $?
+[ "$(wc -l <"$tmp/list")" -eq $((n + 2)) ]; check "--list: a line per case" $?
+sed -n 2p "$tmp/list" | grep -qx "case,scenario.duration_s,aircraft.mass_kg,aircraft.cg_pct_mac,initial.vx_mps"; check "--list: value columns with units" $?
+[ ! -e out ] && [ ! -e "$tmp/out" ]; check "--list writes nothing" $?
+
+"$bin" sweep "$tmp/p.ini" -o "$tmp/j2" -j 2 2>"$tmp/err"; check "-j 2: exit 0 with failed cases" $?
+nfail=$(awk -F, 'NR > 2 && $5 < 0 { k++ } END { print k + 0 }' "$tmp/list")
+[ "$nfail" -gt 0 ] && grep -q "12 cases: $((n - nfail)) ran, $nfail failed" "$tmp/err"; check "-j 2: $nfail cases failed (speed < 0)" $?
+"$bin" sweep merge "$tmp/j2/mc"; check "merge: exit 0" $?
+r="$tmp/j2/mc/results.csv"
+head -1 "$r" | grep -qx "case,scenario.duration_s,aircraft.mass_kg,aircraft.cg_pct_mac,initial.vx_mps,final.y_m,peaks.abs_yaw_rate_degps,final.at_rest,stop.distance_m,error"
+check "results.csv: header" $?
+[ "$(wc -l <"$r")" -eq $((n + 1)) ]; check "results.csv: a row per case" $?
+[ "$(awk -F, 'NR > 1 && $5 < 0 && $NF ~ /vx/ { k++ } END { print k + 0 }' "$r")" -eq "$nfail" ]; check "speed < 0: an error row each" $?
+[ "$(awk -F, 'NR > 1 && $5 >= 0 && $NF == "" && $6 != "" && $8 == 0 { k++ } END { print k + 0 }' "$r")" -eq $((n - nfail)) ]
+check "the others: metrics, no error" $?
+grep -q '^[0-9]*,20,[0-9]*,[23]0,-[0-9.e-]*,,,,,.*p.ini:11: \[initial\] vx = -' "$r"; check "error row: the plan's line and the scenario's words" $?
+# the drawn speed of case K is the case's alone: rows agree with --list
+[ "$(cut -d, -f1-5 "$r" | tail -n +2)" = "$(tail -n +3 "$tmp/list")" ]; check "values in results.csv = --list" $?
+
+# GNU parallel, each call one case from PARALLEL_SEQ
+if command -v parallel >/dev/null 2>&1; then
+  seq 1 $n | parallel -N0 -j 2 "'$bin' sweep '$tmp/p.ini' -o '$tmp/gp' --index env -q" 2>"$tmp/err"; check "parallel: exit 0" $?
+  grep -q "from PARALLEL_SEQ" "$tmp/err"; check "parallel: says where the index came from" $?
+  "$bin" sweep merge "$tmp/gp/mc" && cmp -s "$r" "$tmp/gp/mc/results.csv"; check "parallel + merge = -j 2, byte for byte" $?
+else
+  check "GNU parallel is installed (scripts/setup.sh)" 1
+fi
+
+# a Slurm job array, one task per case
+k=0
+while [ $k -lt $n ]; do
+  SLURM_ARRAY_TASK_ID=$k PARALLEL_SEQ=99 "$bin" sweep "$tmp/p.ini" -o "$tmp/sl" --index env 2>>"$tmp/slerr" || echo "case $k failed"
+  k=$((k + 1))
+done
+grep -q "case 11 from SLURM_ARRAY_TASK_ID=11" "$tmp/slerr"; check "Slurm: the index from SLURM_ARRAY_TASK_ID first" $?
+"$bin" sweep merge "$tmp/sl/mc" && cmp -s "$r" "$tmp/sl/mc/results.csv"; check "Slurm loop + merge = -j 2, byte for byte" $?
+JOB_COMPLETION_INDEX=3 "$bin" sweep "$tmp/p.ini" -o "$tmp/k8" --index env 2>"$tmp/err" && grep -q "case 3 from JOB_COMPLETION_INDEX=3" "$tmp/err"
+check "Kubernetes: JOB_COMPLETION_INDEX" $?
+cmp -s "$tmp/k8/mc/cases/3/summary.json" "$tmp/j2/mc/cases/3/summary.json"; check "one case alone = the same case in -j 2" $?
+
+# merge names what is missing, writes the rest, exit 1
+"$bin" sweep merge "$tmp/k8/mc" 2>"$tmp/err"; [ $? -eq 1 ]; check "merge with missing cases: exit 1" $?
+grep -q "11 of 12 cases missing: 0-2, 4-11" "$tmp/err"; check "merge: the missing indices" $?
+[ "$(wc -l <"$tmp/k8/mc/results.csv")" -eq 2 ]; check "merge: the cases that are there" $?
+
+# re-runs skip finished cases; --force runs them again, to the same bytes
+"$bin" sweep "$tmp/p.ini" -o "$tmp/j2" -j 2 2>"$tmp/err" && grep -q "0 ran, 0 failed (an error in their row), 12 already done" "$tmp/err"
+check "re-run: skips finished cases" $?
+cp "$tmp/j2/mc/cases/5/summary.json" "$tmp/c5"
+"$bin" sweep "$tmp/p.ini" -o "$tmp/j2" --force --index 5 2>"$tmp/err" && grep -q "1 ran" "$tmp/err" && cmp -s "$tmp/c5" "$tmp/j2/mc/cases/5/summary.json"
+check "--force: runs again, same bytes" $?
+
+# killed mid-way (SIGKILL: nothing can clean up), then re-run: the same table
+cat >"$tmp/slow.ini" <<EOT
+[sweep]
+name = slow
+base = $base
+[vary]
+scenario.duration = 120
+scenario.sample_rate = 1000
+aircraft.mass = 50000, 55000, 60000, 65000, 70000, 75000
+EOT
+"$bin" sweep "$tmp/slow.ini" -o "$tmp/ref" -j 2 -q && "$bin" sweep merge "$tmp/ref/slow"; check "slow plan: reference" $?
+"$bin" sweep "$tmp/slow.ini" -o "$tmp/kill" -q &
+pid=$!
+sleep 0.5
+kill -KILL $pid
+wait $pid 2>/dev/null
+done_n=$(ls "$tmp"/kill/slow/cases/*/summary.json 2>/dev/null | wc -l)
+[ "$done_n" -lt 6 ]; check "SIGKILL: stopped mid-way ($done_n of 6 done)" $?
+"$bin" sweep "$tmp/slow.ini" -o "$tmp/kill" -j 2 2>"$tmp/err" && grep -q "$done_n already done" "$tmp/err"
+check "re-run after SIGKILL: the finished cases skipped" $?
+"$bin" sweep merge "$tmp/kill/slow" && cmp -s "$tmp/ref/slow/results.csv" "$tmp/kill/slow/results.csv"; check "killed and re-run = uninterrupted" $?
+# SIGTERM: stops cleanly, 143
+"$bin" sweep "$tmp/slow.ini" -o "$tmp/term" -q 2>/dev/null &
+pid=$!
+sleep 0.5
+kill -TERM $pid
+wait $pid; [ $? -eq 143 ]; check "SIGTERM: exit 143" $?
+[ -z "$(find "$tmp/term" -name '*.tmp*')" ]; check "SIGTERM: no temporary left" $?
+
+# the same seed gives the same draws, another seed others (the grid the same)
+"$bin" sweep "$tmp/p.ini" --list >"$tmp/list2"; cmp -s "$tmp/list" "$tmp/list2"; check "same seed: same draws" $?
+plan "$tmp/p8.ini" mc 8
+"$bin" sweep "$tmp/p8.ini" --list | tail -n +3 >"$tmp/list8"
+[ "$(cut -d, -f1-4 "$tmp/list8")" = "$(tail -n +3 "$tmp/list" | cut -d, -f1-4)" ]; check "other seed: the same grid" $?
+[ "$(tail -n +3 "$tmp/list" | cut -d, -f5 | sort | comm -12 - "$(cut -d, -f5 "$tmp/list8" | sort >"$tmp/v8"; echo "$tmp/v8")" | wc -l)" -eq 0 ]
+check "other seed: other draws" $?
+"$bin" sweep "$tmp/p8.ini" -o "$tmp/j2" 2>/dev/null; [ $? -eq 2 ]; check "another plan in the folder: exit 2" $?
+
+# bad input: exit 2, the plan's line, nothing written
+cd "$tmp" || exit 1
+plan "$tmp/bad.ini" bad 7 "aircraft.cg = 20, 90"
+"$bin" sweep "$tmp/bad.ini" 2>"$tmp/err"; [ $? -eq 2 ]; check "bad: vary line given twice: exit 2" $?
+sed 's/60000,/80000,/' "$tmp/p.ini" >"$tmp/bad.ini"
+"$bin" sweep "$tmp/bad.ini" 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "bad.ini:9: \[aircraft\] mass = 80000: .*allowed 35400 to 75500 kg" "$tmp/err"
+check "bad: a list value over the aircraft's limit: exit 2 before any case" $?
+plan "$tmp/bad.ini" bad 7 "aircraft.flaps = clean, 3"
+"$bin" sweep "$tmp/bad.ini" 2>"$tmp/err"; [ $? -eq 2 ]; check "bad: a list value the scenario refuses: exit 2" $?
+grep -q "bad.ini:12: \[aircraft\] flaps = 3: " "$tmp/err"; check "bad: the plan's file and line" $?
+plan "$tmp/bad.ini" bad 7 "aircraft.wingspan = 1"
+"$bin" sweep "$tmp/bad.ini" 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "bad.ini:12: \[aircraft\] wingspan: unknown key" "$tmp/err"; check "bad: unknown scenario key: exit 2" $?
+printf '[sweep]\nname = x\nbase = nothere.ini\n' >"$tmp/bad.ini"
+"$bin" sweep "$tmp/bad.ini" 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "bad.ini:3: \[sweep\] base = nothere.ini" "$tmp/err"; check "bad: missing base: exit 2" $?
+[ ! -e "$tmp/out" ]; check "bad plans write nothing" $?
+"$bin" sweep "$tmp/p.ini" --index 12 -o "$tmp/i" 2>/dev/null; [ $? -eq 2 ]; check "--index 12 of 12: exit 2" $?
+"$bin" sweep "$tmp/p.ini" --index x -o "$tmp/i" 2>/dev/null; [ $? -eq 2 ]; check "--index x: exit 2" $?
+env -u SLURM_ARRAY_TASK_ID -u JOB_COMPLETION_INDEX -u PARALLEL_SEQ "$bin" sweep "$tmp/p.ini" --index env -o "$tmp/i" 2>/dev/null
+[ $? -eq 2 ]; check "--index env without a variable: exit 2" $?
+PARALLEL_SEQ=0 "$bin" sweep "$tmp/p.ini" --index env -o "$tmp/i" 2>/dev/null; [ $? -eq 2 ]; check "PARALLEL_SEQ=0: exit 2" $?
+[ ! -e "$tmp/i" ]; check "bad --index writes nothing" $?
+"$bin" sweep "$tmp/p.ini" --list --index 1 2>/dev/null; [ $? -eq 2 ]; check "--list with --index: exit 2" $?
+"$bin" sweep "$tmp/p.ini" -j 0 2>/dev/null; [ $? -eq 2 ]; check "-j 0: exit 2" $?
+"$bin" sweep merge 2>/dev/null; [ $? -eq 2 ]; check "merge without a folder: exit 2" $?
+"$bin" sweep merge "$tmp/nothere" 2>/dev/null; [ $? -eq 1 ]; check "merge of no sweep: exit 1" $?
+finish
