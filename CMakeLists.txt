@@ -72,7 +72,8 @@ add_library(ts_core STATIC
   src/core/ts_fields.c
   src/core/ts_camera.c
   src/core/ts_alloc.c
-  src/core/ts_utf8.c)
+  src/core/ts_utf8.c
+  src/core/ts_rng.c)
 target_include_directories(ts_core PUBLIC src/core)
 target_link_libraries(ts_core PUBLIC PkgConfig::GSL m)
 taxisim_target_defaults(ts_core)
@@ -86,7 +87,8 @@ add_library(tsc_scenario STATIC
   src/scenario/tsc_aircraft.c
   src/scenario/tsc_outline.c
   src/scenario/tsc_render.c
-  src/scenario/tsc_scenario.c)
+  src/scenario/tsc_scenario.c
+  src/scenario/tsc_plan.c)
 target_include_directories(tsc_scenario PUBLIC src/scenario)
 target_link_libraries(tsc_scenario PUBLIC ts_core PkgConfig::INIH)
 target_compile_definitions(tsc_scenario PRIVATE
@@ -165,7 +167,9 @@ add_library(tsp_pipeline STATIC
   src/pipeline/tsp_render.c
   src/pipeline/tsp_run.c
   src/pipeline/tsp_plot.c
-  src/pipeline/tsp_sweep_plot.c)
+  src/pipeline/tsp_sweep_plot.c
+  src/pipeline/tsp_sweep.c
+  src/pipeline/tsp_sweep_merge.c)
 target_include_directories(tsp_pipeline PUBLIC src/pipeline)
 target_link_libraries(tsp_pipeline PUBLIC ts_core tsc_scenario tsv_scene tsr_render tso_output)
 taxisim_target_defaults(tsp_pipeline)
@@ -184,7 +188,8 @@ add_executable(taxisim
   src/cli/cli_simulate.c
   src/cli/cli_run.c
   src/cli/cli_diff.c
-  src/cli/cli_plot.c)
+  src/cli/cli_plot.c
+  src/cli/cli_sweep.c)
 target_include_directories(taxisim PRIVATE src/cli)
 target_compile_definitions(taxisim PRIVATE TAXISIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(taxisim PRIVATE cli_opts cli_progress tsp_pipeline tsd_imgdiff)
@@ -214,3 +219,8 @@ target_link_libraries(bench_diff PRIVATE tsp_pipeline tsd_imgdiff)
 target_compile_definitions(bench_diff PRIVATE BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 set_target_properties(bench_diff PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
 taxisim_target_defaults(bench_diff)
+add_executable(bench_sweep bench/bench_sweep.c)
+target_link_libraries(bench_sweep PRIVATE tsp_pipeline)
+target_compile_definitions(bench_sweep PRIVATE BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_target_properties(bench_sweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+taxisim_target_defaults(bench_sweep)

@@ -20,10 +20,10 @@ function(taxisim_unit_test module layer)
 endfunction()
 
 foreach(m ts_atmosphere ts_thrust ts_tyre ts_runway ts_brake ts_loads ts_gear ts_schedule ts_dynamics ts_sim ts_stats
-          ts_trajectory ts_fields ts_utf8)
+          ts_trajectory ts_fields ts_utf8 ts_rng)
   taxisim_unit_test(${m} ts_core)
 endforeach()
-foreach(m tsc_value tsc_ini tsc_assets tsc_aircraft tsc_scenario tsc_outline tsc_render)
+foreach(m tsc_value tsc_ini tsc_assets tsc_aircraft tsc_scenario tsc_outline tsc_render tsc_plan)
   taxisim_unit_test(${m} tsc_scenario)
 endforeach()
 foreach(m tsv_scene tsv_camera tsv_ground tsv_aircraft tsv_hud tsv_charts tsv_plot tsv_heatmap tsv_frame)
@@ -60,6 +60,7 @@ add_test(NAME cards COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cards.sh $<T
 add_test(NAME plot COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_plot.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 add_test(NAME compare COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_compare.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 add_test(NAME diff COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_diff.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
+add_test(NAME sweep COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_sweep.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 
 add_test(NAME faults COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_faults.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 set_tests_properties(faults PROPERTIES SKIP_RETURN_CODE 77)
