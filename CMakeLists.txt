@@ -56,6 +56,8 @@ endfunction()
 add_library(ts_core STATIC
   src/core/ts_atmosphere.c
   src/core/ts_aero.c
+  src/core/ts_steer.c
+  src/core/ts_wind.c
   src/core/ts_thrust.c
   src/core/ts_tyre.c
   src/core/ts_runway.c
@@ -86,7 +88,8 @@ add_library(tsc_scenario STATIC
   src/scenario/tsc_aircraft.c
   src/scenario/tsc_outline.c
   src/scenario/tsc_render.c
-  src/scenario/tsc_scenario.c)
+  src/scenario/tsc_scenario.c
+  src/scenario/tsc_lateral.c)
 target_include_directories(tsc_scenario PUBLIC src/scenario)
 target_link_libraries(tsc_scenario PUBLIC ts_core PkgConfig::INIH)
 target_compile_definitions(tsc_scenario PRIVATE

@@ -35,6 +35,7 @@ static run_result run(const char *name)
   /* the paper's model, pinned by each file: linear tyres and the paper's load split */
   assert_int_equal(sc.model.tyres, TS_TYRE_LINEAR);
   assert_int_equal(sc.model.load_transfer, 0);
+  assert_int_equal(sc.model.lateral_aero, 0);
   ts_sim sim;
   assert_int_equal(ts_sim_init(&sim, &sc.model), 0);
   run_result r = { 0 };

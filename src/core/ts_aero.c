@@ -2,15 +2,48 @@
 
 #include <math.h>
 
-ts_aero_forces ts_aero_eval(const ts_model *m, double vx, double vy)
+#define TS_RHO0 1.225 /* [kg/m^3] ISA sea-level density, for the equivalent airspeed */
+
+ts_aero_forces ts_aero_eval(const ts_model *m, double ua, double va)
 {
-  const double v = hypot(vx, vy);
+  const double v = hypot(ua, va);
   const double half_rho_s = 0.5 * m->rho * m->ac.wing_area;
   ts_aero_forces a;
   a.drag = half_rho_s * m->cd * v * v;
   a.lift = half_rho_s * m->cl * v * v;
-  /* -D * (vx, vy)/|v| written without the division, so it is smooth through v = 0 */
-  a.fx = -half_rho_s * m->cd * v * vx;
-  a.fy = -half_rho_s * m->cd * v * vy;
+  /* -D * (ua, va)/|v| written without the division, so it is smooth through v = 0 */
+  a.fx = -half_rho_s * m->cd * v * ua;
+  a.fy = -half_rho_s * m->cd * v * va;
+  a.side = a.mz = a.rudder = 0.0;
+  return a;
+}
+
+double ts_aero_rudder_limit(const ts_model *m, double eas)
+{
+  const double v0 = m->ac.rudder_full_speed;
+  if (eas <= v0 || eas <= 0.0)
+    return m->ac.rudder_max;
+  return m->ac.rudder_max * (v0 / eas) * (v0 / eas);
+}
+
+ts_aero_forces ts_aero_full(const ts_model *m, const ts_air *air, double r, double rudder_cmd)
+{
+  ts_aero_forces a = ts_aero_eval(m, air->ua, air->va);
+  if (!m->lateral_aero)
+    return a;
+  const ts_aircraft *ac = &m->ac;
+  const double v = air->speed;
+  const double lim = ts_aero_rudder_limit(m, v * sqrt(m->rho / TS_RHO0));
+  a.rudder = rudder_cmd > lim ? lim : rudder_cmd < -lim ? -lim : rudder_cmd;
+  const double half_rho_s = 0.5 * m->rho * ac->wing_area;
+  /* q sin(beta) = 0.5 rho V_a va and q r b / (2 V_a) = 0.25 rho V_a r b: smooth through V_a = 0;
+   * the yaw-rate terms fade linearly below 5 m/s (physics-notes-2 4.2) */
+  const double fade = v < 5.0 ? v / 5.0 : 1.0;
+  const double q = half_rho_s * v * v;
+  const double qsb = half_rho_s * v * air->va;
+  const double qr = 0.5 * half_rho_s * v * r * ac->span * fade;
+  a.side = ac->cy_beta * qsb + ac->cy_rudder * q * a.rudder + ac->cy_r * qr;
+  a.mz = ac->span * (ac->cn_beta * qsb + ac->cn_rudder * q * a.rudder + ac->cn_r * qr);
+  a.fy += a.side;
   return a;
 }

@@ -6,6 +6,7 @@
 #include "ts_gear.h"
 #include "ts_loads.h"
 #include "ts_runway.h"
+#include "ts_steer.h"
 #include "ts_thrust.h"
 #include "ts_tyre.h"
 
@@ -77,13 +78,21 @@ static double secant(double g0, double g1)
 
 void ts_dynamics_forces(const ts_model *m, const ts_state *s, ts_forces *f)
 {
-  const ts_aircraft *ac = &m->ac;
-  f->delta = ts_schedule_eval(&m->ctl.steering, s->t);
-  f->aero = ts_aero_eval(m, s->vx, s->vy);
+  ts_dynamics_forces_nw(m, s, ts_steer_command(m, s->t, hypot(s->vx, s->vy)), f);
+}
 
+void ts_dynamics_forces_nw(const ts_model *m, const ts_state *s, double delta, ts_forces *f)
+{
+  const ts_aircraft *ac = &m->ac;
   const double v = hypot(s->vx, s->vy);
-  f->thrust_left = ts_thrust_engine(m, ts_schedule_eval(&m->ctl.throttle_left, s->t), v);
-  f->thrust_right = ts_thrust_engine(m, ts_schedule_eval(&m->ctl.throttle_right, s->t), v);
+  f->delta = ts_steer_angle(m, s->t, delta);
+  f->delta_cmd = m->ctl.steer_law ? ts_steer_command(m, s->t, v) : f->delta;
+  f->air = ts_wind_air(m, s);
+  f->aero = ts_aero_full(m, &f->air, s->r, ts_schedule_eval(&m->ctl.rudder, s->t));
+
+  const double va = f->air.speed, q = 0.5 * m->rho * va * va;
+  f->thrust_left = ts_thrust_failed(m, 0, s->t, ts_thrust_engine(m, ts_schedule_eval(&m->ctl.throttle_left, s->t), va), q);
+  f->thrust_right = ts_thrust_failed(m, 1, s->t, ts_thrust_engine(m, ts_schedule_eval(&m->ctl.throttle_right, s->t), va), q);
   f->thrust_reverse = 2.0 * ts_thrust_reverse(m, ts_schedule_eval(&m->ctl.reverse, s->t), v);
   f->drag_runway = ts_runway_contaminant_drag(m, v);
 
@@ -157,6 +166,8 @@ void ts_dynamics_forces(const ts_model *m, const ts_state *s, ts_forces *f)
             - m->lxm * (by[TS_GEAR_LEFT] + by[TS_GEAR_RIGHT])
             + m->lym * (bx[TS_GEAR_LEFT] - bx[TS_GEAR_RIGHT])
             + m->lye * (f->thrust_left - f->thrust_right);
+  if (m->lateral_aero)
+    f->sum_mz += f->aero.mz;
 }
 
 ts_state_rate ts_dynamics_rate(const ts_model *m, const ts_state *s, const ts_forces *f)
@@ -169,5 +180,6 @@ ts_state_rate ts_dynamics_rate(const ts_model *m, const ts_state *s, const ts_fo
   d.vx = f->sum_fx / m->mass + s->vy * s->r;
   d.vy = f->sum_fy / m->mass - s->vx * s->r;
   d.r = f->sum_mz / m->izz;
+  d.delta = m->ctl.steer_law ? ts_steer_slew(m, f->delta_cmd, f->delta) : 0.0;
   return d;
 }

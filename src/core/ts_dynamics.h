@@ -9,7 +9,9 @@
 #include "ts_model.h"
 
 typedef struct ts_forces {
-  double delta;                              /* [rad] steering angle at this time */
+  double delta;                              /* [rad] nose-wheel angle achieved at this time */
+  double delta_cmd;                          /* [rad] nose-wheel angle commanded (ts_steer.h) */
+  ts_air air;                                /* wind and air-relative velocity */
   double alpha[TS_GEAR_COUNT];               /* [rad] slip angles */
   double fx[TS_GEAR_COUNT], fy[TS_GEAR_COUNT], fz[TS_GEAR_COUNT]; /* [N] wheel axes */
   ts_aero_forces aero;
@@ -31,9 +33,14 @@ typedef struct ts_forces {
 
 typedef struct ts_state_rate {
   double x, y, psi, vx, vy, r;               /* d/dt of the ts_state fields */
+  double delta;                              /* d/dt of the slewed nose-wheel angle (0 if it does not slew) */
 } ts_state_rate;
 
-/* Forces at state s (s->t is the time for the control schedules). */
+/* Forces at state s (s->t is the time for the control schedules) with the nose wheel at `delta`
+ * [rad] when it slews (ctl.steer_law = 1; otherwise delta is unused and the schedule holds). */
+void ts_dynamics_forces_nw(const ts_model *m, const ts_state *s, double delta, ts_forces *f);
+
+/* The same with the nose wheel where it is commanded (no slew lag). */
 void ts_dynamics_forces(const ts_model *m, const ts_state *s, ts_forces *f);
 
 /* State derivative from the forces: Newton-Euler in the rotating body frame plus kinematics. */

@@ -70,7 +70,25 @@
   F(FLAG, autobrake, "autobrake", "on", 1.0, "", NULL, 0, 0u, NULL, "1 while the autobrake is engaged")          \
   F(GEAR, mu_x, NULL, "", 1.0, "", NULL, 0, (0u, 0u, 0u), NULL, "peak braking friction coefficient")            \
   F(GEAR, mu_y, NULL, "", 1.0, "", NULL, 0, (0u, 0u, 0u), NULL, "peak lateral friction coefficient")            \
-  F(GEAR, planing, NULL, "", 1.0, "", NULL, 0, (0u, 0u, 0u), NULL, "hydroplaning weight: 0 none, 1 fully planing")
+  F(GEAR, planing, NULL, "", 1.0, "", NULL, 0, (0u, 0u, 0u), NULL, "hydroplaning weight: 0 none, 1 fully planing") \
+  F(VALUE, rudder, "rudder", "deg", TS_RAD2DEG, "deg", "rudder", 0, 0x7fd1aeffu, NULL,                          \
+    "rudder deflection after the speed limiter, + trailing edge right (nose-right moment)")                      \
+  F(VALUE, beta, "beta", "deg", TS_RAD2DEG, "deg", "beta", 0, 0xc792eaffu, "abs_sideslip_deg",                  \
+    "sideslip of the air-relative velocity, + relative wind from the right")                                    \
+  F(VALUE, airspeed, "airspeed", "mps", 1.0, "m/s", "airspeed", 1, 0x82aaffffu, NULL, "true airspeed")         \
+  F(VALUE, delta_cmd, "delta_cmd", "deg", TS_RAD2DEG, "deg", "delta_cmd", 0, 0xbbbbbbffu, NULL,                 \
+    "nose-wheel angle commanded (delta is the angle achieved), + wheel turned right")                           \
+  F(VALUE, lateral_dev, "ydev", "m", 1.0, "m", "ydev", 0, 0xf78c6cffu, "abs_lateral_deviation_m",               \
+    "CG distance from the initial track, + right of it")                                                         \
+  F(VALUE, headwind, "wind_head", "mps", 1.0, "m/s", NULL, 1, 0u, NULL, "headwind component, + on the nose")  \
+  F(VALUE, crosswind, "wind_cross", "mps", 1.0, "m/s", NULL, 1, 0u, NULL, "crosswind component, + from the right") \
+  F(VALUE, aero_side, "aero_y", "N", 1.0, "N", NULL, 0, 0u, NULL,                                               \
+    "aerodynamic side force from sideslip, yaw rate and rudder, + right")                                        \
+  F(VALUE, aero_mz, "aero_n", "Nm", 1.0, "N m", NULL, 0, 0u, NULL, "aerodynamic yawing moment, + nose right")  \
+  F(VALUE, tiller, NULL, "", TS_RAD2DEG, "deg", NULL, 0, 0u, NULL, "tiller (handwheel) angle, + right")        \
+  F(VALUE, pedals, NULL, "", 100.0, "%", NULL, 0, 0u, NULL, "pedal travel, + right")                            \
+  F(FLAG, engine_out_left, NULL, "", 1.0, "", NULL, 0, 0u, NULL, "1 once the left engine has failed")           \
+  F(FLAG, engine_out_right, NULL, "", 1.0, "", NULL, 0, 0u, NULL, "1 once the right engine has failed")
 
 /* Gear suffixes in ts_gear_id order (nose, left, right). */
 #define TS_GEAR_LETTERS "nlr"

@@ -27,6 +27,11 @@ void ts_model_defaults(ts_model *m)
   ts_schedule_constant(&m->ctl.brake_right, 0.0);
   ts_schedule_constant(&m->ctl.reverse, 0.0);
   m->ctl.autobrake = TS_AUTOBRAKE_OFF;
+  ts_schedule_constant(&m->env.gust, 0.0);
+  ts_schedule_constant(&m->ctl.rudder, 0.0);
+  ts_schedule_constant(&m->ctl.tiller, 0.0);
+  ts_schedule_constant(&m->ctl.pedals, 0.0);
+  m->ctl.engine_failure[0] = m->ctl.engine_failure[1] = -1.0;
 }
 
 double ts_model_izz_estimate(const ts_aircraft *ac, double m_kg)

@@ -83,6 +83,24 @@ typedef struct ts_aircraft {
   double reverse_speed_min;     /* [m/s] reverse thrust fades to 0 below this ground speed... */
   double reverse_speed_full;    /* [m/s] ...and is full above this one */
   double cl[2], cd[2];          /* ground-attitude lift and drag coefficients per ts_flaps */
+  /* lateral-directional aerodynamics (docs/model.md, A1-A4), reference S and span b; body y right,
+   * N + nose right; rudder dr + = trailing edge right (nose-right moment) */
+  double cy_beta, cn_beta;      /* [/rad] side force and yawing moment per sin(sideslip) */
+  double cy_r, cn_r;            /* per r b / (2 V_a) */
+  double cy_rudder, cn_rudder;  /* [/rad] per rudder deflection */
+  double rudder_max;            /* [rad] rudder travel at and below rudder_full_speed */
+  double rudder_full_speed;     /* [m/s] equivalent airspeed above which the limiter cuts travel as 1/V^2 */
+  /* nose-wheel steering law (docs/model.md, N1-N4), ground speed */
+  ts_schedule tiller_map;       /* handwheel [rad] (t) -> wheel angle [rad] (v), points for >= 0, odd */
+  double tiller_full_speed, tiller_zero_speed; /* [m/s] tiller authority 1 up to, 0 from */
+  double pedal_steer_max;       /* [rad] nose-wheel angle at full pedal */
+  double pedal_full_speed, pedal_zero_speed;   /* [m/s] pedal steering authority 1 up to, 0 from */
+  double steer_rate;            /* [rad/s] nose-wheel slew-rate limit */
+  double steer_tau;             /* [s] time constant of the steering servo inside the rate limit */
+  /* engine failure (docs/model.md, E1-E2) */
+  double spool_down;            /* [s] first-order thrust decay after a failure */
+  double windmill_cd;           /* windmill drag coefficient on the fan area */
+  double fan_area;              /* [m^2] */
   double mass_min, mass_max;    /* [kg] accepted operating masses */
   double cg_min, cg_max;        /* accepted CG range, fraction of MAC */
 } ts_aircraft;
@@ -95,6 +113,9 @@ typedef struct ts_environment {
   ts_runway_condition runway;
   double friction;              /* peak tyre-runway friction override (0.02..1); 0 = the condition's */
   double contaminant_depth;     /* [m] water, slush or snow depth, for displacement drag */
+  double wind_speed;            /* [m/s] steady wind */
+  double wind_from;             /* [rad] direction the wind comes from, clockwise from the sim's X axis */
+  ts_schedule gust;             /* [m/s] extra wind speed against time, same direction (default 0) */
 } ts_environment;
 
 typedef struct ts_controls {
@@ -106,6 +127,14 @@ typedef struct ts_controls {
   ts_schedule reverse;          /* fraction of full reverse thrust, 0..1, both engines */
   ts_autobrake_mode autobrake;
   double autobrake_from;        /* [s] engagement time */
+  ts_schedule rudder;           /* [rad] rudder command, + = nose-right moment (clipped by the limiter) */
+  ts_schedule tiller;           /* [rad] handwheel angle, + = right */
+  ts_schedule pedals;           /* pedal travel -1..1, + = right (nose-wheel steering) */
+  int steer_law;                /* 0: `steering` is the wheel angle, followed exactly (its slopes are
+                                   within steer_rate); 1: the wheel angle is a state (ts_sim's 7th, beside ts_state) slewing towards
+                                   the command (tiller and pedals, or `steering` steeper than the rate) */
+  int steer_tiller;             /* 1: the command is the tiller and pedal law; 0: `steering` (+ pedals) */
+  double engine_failure[2];     /* [s] failure time of the left, right engine; < 0: none */
 } ts_controls;
 
 typedef struct ts_solver {
@@ -149,6 +178,8 @@ typedef struct ts_sample {
 typedef struct ts_model {
   ts_tyre_law tyres;            /* default TS_TYRE_SATURATING */
   int load_transfer;            /* 1 (default): nose/main and left/right load transfer; 0: the paper's split */
+  int lateral_aero;             /* 1: side force and yawing moment from sideslip, yaw rate and rudder;
+                                   0 (ts_model_defaults; the paper's model): none */
   ts_aircraft ac;
   ts_environment env;
   ts_controls ctl;

@@ -13,14 +13,15 @@
 #include "ts_gear.h"
 #include "ts_loads.h"
 #include "ts_runway.h"
+#include "ts_steer.h"
 #include "ts_thrust.h"
 #include "ts_tyre.h"
 
-enum { NY = 6 };
+enum { NY = 7 };
 
-static void state_to_y(const ts_state *s, double y[NY])
+static void state_to_y(const ts_state *s, double delta, double y[NY])
 {
-  y[0] = s->x; y[1] = s->y; y[2] = s->psi; y[3] = s->vx; y[4] = s->vy; y[5] = s->r;
+  y[0] = s->x; y[1] = s->y; y[2] = s->psi; y[3] = s->vx; y[4] = s->vy; y[5] = s->r; y[6] = delta;
 }
 
 static ts_state y_to_state(double t, const double y[NY])
@@ -34,9 +35,10 @@ static int rhs(double t, const double y[], double dydt[], void *params)
   const ts_model *m = params;
   const ts_state s = y_to_state(t, y);
   ts_forces f;
-  ts_dynamics_forces(m, &s, &f);
+  ts_dynamics_forces_nw(m, &s, y[6], &f);
   const ts_state_rate d = ts_dynamics_rate(m, &s, &f);
   dydt[0] = d.x; dydt[1] = d.y; dydt[2] = d.psi; dydt[3] = d.vx; dydt[4] = d.vy; dydt[5] = d.r;
+  dydt[6] = d.delta; /* 0 unless the nose wheel slews: then the step control sees no change */
   return GSL_SUCCESS;
 }
 
@@ -110,6 +112,7 @@ int ts_sim_init(ts_sim *sim, const ts_model *m)
   sim->driver = d;
   sim->state = m->initial;
   sim->state.t = 0.0;
+  sim->delta = m->ctl.steer_law ? ts_steer_command(m, 0.0, hypot(m->initial.vx, m->initial.vy)) : 0.0;
   sim->count = ts_sim_sample_count(m);
   return 0;
 }
@@ -135,7 +138,7 @@ static int advance(ts_sim *sim, double t_end)
 {
   const ts_model *m = sim->m;
   double y[NY];
-  state_to_y(&sim->state, y);
+  state_to_y(&sim->state, sim->delta, y);
   double t = sim->state.t;
   while (t < t_end) {
     double stop = ts_schedule_next_break(&m->ctl.steering, t, t_end);
@@ -145,6 +148,13 @@ static int advance(ts_sim *sim, double t_end)
     stop = fmin(stop, ts_schedule_next_break(&m->ctl.brake_right, t, t_end));
     stop = fmin(stop, ts_schedule_next_break(&m->ctl.reverse, t, t_end));
     stop = fmin(stop, ts_brake_next_break(m, t, t_end));
+    stop = fmin(stop, ts_schedule_next_break(&m->ctl.rudder, t, t_end));
+    stop = fmin(stop, ts_schedule_next_break(&m->ctl.tiller, t, t_end));
+    stop = fmin(stop, ts_schedule_next_break(&m->ctl.pedals, t, t_end));
+    stop = fmin(stop, ts_schedule_next_break(&m->env.gust, t, t_end));
+    for (int e = 0; e < 2; e++)
+      if (m->ctl.engine_failure[e] > t && m->ctl.engine_failure[e] < stop)
+        stop = m->ctl.engine_failure[e];
     int st = gsl_odeiv2_driver_apply(sim->driver, &t, stop, y);
     if (st != GSL_SUCCESS) {
       sim->gsl_status = st;
@@ -153,6 +163,7 @@ static int advance(ts_sim *sim, double t_end)
     t = stop; /* the driver lands on stop exactly; keep the breakpoint bit-exact */
   }
   sim->state = y_to_state(t_end, y);
+  sim->delta = y[6];
   for (int i = 0; i < NY; i++)
     if (!isfinite(y[i]))
       return -1;
@@ -180,7 +191,7 @@ ts_sim_status ts_sim_next(ts_sim *sim, ts_sample *out)
     sim->at_rest = 1;
     sim->state.vx = sim->state.vy = sim->state.r = 0.0;
   }
-  ts_sim_sample_at(m, &sim->state, sim->at_rest, out);
+  ts_sim_sample_nw(m, &sim->state, sim->delta, sim->at_rest, out);
   sim->index++;
   return TS_SIM_SAMPLE;
 }
@@ -202,8 +213,13 @@ static void hold_at_rest(const ts_model *m, ts_forces *f)
 
 void ts_sim_sample_at(const ts_model *m, const ts_state *s, int at_rest, ts_sample *out)
 {
+  ts_sim_sample_nw(m, s, ts_steer_command(m, s->t, hypot(s->vx, s->vy)), at_rest, out);
+}
+
+void ts_sim_sample_nw(const ts_model *m, const ts_state *s, double delta, int at_rest, ts_sample *out)
+{
   ts_forces f;
-  ts_dynamics_forces(m, s, &f);
+  ts_dynamics_forces_nw(m, s, delta, &f);
   if (at_rest)
     hold_at_rest(m, &f);
   out->s = *s;
@@ -249,5 +265,21 @@ void ts_sim_sample_at(const ts_model *m, const ts_state *s, int at_rest, ts_samp
   const double v = hypot(s->vx, s->vy);
   out->decel = at_rest ? 0.0 : v > 1e-9 ? -(s->vx * d.vx + s->vy * d.vy) / v : -d.vx;
   out->autobrake = f.autobrake ? 1.0 : 0.0;
+  out->rudder = f.aero.rudder;
+  out->beta = f.air.beta;
+  out->airspeed = f.air.speed;
+  out->delta_cmd = f.delta_cmd;
+  out->headwind = f.air.headwind;
+  out->crosswind = f.air.crosswind;
+  out->aero_side = f.aero.side;
+  out->aero_mz = f.aero.mz;
+  out->tiller = ts_schedule_eval(&m->ctl.tiller, s->t);
+  out->pedals = ts_schedule_eval(&m->ctl.pedals, s->t);
+  out->engine_out_left = ts_thrust_engine_out(m, 0, s->t) ? 1.0 : 0.0;
+  out->engine_out_right = ts_thrust_engine_out(m, 1, s->t) ? 1.0 : 0.0;
+  /* from the initial track: the line through the start along the initial ground velocity */
+  const ts_state *s0 = &m->initial;
+  const double chi = s0->psi + (hypot(s0->vx, s0->vy) > 0.0 ? atan2(s0->vy, s0->vx) : 0.0);
+  out->lateral_dev = -(s->x - s0->x) * sin(chi) + (s->y - s0->y) * cos(chi);
   out->at_rest = at_rest;
 }

@@ -34,3 +34,19 @@ double ts_thrust_reverse(const ts_model *m, double fraction, double v)
   w = w < 0.0 ? 0.0 : w > 1.0 ? 1.0 : w;
   return fraction * ac->reverse_fraction * ac->max_thrust * w;
 }
+
+int ts_thrust_engine_out(const ts_model *m, int e, double t)
+{
+  const double tf = m->ctl.engine_failure[e];
+  return tf >= 0.0 && t >= tf;
+}
+
+double ts_thrust_failed(const ts_model *m, int e, double t, double running, double q)
+{
+  if (!ts_thrust_engine_out(m, e, t))
+    return running;
+  const double wm = -m->ac.windmill_cd * q * m->ac.fan_area;
+  const double tau = m->ac.spool_down;
+  const double k = tau > 0.0 ? exp(-(t - m->ctl.engine_failure[e]) / tau) : 0.0;
+  return wm + (running - wm) * k;
+}

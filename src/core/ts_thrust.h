@@ -17,4 +17,13 @@ double ts_thrust_engine(const ts_model *m, double throttle, double v);
  * reverse_speed_full and reverse_speed_min (physics-notes-2 3.5: ram drag goes, re-ingestion). */
 double ts_thrust_reverse(const ts_model *m, double fraction, double v);
 
+/* Thrust [N] of engine e (0 left, 1 right) at time t, given what it would give running (`running`)
+ * and the dynamic pressure q [Pa]: after its failure time (ctl.engine_failure[e] >= 0) it decays
+ * to the windmill drag with the spool-down time constant (physics-notes-2 5.1, docs/model.md E1):
+ *   T = T_wm + (running - T_wm) exp(-(t - t_f) / spool_down),  T_wm = -windmill_cd q fan_area */
+double ts_thrust_failed(const ts_model *m, int e, double t, double running, double q);
+
+/* 1 when engine e has failed by time t. */
+int ts_thrust_engine_out(const ts_model *m, int e, double t);
+
 #endif

@@ -5,6 +5,7 @@
 
 #include "ts_runway.h"
 #include "tsc_ini.h"
+#include "tsc_value.h"
 
 #define DEG (TS_PI / 180.0)
 
@@ -27,12 +28,36 @@ static int copy_text(tsc_ini *ini, const char *section, const char *key, char *d
   return 0;
 }
 
+/* [steering] tiller_map = "handwheel:wheel, ..." in degrees, both >= 0 and up to steering_max,
+ * the wheel angle not decreasing (the law is odd: the map is given for the right hand). */
+static int read_tiller_map(tsc_ini *ini, ts_aircraft *ac, tsc_error *err)
+{
+  tsc_entry *e = tsc_ini_find(ini, "steering", "tiller_map");
+  if (!e)
+    return tsc_ini_fail_missing(ini, "steering", "tiller_map",
+                                "handwheel:wheel angle pairs in degrees, e.g. 1:0, 20:4, 40:15, 66:45, 75:75", err);
+  char why[320];
+  if (tsc_parse_schedule(e->value, &ac->tiller_map, why, sizeof why) != 0)
+    return tsc_ini_fail(ini, e, err, "%s (here: handwheel angle in deg : wheel angle in deg)", why);
+  const double lim = ac->steer_max / DEG;
+  for (int i = 0; i < ac->tiller_map.n; i++) {
+    const double h = ac->tiller_map.t[i], w = ac->tiller_map.v[i];
+    if (h > 180 || w < 0 || w > lim + 1e-9 || (i > 0 && w < ac->tiller_map.v[i - 1]))
+      return tsc_ini_fail(ini, e, err, "point %d: the handwheel angle is 0 to 180 deg and the wheel angle 0 to "
+                          "steering_max (%g deg), not decreasing", i + 1, lim);
+    ac->tiller_map.t[i] = h * DEG;
+    ac->tiller_map.v[i] = w * DEG;
+  }
+  return 0;
+}
+
 int tsc_aircraft_load(const char *path, ts_aircraft *ac, tsc_aircraft_info *info, tsc_error *err)
 {
   static const char *const k_aircraft[] = { "name", NULL };
   static const char *const k_geometry[] = { "span", "length", "wing_area", "mac", "wheelbase", "mlg_aft_lemac",
                                             "half_track", "engine_arm", "cg_height", "thrust_line_height", NULL };
-  static const char *const k_limits[] = { "mass_min", "mass_max", "cg_min", "cg_max", "steering_max", NULL };
+  static const char *const k_limits[] = { "mass_min", "mass_max", "cg_min", "cg_max", "steering_max", "rudder_max",
+                                          "rudder_full_speed", NULL };
   static const char *const k_inertia[] = { "gyration_ratio", NULL };
   static const char *const k_gear[] = { "nose_tyres", "main_tyres", "nose_tyre_width", "main_tyre_width",
                                         "main_rolling_radius", NULL };
@@ -44,13 +69,17 @@ int tsc_aircraft_load(const char *path, ts_aircraft *ac, tsc_aircraft_info *info
                                           "autobrake_med_decel", "autobrake_med_delay", "autobrake_med_ramp",
                                           "autobrake_max_ramp", NULL };
   static const char *const k_engines[] = { "designation", "max_thrust", "bypass_ratio", "lapse", "reverse_fraction",
-                                           "reverse_speed_min", "reverse_speed_full", NULL };
-  static const char *const k_aero[] = { "cl_clean", "cd_clean", "cl_conf1f", "cd_conf1f", NULL };
+                                           "reverse_speed_min", "reverse_speed_full", "spool_down", "windmill_cd",
+                                           "fan_area", NULL };
+  static const char *const k_aero[] = { "cl_clean", "cd_clean", "cl_conf1f", "cd_conf1f", "cy_beta", "cn_beta",
+                                        "cy_r", "cn_r", "cy_rudder", "cn_rudder", NULL };
+  static const char *const k_steering[] = { "tiller_map", "tiller_full_speed", "tiller_zero_speed", "pedal_max",
+                                            "pedal_full_speed", "pedal_zero_speed", "slew_rate", "servo_time", NULL };
   static const tsc_schema schema[] = { { "aircraft", k_aircraft, NULL }, { "geometry", k_geometry, NULL },
                                        { "limits", k_limits, NULL }, { "inertia", k_inertia, NULL },
                                        { "gear", k_gear, NULL }, { "tyres", k_tyres, NULL },
                                        { "brakes", k_brakes, NULL }, { "engines", k_engines, NULL },
-                                       { "aero", k_aero, NULL } };
+                                       { "aero", k_aero, NULL }, { "steering", k_steering, NULL } };
   static const char *const lapses[] = { "none", "bartel_young", NULL };
   memset(ac, 0, sizeof *ac);
   memset(info, 0, sizeof *info);
@@ -121,6 +150,24 @@ int tsc_aircraft_load(const char *path, ts_aircraft *ac, tsc_aircraft_info *info
     { "aero", "cd_clean", &ac->cd[TS_FLAPS_CLEAN], { 0, 10, 0, "", "coefficient" }, 1 },
     { "aero", "cl_conf1f", &ac->cl[TS_FLAPS_CONF1F], coef, 1 },
     { "aero", "cd_conf1f", &ac->cd[TS_FLAPS_CONF1F], { 0, 10, 0, "", "coefficient" }, 1 },
+    { "aero", "cy_beta", &ac->cy_beta, { -10, 0, 0, "/rad", "side force per sideslip (negative: pushed downwind)" }, 1 },
+    { "aero", "cn_beta", &ac->cn_beta, { 0, 2, 0, "/rad", "weathercock stability (positive)" }, 1 },
+    { "aero", "cy_r", &ac->cy_r, coef, 1 },
+    { "aero", "cn_r", &ac->cn_r, { -10, 0, 0, "", "yaw damping (negative)" }, 1 },
+    { "aero", "cy_rudder", &ac->cy_rudder, { -10, 0, 0, "/rad", "rudder side force (trailing edge right pushes left)" }, 1 },
+    { "aero", "cn_rudder", &ac->cn_rudder, { 0, 2, 0, "/rad", "rudder yawing moment (trailing edge right: nose right)" }, 1 },
+    { "limits", "rudder_max", &ac->rudder_max, { 0, 45, 1, "deg", "rudder travel" }, DEG },
+    { "limits", "rudder_full_speed", &ac->rudder_full_speed, { 0, 400, 1, "kt", "airspeed" }, TS_KT },
+    { "engines", "spool_down", &ac->spool_down, { 0, 10, 0, "s", "spool-down time constant" }, 1 },
+    { "engines", "windmill_cd", &ac->windmill_cd, { 0, 1, 0, "", "windmill drag coefficient" }, 1 },
+    { "engines", "fan_area", &ac->fan_area, { 0, 20, 0, "m^2", "fan area" }, 1 },
+    { "steering", "tiller_full_speed", &ac->tiller_full_speed, kt, TS_KT },
+    { "steering", "tiller_zero_speed", &ac->tiller_zero_speed, kt, TS_KT },
+    { "steering", "pedal_max", &ac->pedal_steer_max, { 0, 30, 0, "deg", "nose-wheel angle at full pedal" }, DEG },
+    { "steering", "pedal_full_speed", &ac->pedal_full_speed, kt, TS_KT },
+    { "steering", "pedal_zero_speed", &ac->pedal_zero_speed, kt, TS_KT },
+    { "steering", "slew_rate", &ac->steer_rate, { 0, 200, 1, "deg/s", "nose-wheel slew rate" }, DEG },
+    { "steering", "servo_time", &ac->steer_tau, { 0, 2, 0, "s", "steering servo time constant" }, 1 },
   };
   if (rc == 0)
     rc = tsc_ini_check_schema(&ini, schema, (int)(sizeof schema / sizeof schema[0]), err);
@@ -149,6 +196,14 @@ int tsc_aircraft_load(const char *path, ts_aircraft *ac, tsc_aircraft_info *info
   if (rc == 0 && ac->reverse_speed_min >= ac->reverse_speed_full)
     rc = tsc_ini_fail(&ini, tsc_ini_find(&ini, "engines", "reverse_speed_full"), err,
                       "must be above reverse_speed_min (%g kt)", ac->reverse_speed_min / TS_KT);
+  if (rc == 0 && ac->tiller_full_speed >= ac->tiller_zero_speed)
+    rc = tsc_ini_fail(&ini, tsc_ini_find(&ini, "steering", "tiller_zero_speed"), err,
+                      "must be above tiller_full_speed (%g kt)", ac->tiller_full_speed / TS_KT);
+  if (rc == 0 && ac->pedal_full_speed >= ac->pedal_zero_speed)
+    rc = tsc_ini_fail(&ini, tsc_ini_find(&ini, "steering", "pedal_zero_speed"), err,
+                      "must be above pedal_full_speed (%g kt)", ac->pedal_full_speed / TS_KT);
+  if (rc == 0)
+    rc = read_tiller_map(&ini, ac, err);
   ac->nose_tyres = (int)nose_tyres;
   ac->main_tyres = (int)main_tyres;
   ac->lapse = (ts_lapse_law)lapse;

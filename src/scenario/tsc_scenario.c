@@ -9,6 +9,7 @@
 #include "ts_utf8.h"
 #include "tsc_assets.h"
 #include "tsc_ini.h"
+#include "tsc_lateral.h"
 #include "tsc_outline.h"
 #include "tsc_value.h"
 
@@ -309,20 +310,26 @@ int tsc_scenario_parse(const char *name, const char *text, size_t len, const cha
 static int build(tsc_ini *ini_p, int rc, const char *path, const char *assets_dir, tsc_scenario *sc, tsc_error *err)
 {
   static const char *const k_scenario[] = { "name", "description", "duration", "sample_rate", NULL };
-  static const char *const k_aircraft[] = { "type", "mass", "cg", "flaps", "izz", "tyres", "load_transfer", NULL };
+  static const char *const k_aircraft[] = { "type", "mass", "cg", "flaps", "izz", "tyres", "load_transfer",
+                                            "lateral_aero", NULL };
   static const char *const k_initial[] = { "vx", "vy", "yaw_rate", "x", "y", "heading", NULL };
   static const char *const k_controls[] = { "thrust", "thrust_left", "thrust_right", "steering", "brake", "brake_left",
-                                            "brake_right", "autobrake", "autobrake_from", "reverse", NULL };
+                                            "brake_right", "autobrake", "autobrake_from", "reverse",
+                                            "rudder", "tiller", "pedals", "engine_failure_left", "engine_failure_right",
+                                            NULL };
   static const char *const k_environment[] = { "elevation", "isa_deviation", "rolling_resistance", "runway_condition",
-                                               "friction", "contaminant_depth", NULL };
+                                               "friction", "contaminant_depth", "wind_speed", "wind_from", "gust",
+                                               NULL };
 
   static const char *const k_location[] = { "latitude", "longitude", "heading", NULL };
   static const char *const m_scenario[] = { "description", NULL };
   static const char *const m_controls[] = { "thrust", "thrust_left", "thrust_right", "steering", "brake",
-                                            "brake_left", "brake_right", "reverse", NULL };
+                                            "brake_left", "brake_right", "reverse", "rudder", "tiller", "pedals",
+                                            NULL };
+  static const char *const m_environment[] = { "gust", NULL };
   static const tsc_schema schema[] = { { "scenario", k_scenario, m_scenario }, { "aircraft", k_aircraft, NULL },
                                        { "initial", k_initial, NULL }, { "controls", k_controls, m_controls },
-                                       { "environment", k_environment, NULL }, { "render", tsc_render_keys, NULL },
+                                       { "environment", k_environment, m_environment }, { "render", tsc_render_keys, NULL },
                                        { "location", k_location, NULL }, { "captions", NULL, NULL } };
   memset(sc, 0, sizeof *sc);
   ts_model *m = &sc->model;
@@ -357,6 +364,8 @@ static int build(tsc_ini *ini_p, int rc, const char *path, const char *assets_di
     rc = read_render(&ini, sc, err);
   if (rc == 0)
     rc = read_location(&ini, sc, err);
+  if (rc == 0)
+    rc = tsc_lateral_read(&ini, sc, err);
   if (rc == 0)
     rc = read_captions(&ini, sc, err);
   if (rc == 0 && ts_model_derive(m) != 0)
