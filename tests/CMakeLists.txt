@@ -20,6 +20,7 @@ function(taxisim_unit_test module layer)
 endfunction()
 
 foreach(m ts_atmosphere ts_thrust ts_tyre ts_runway ts_brake ts_loads ts_gear ts_schedule ts_dynamics ts_sim ts_stats
+          ts_wind ts_aero ts_steer
           ts_trajectory ts_fields ts_utf8)
   taxisim_unit_test(${m} ts_core)
 endforeach()

@@ -109,6 +109,8 @@ void ts_dynamics_forces_nw(const ts_model *m, const ts_state *s, double delta, t
     const int nose = id == TS_GEAR_NOSE;
     double u, vl, uw;
     ts_gear_velocity(m, id, s, &u, &vl);
+    if (nose && m->ctl.nws_off)
+      f->delta = u > 0.0 || vl != 0.0 ? atan2(vl, fabs(u)) : 0.0; /* castering: along the contact velocity (N5) */
     const double wheel = ts_gear_wheel_angle(id, f->delta);
     f->alpha[g] = ts_gear_slip(wheel, u, vl, m->solver.slip_speed_min, &uw);
     gi.c[g] = cos(wheel);

@@ -135,6 +135,7 @@ typedef struct ts_controls {
                                    the command (tiller and pedals, or `steering` steeper than the rate) */
   int steer_tiller;             /* 1: the command is the tiller and pedal law; 0: `steering` (+ pedals) */
   double engine_failure[2];     /* [s] failure time of the left, right engine; < 0: none */
+  int nws_off;                  /* 1: nose-wheel steering off, the nose wheel casters (no side force) */
 } ts_controls;
 
 typedef struct ts_solver {

@@ -44,12 +44,12 @@ static int read_controls(tsc_ini *ini, ts_model *m, tsc_error *err)
   if (tiller && steering)
     return tsc_ini_fail(ini, tiller, err, "give either tiller (the handwheel, through the steering law) or steering "
                         "(the nose-wheel angle itself), not both (steering is at line %d)", steering->line);
-  const double hmax = ac->tiller_map.n > 0 ? ac->tiller_map.t[ac->tiller_map.n - 1] / DEG : 75.0;
+  const double hmax = ac->tiller_map.n > 0 ? ac->tiller_map.t[ac->tiller_map.n - 1] / DEG + 1e-9 : 75.0;
   if (tiller && schedule(ini, tiller, -hmax, hmax, "deg", "the handwheel travel", DEG, &c->tiller, err) != 0)
     return -1;
   if (pedals && schedule(ini, pedals, -100, 100, "%", "the pedal travel", 0.01, &c->pedals, err) != 0)
     return -1;
-  const double rmax = ac->rudder_max / DEG;
+  const double rmax = ac->rudder_max / DEG + 1e-9; /* 30 deg round-trips to 30.000000000000004 */
   if (rudder) {
     if (schedule(ini, rudder, -rmax, rmax, "deg", "the rudder travel", DEG, &c->rudder, err) != 0)
       return -1;
@@ -59,8 +59,17 @@ static int read_controls(tsc_ini *ini, ts_model *m, tsc_error *err)
     for (int i = 0; i < c->rudder.n; i++)
       c->rudder.v[i] *= ac->rudder_max;
   }
+  static const char *const onoff[] = { "off", "on", NULL };
+  int nws = 1;
+  if (tsc_ini_choice(ini, "controls", "nws", 0, onoff, "nose-wheel steering (off: the nose wheel casters)", &nws, err) < 0)
+    return -1;
+  tsc_entry *nws_e = tsc_ini_find(ini, "controls", "nws");
+  if (!nws && (tiller || steering))
+    return tsc_ini_fail(ini, nws_e, err, "nws = off (castering) cannot go with %s (line %d)", tiller ? "tiller" : "steering",
+                        (tiller ? tiller : steering)->line);
+  c->nws_off = !nws;
   c->steer_tiller = tiller != NULL;
-  c->steer_law = tiller || pedals || steeper_than(&c->steering, ac->steer_rate);
+  c->steer_law = !c->nws_off && (tiller || pedals || steeper_than(&c->steering, ac->steer_rate));
   static const char *const side[] = { "engine_failure_left", "engine_failure_right" };
   for (int e = 0; e < 2; e++) {
     double t = -1.0;
