@@ -2,6 +2,7 @@
 #include "tt.h"
 
 #include <math.h>
+#include <stdio.h>
 
 #include <string.h>
 
@@ -180,10 +181,55 @@ static void autobrake_regulates_the_deceleration(void **st)
   assert_near(f.brake[TS_GEAR_LEFT], f.brake[TS_GEAR_RIGHT], 1e-6);
 }
 
+/* Left engine failed long ago (windmilling), right at full thrust, at sea level and speed v. */
+static double engine_out_moment(ts_model *m, double v, double rudder_deg)
+{
+  ts_schedule_constant(&m->ctl.rudder, rudder_deg * TT_DEG);
+  ts_state s = { 100.0, 0, 0, 0, v, 0, 0 };
+  ts_forces f;
+  ts_dynamics_forces(m, &s, &f);
+  return f.sum_mz;
+}
+
+static void engine_out_yaw_and_rudder(void **st)
+{
+  (void)st;
+  ts_model m;
+  tt_a319(&m, 62200, 36);
+  m.load_transfer = 0;
+  m.lateral_aero = 1;
+  tt_throttle(&m, 1.0);
+  m.ctl.engine_failure[0] = 0.0;
+  const double kt = 0.514444;
+  /* notes-2 10.9: left engine out, nose yaws left (r-dot < 0); right rudder 30 deg reverses it
+   * above the static VMCG, not below it */
+  assert_true(engine_out_moment(&m, 90 * kt, 0.0) < 0.0);
+  assert_true(engine_out_moment(&m, 130 * kt, 0.0) < 0.0);
+  assert_true(engine_out_moment(&m, 130 * kt, 30.0) > 0.0);
+  assert_true(engine_out_moment(&m, 90 * kt, 30.0) < 0.0);
+  /* the static rudder-only balance q S b Cn_dr 30 deg = lyE (T(V) + D_wm): 110 kt for the 5B5 with
+   * Cn_dr 0.11 (notes-2 5.2, [D]); bisect the model's own yaw moment */
+  double lo = 80 * kt, hi = 140 * kt;
+  for (int i = 0; i < 60; i++) {
+    const double mid = 0.5 * (lo + hi);
+    if (engine_out_moment(&m, mid, 30.0) < 0.0)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  printf("  static VMCG (rudder 30 deg, moments only): %.1f kt\n", lo / kt);
+  assert_near(lo / kt, 110.0, 1.5);
+  /* the right engine failed: the mirror image */
+  m.ctl.engine_failure[0] = -1.0;
+  m.ctl.engine_failure[1] = 0.0;
+  assert_true(engine_out_moment(&m, 100 * kt, 0.0) > 0.0);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(kinematics_rotate_body_velocity),
+    cmocka_unit_test(engine_out_yaw_and_rudder),
     cmocka_unit_test(transport_terms),
     cmocka_unit_test(straight_symmetric_has_no_lateral_force),
     cmocka_unit_test(engine_asymmetry_moment),

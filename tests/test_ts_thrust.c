@@ -64,6 +64,29 @@ static void reverse_thrust(void **st)
   assert_near(ts_thrust_reverse(&m, 0.0, 100 * TS_KT), 0.0, 0);
 }
 
+static void engine_failure_decays_to_windmill_drag(void **st)
+{
+  (void)st;
+  ts_model m;
+  tt_a319(&m, 62200, 25);
+  m.ctl.engine_failure[0] = 2.0;
+  const double q = 0.5 * 1.225 * 60.0 * 60.0;
+  /* notes-2 5.1: D_wm = 0.15 q 2.36 m^2, about 0.8 kN at 60 m/s */
+  const double wm = 0.15 * q * 2.36;
+  assert_near(wm, 0.8e3, 0.03e3);
+  assert_near(ts_thrust_failed(&m, 0, 1.999, 80e3, q), 80e3, 0.0);      /* before: running */
+  assert_near(ts_thrust_failed(&m, 0, 2.0, 80e3, q), 80e3, 1e-9);
+  /* tau = 1 s: T = T_wm + (T0 - T_wm) e^-1 after 1 s; down to 5 % after 3 s */
+  assert_near(ts_thrust_failed(&m, 0, 3.0, 80e3, q), -wm + (80e3 + wm) * exp(-1.0), 1e-6);
+  assert_near((ts_thrust_failed(&m, 0, 5.0, 80e3, q) + wm) / (80e3 + wm), 0.05, 0.001);
+  assert_near(ts_thrust_failed(&m, 0, 60.0, 80e3, q), -wm, 1e-9);
+  /* the other engine keeps its setting */
+  assert_near(ts_thrust_failed(&m, 1, 60.0, 80e3, q), 80e3, 0.0);
+  assert_int_equal(ts_thrust_engine_out(&m, 0, 2.0), 1);
+  assert_int_equal(ts_thrust_engine_out(&m, 0, 1.9), 0);
+  assert_int_equal(ts_thrust_engine_out(&m, 1, 60.0), 0);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -72,6 +95,7 @@ int main(void)
     cmocka_unit_test(lower_pressure_lowers_thrust),
     cmocka_unit_test(engine_thrust_scales_with_throttle),
     cmocka_unit_test(reverse_thrust),
+    cmocka_unit_test(engine_failure_decays_to_windmill_drag),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
