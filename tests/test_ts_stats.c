@@ -97,9 +97,37 @@ static void events_once_each(void **st)
   assert_string_equal(ts_event_names[TS_EVENT_HYDROPLANING], "hydroplaning");
 }
 
+static void engine_failure_event(void **st)
+{
+  (void)st;
+  ts_stats stats;
+  ts_stats_init(&stats);
+  ts_sample smp = { 0 };
+  for (int k = 0; k < 5; k++) {
+    smp.s.t = k;
+    smp.s.x = 50.0 * k;
+    smp.s.vx = 50.0 + k;
+    smp.airspeed = 55.0 + k;
+    smp.lateral_dev = -0.5 * k;
+    smp.beta = 0.01 * k;
+    smp.engine_out_right = k >= 2;
+    ts_stats_add(&stats, &smp);
+  }
+  assert_int_equal(stats.nevents, 1);
+  assert_int_equal(stats.events[0].kind, TS_EVENT_ENGINE_FAILURE);
+  assert_int_equal(stats.events[0].gear, TS_GEAR_RIGHT);
+  assert_near(stats.events[0].t, 2.0, 0);
+  assert_near(stats.events[0].value, 52.0, 1e-12);
+  assert_near(stats.events[0].airspeed, 57.0, 1e-12);
+  assert_near(stats.events[0].distance, 100.0, 1e-12);
+  assert_near(stats.peak[TS_F_lateral_dev], 2.0, 1e-12);
+  assert_near(stats.peak[TS_F_beta], 0.04, 1e-12);
+}
+
 int main(void)
 {
-  const struct CMUnitTest tests[] = { cmocka_unit_test(tracks_peaks_and_stop),
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(engine_failure_event), cmocka_unit_test(tracks_peaks_and_stop),
                                       cmocka_unit_test(stop_after_motion_and_path_distance),
                                       cmocka_unit_test(events_once_each) };
   return cmocka_run_group_tests(tests, NULL, NULL);

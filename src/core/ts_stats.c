@@ -4,7 +4,7 @@
 #include <string.h>
 
 const char *const ts_event_names[] = { "brakes_on", "autobrake_engaged", "friction_limit", "friction_exceeded",
-                                       "hydroplaning", "stop", NULL };
+                                       "hydroplaning", "stop", "engine_failure", NULL };
 
 void ts_stats_init(ts_stats *st)
 {
@@ -15,13 +15,13 @@ void ts_stats_init(ts_stats *st)
 }
 
 /* Records (kind, gear) once. */
-static void event(ts_stats *st, double t, ts_event_kind kind, int gear, double value)
+static void event(ts_stats *st, const ts_sample *smp, ts_event_kind kind, int gear, double value)
 {
   const unsigned bit = 1u << (kind * (TS_GEAR_COUNT + 1) + (gear + 1));
   if ((st->seen & bit) || st->nevents >= TS_STATS_MAX_EVENTS)
     return;
   st->seen |= bit;
-  st->events[st->nevents++] = (ts_event){ t, kind, gear, value };
+  st->events[st->nevents++] = (ts_event){ smp->s.t, kind, gear, value, st->distance, smp->airspeed };
 }
 
 void ts_stats_add(ts_stats *st, const ts_sample *smp)
@@ -37,26 +37,30 @@ void ts_stats_add(ts_stats *st, const ts_sample *smp)
   for (int g = 0; g < TS_GEAR_COUNT; g++)
     st->peak_use[g] = fmax(st->peak_use[g], smp->use[g]);
   if (smp->brake_cmd[TS_GEAR_LEFT] > 0.0 || smp->brake_cmd[TS_GEAR_RIGHT] > 0.0)
-    event(st, t, TS_EVENT_BRAKES_ON, -1, 0.0);
+    event(st, smp, TS_EVENT_BRAKES_ON, -1, 0.0);
   if (smp->autobrake)
-    event(st, t, TS_EVENT_AUTOBRAKE, -1, 0.0);
+    event(st, smp, TS_EVENT_AUTOBRAKE, -1, 0.0);
   for (int g = 0; g < TS_GEAR_COUNT; g++) {
     if (smp->at_limit[g])
-      event(st, t, TS_EVENT_FRICTION_LIMIT, g, smp->use[g]);
+      event(st, smp, TS_EVENT_FRICTION_LIMIT, g, smp->use[g]);
     if (smp->use[g] > 1.0 + TS_FRICTION_TOLERANCE) {
       if (st->exceed_t[g] < 0.0)
         st->exceed_t[g] = t;
-      event(st, t, TS_EVENT_FRICTION_EXCEEDED, g, smp->use[g]);
+      event(st, smp, TS_EVENT_FRICTION_EXCEEDED, g, smp->use[g]);
     }
     if (smp->planing[g] >= 0.5)
-      event(st, t, TS_EVENT_HYDROPLANING, g, hypot(smp->s.vx, smp->s.vy));
+      event(st, smp, TS_EVENT_HYDROPLANING, g, hypot(smp->s.vx, smp->s.vy));
   }
+  if (smp->engine_out_left)
+    event(st, smp, TS_EVENT_ENGINE_FAILURE, TS_GEAR_LEFT, hypot(smp->s.vx, smp->s.vy));
+  if (smp->engine_out_right)
+    event(st, smp, TS_EVENT_ENGINE_FAILURE, TS_GEAR_RIGHT, hypot(smp->s.vx, smp->s.vy));
   if (!smp->at_rest)
     st->moved = 1;
   else if (st->moved && st->t_stop < 0.0) {
     st->t_stop = t;
     st->stop_distance = st->distance;
-    event(st, t, TS_EVENT_STOP, -1, st->distance);
+    event(st, smp, TS_EVENT_STOP, -1, st->distance);
   }
   st->last = *smp;
 }

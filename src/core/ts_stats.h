@@ -15,7 +15,8 @@ typedef enum ts_event_kind {
   TS_EVENT_FRICTION_EXCEEDED = 3, /* a gear's force first exceeds the friction bound (linear tyres) */
   TS_EVENT_HYDROPLANING = 4,      /* a gear's tyres pass their hydroplaning speed */
   TS_EVENT_STOP = 5,              /* the aircraft comes to rest after moving */
-  TS_EVENT_KINDS = 6
+  TS_EVENT_ENGINE_FAILURE = 6,    /* an engine fails (gear holds TS_GEAR_LEFT or TS_GEAR_RIGHT: its side) */
+  TS_EVENT_KINDS = 7
 } ts_event_kind;
 
 /* Names of the kinds, indexed by ts_event_kind, for the summary. */
@@ -25,8 +26,10 @@ typedef struct ts_event {
   double t;                       /* [s] sample time */
   ts_event_kind kind;
   int gear;                       /* ts_gear_id, or -1 */
-  double value;                   /* friction use (limit, exceeded), ground speed [m/s] (hydroplaning),
-                                     distance along the path [m] (stop), 0 otherwise */
+  double value;                   /* friction use (limit, exceeded), ground speed [m/s] (hydroplaning,
+                                     engine failure), distance along the path [m] (stop), 0 otherwise */
+  double distance;                /* [m] along the path at the event */
+  double airspeed;                /* [m/s] true airspeed at the event */
 } ts_event;
 
 #define TS_STATS_MAX_EVENTS 16
