@@ -87,6 +87,17 @@ static double single_track_r(const ts_model *m, double u, double delta)
   return u / (l + k * u * u) * delta;
 }
 
+/* K = (m/l)(lxM/C_N - lxN/C_M) [rad s^2/m] of the linear single-track model at the static loads */
+static double understeer_gradient(double mass, double cg_pct)
+{
+  ts_model m;
+  tt_a319(&m, mass, cg_pct);
+  const double cn = m.ac.nose_tyres * ts_tyre_stiffness(&m.ac.nose_fit, m.static_load[0] / m.ac.nose_tyres);
+  const double cm = 2 * m.ac.main_tyres * ts_tyre_stiffness(&m.ac.main_fit, m.static_load[1] / m.ac.main_tyres);
+  const double l = m.lxn + m.lxm;
+  return mass / l * (m.lxm / cn - m.lxn / cm);
+}
+
 static void lane_changes(void **st)
 {
   (void)st;
@@ -108,12 +119,23 @@ static void lane_changes(void **st)
     const double expect = single_track_r(&sc.model, r[i].u_right_turn, 10 * TT_DEG);
     assert_rel(r[i].r_right_turn, expect, 0.06);
   }
-  /* the paper: lateral velocity higher for the forward CG than for the rear CG (same mass) */
-  assert_true(r[0].vy_right_turn > r[1].vy_right_turn + 0.05);
-  assert_true(r[2].vy_right_turn > r[3].vy_right_turn + 0.05);
-  /* forward CG understeers more: lower yaw rate than the rear CG at the same mass */
+  /* the paper's "lateral velocity higher for the forward CG" holds only for the signed values (both
+   * negative: the tail swings out less than pure rolling); in magnitude it is reversed: the rear CG
+   * has the larger |Vy|, as its main gear (closer behind the CG) needs more slip (physics-notes 7.2) */
+  assert_true(fabs(r[1].vy_right_turn) > fabs(r[0].vy_right_turn) + 0.05);
+  assert_true(fabs(r[3].vy_right_turn) > fabs(r[2].vy_right_turn) + 0.05);
+  /* ...and the forward CG turns less: lower yaw rate than the rear CG at the same mass */
   assert_true(r[0].r_peak_pos < r[1].r_peak_pos);
   assert_true(r[2].r_peak_pos < r[3].r_peak_pos);
+  /* the understeer gradient K = (m/l)(lxM/C_N - lxN/C_M), closed form at the static loads:
+   * positive (understeer) at 21 % MAC, negative (oversteer) at 36 %, at both masses */
+  const double masses[] = { 49920, 62400 };
+  for (int i = 0; i < 2; i++) {
+    const double k21 = understeer_gradient(masses[i], 21), k36 = understeer_gradient(masses[i], 36);
+    printf("  understeer gradient at %.0f kg: %+.3e (21 %% MAC), %+.3e (36 %% MAC) rad s^2/m\n", masses[i], k21, k36);
+    assert_true(k21 > 0.0);
+    assert_true(k36 < 0.0);
+  }
 }
 
 int main(void)
