@@ -3,6 +3,7 @@
 #include "tt.h"
 
 #include <math.h>
+#include <stdio.h>
 
 #include "ts_aero.h"
 #include "ts_wind.h"
@@ -28,6 +29,7 @@ static void worked_example(void **st)
   ts_air air = ts_wind_air(&m, &s);
   assert_near(air.beta / TT_DEG, 14.0, 0.05);
   ts_aero_forces a = ts_aero_full(&m, &air, 0.0, 0.0);
+  printf("  notes-2 4.2 example: beta %.2f deg, Y %.1f kN, N %.1f kN m\n", air.beta / TT_DEG, a.side / 1e3, a.mz / 1e3);
   assert_near(a.side, -45e3, 0.5e3);
   assert_near(a.mz, 273e3, 1.5e3);
   a = ts_aero_full(&m, &air, 0.0, -14.5 * TT_DEG);
