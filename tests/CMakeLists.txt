@@ -20,6 +20,7 @@ function(taxisim_unit_test module layer)
 endfunction()
 
 foreach(m ts_atmosphere ts_thrust ts_tyre ts_runway ts_brake ts_loads ts_gear ts_schedule ts_dynamics ts_sim ts_stats
+          ts_wind ts_aero ts_steer
           ts_trajectory ts_fields ts_utf8 ts_rng)
   taxisim_unit_test(${m} ts_core)
 endforeach()
@@ -39,7 +40,8 @@ foreach(m tsd_diff tsd_set)
   taxisim_unit_test(${m} tsd_imgdiff)
 endforeach()
 # the pipeline and what crosses every layer: the paper's cases, the golden frames, fault injection
-foreach(m tsp_timeline tsp_show tsp_simulate tsp_render tsp_run tsp_plot tsp_sweep_plot paper_cases physics_cases faults_alloc)
+foreach(m tsp_timeline tsp_show tsp_simulate tsp_render tsp_run tsp_plot tsp_sweep_plot paper_cases physics_cases
+          physics3_cases faults_alloc)
   taxisim_unit_test(${m} tsp_pipeline)
 endforeach()
 taxisim_unit_test(render_golden "tsp_pipeline;tsd_imgdiff")
