@@ -88,11 +88,25 @@ static void figures_and_errors(void **st)
   assert_non_null(strstr(err, "--x wind: no such column in "));
   assert_non_null(strstr(err, "its columns: environment.wind_speed_mps, aircraft.cg_pct, peaks.abs_r_degps, flag"));
   o.x = "environment.wind_speed";
-  o.results = write_csv("bad.csv", "case,a_m,b,error\n0,1,2,\n1,x,3,\n");
+  o.results = write_csv("bad.csv", "case,a_m,b,error\n0,1,2,\n1,2,x,\n");
   o.x = "a";
   o.metric = "b";
   assert_int_equal(tsp_sweep_plot(&o, path, sizeof path, &out, err, sizeof err), -2);
-  assert_non_null(strstr(err, "bad.csv:3: a_m = 'x' is not a number"));
+  assert_non_null(strstr(err, "bad.csv:3: b = 'x' is not a number"));
+  /* an axis of texts (a runway condition) is an axis of categories, in the cases' order */
+  o.results = write_csv("rwy.csv", "case,environment.runway_condition,environment.wind_speed_mps,m,error\n"
+                                   "0,wet,0,1,\n1,dry,0,2,\n2,wet,5,3,\n3,dry,5,4,\n");
+  o.x = "environment.wind_speed";
+  o.y = "environment.runway_condition";
+  o.metric = "m";
+  assert_int_equal(tsp_sweep_plot(&o, path, sizeof path, &out, err, sizeof err), 0);
+  assert_int_equal(out.plotted, 4);
+  o.x = "environment.runway_condition";
+  o.y = NULL; /* text along x alone: a heat map of one row */
+  assert_int_equal(tsp_sweep_plot(&o, path, sizeof path, &out, err, sizeof err), 0);
+  assert_non_null(strstr(path, "/m_by_environment.runway_condition.png"));
+  o.x = "a";
+  o.metric = "b";
   o.results = write_csv("ragged.csv", "case,a,b,error\n0,1,2,\n1,2\n");
   assert_int_equal(tsp_sweep_plot(&o, path, sizeof path, &out, err, sizeof err), -2);
   assert_non_null(strstr(err, "ragged.csv:3: 2 fields; the header has 4"));

@@ -66,6 +66,26 @@ static void cells_values_and_empty_cells(void **st)
   tsv_scene_free(&sc);
 }
 
+static void text_axes_are_labelled_by_name(void **st)
+{
+  (void)st;
+  const double x[2] = { 0, 1 }, y[1] = { 0 }, z[2] = { 1, 2 };
+  const char *const names[2] = { "compacted_snow", "wet_ice" }, *const none[1] = { "" };
+  tsv_heatmap m = { .title = "t", .xlabel = "runway", .ylabel = "", .x = x, .y = y, .nx = 2, .ny = 1, .z = z,
+                    .xnames = names, .ynames = none };
+  tsv_scene sc;
+  tsv_scene_init(&sc);
+  tsv_heatmap_build(&sc, &m, 800, 500);
+  int found = 0, numeric = 0;
+  for (size_t i = 0; i < sc.ntexts; i++) {
+    found += strcmp(sc.texts[i].s, "compacted_snow") == 0 || strcmp(sc.texts[i].s, "wet_ice") == 0;
+    numeric += strcmp(sc.texts[i].s, "0") == 0 && sc.texts[i].align == TSV_RIGHT; /* no y tick "0" */
+  }
+  assert_int_equal(found, 2);
+  assert_int_equal(numeric, 0);
+  tsv_scene_free(&sc);
+}
+
 static void a_long_title_is_cut(void **st)
 {
   (void)st;
@@ -92,6 +112,7 @@ int main(void)
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(viridis_ends_and_rises),
     cmocka_unit_test(cells_values_and_empty_cells),
+    cmocka_unit_test(text_axes_are_labelled_by_name),
     cmocka_unit_test(a_long_title_is_cut),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

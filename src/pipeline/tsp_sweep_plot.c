@@ -226,6 +226,27 @@ static int number(const char *s, double *v)
   return s[0] != '\0' && *end == '\0' && errno == 0 && isfinite(*v);
 }
 
+/* An axis of text values (a runway condition, a technique): each distinct text a category, in the
+ * order the cases first give it (the plan's order). */
+#define MAX_NAMES 512
+typedef struct axis_names {
+  int text;                   /* 1: the column holds a value that is not a number */
+  int n;
+  const char *name[MAX_NAMES];
+} axis_names;
+
+/* the category index of s, added if new; -1 when there are too many */
+static int category(axis_names *a, const char *s)
+{
+  for (int i = 0; i < a->n; i++)
+    if (strcmp(a->name[i], s) == 0)
+      return i;
+  if (a->n == MAX_NAMES)
+    return -1;
+  a->name[a->n] = s;
+  return a->n++;
+}
+
 /* --- the figure ---------------------------------------------------------------------------------- */
 
 static int render(const tsv_scene *scene, const char *path, int w, int h, tsr_backend backend, char *err, size_t cap)
@@ -267,8 +288,10 @@ static int distinct(double *v, int n)
 }
 
 static int figure(const tsp_sweep_plot_options *o, const tsp_sweep_point *pt, int np, int flag, const char *xname,
-                  const char *yname, const char *zname, const char *path, char *err, size_t cap)
+                  const char *yname, const char *zname, const axis_names *ax, const axis_names *ay, const char *path,
+                  char *err, size_t cap)
 {
+  const int heat = o->y || ax->text; /* text along x alone: a heat map of one row */
   const int w = o->width > 0 ? o->width : 1600, h = o->height > 0 ? o->height : 1000;
   tsv_scene scene;
   tsv_scene_init(&scene);
@@ -291,7 +314,7 @@ static int figure(const tsp_sweep_plot_options *o, const tsp_sweep_point *pt, in
     snprintf(err, cap, "out of memory");
     return -1;
   }
-  if (!o->y) {
+  if (!heat) {
     double *xs = buf, *med = buf + np, *lo = buf + 2 * np, *hi = buf + 3 * np, *p10 = buf + 4 * np, *p90 = buf + 5 * np;
     for (int i = 0; i < np; i++) {
       xs[i] = pt[i].x;
@@ -334,6 +357,20 @@ static int figure(const tsp_sweep_plot_options *o, const tsp_sweep_point *pt, in
     snprintf(title, sizeof title, "%s%s, %s", flag ? "probability of " : maxn > 1 ? "median of " : "", zname, runs);
     tsv_heatmap m = { .title = title, .xlabel = xname, .ylabel = yname, .zlabel = zlabel, .x = xs, .y = ys,
                       .nx = nx, .ny = ny, .z = z, .zmin = flag ? 0 : 1, .zmax = flag ? 100 : 0 };
+    static const char *const no_name[1] = { "" };
+    const char *xn[MAX_NAMES], *yn[MAX_NAMES];
+    if (ax->text) { /* the cells' values are category indices, increasing */
+      for (int i = 0; i < nx; i++)
+        xn[i] = ax->name[(int)xs[i]];
+      m.xnames = xn;
+    }
+    if (ay->text) {
+      for (int j = 0; j < ny; j++)
+        yn[j] = ay->name[(int)ys[j]];
+      m.ynames = yn;
+    } else if (!o->y) {
+      m.ynames = no_name;
+    }
     tsv_heatmap_build(&scene, &m, w, h);
     ts_free(z);
   }
@@ -378,18 +415,42 @@ int tsp_sweep_plot(const tsp_sweep_plot_options *o, char *path, size_t pcap, tsp
     rc = -1;
   }
   int n = 0, flag = 1;
+  static axis_names ax, ay; /* pointers into t, only while this call runs */
+  memset(&ax, 0, sizeof ax);
+  memset(&ay, 0, sizeof ay);
+  for (long r = 1; r <= nrows; r++) { /* an axis holding any text is an axis of categories */
+    char **row = t.cell + r * t.cols;
+    double d;
+    if ((ce >= 0 && row[ce][0] != '\0') || row[cz][0] == '\0')
+      continue;
+    ax.text |= !number(row[cx], &d);
+    ay.text |= o->y && !number(row[cy], &d);
+  }
   for (long r = 1; r <= nrows && rc == 0; r++) {
     char **row = t.cell + r * t.cols;
     if (ce >= 0 && row[ce][0] != '\0') {
       (*left_out)++;
       continue;
     }
-    double x, y = 0, z;
+    double x = 0, y = 0, z;
     if (row[cz][0] == '\0') { /* a metric the case did not produce (no stop, say): left out too */
       (*left_out)++;
       continue;
     }
-    const int bad = !number(row[cx], &x) ? cx : (o->y && !number(row[cy], &y)) ? cy : !number(row[cz], &z) ? cz : -1;
+    if (ax.text)
+      x = category(&ax, row[cx]);
+    if (ay.text)
+      y = category(&ay, row[cy]);
+    if (x < 0 || y < 0) {
+      snprintf(err, cap, "%s: more than %d different texts in %s; a heat map takes at most %d values an axis",
+               o->results, MAX_NAMES, t.cell[x < 0 ? cx : cy], MAX_NAMES);
+      rc = -2;
+      break;
+    }
+    const int bad = !ax.text && !number(row[cx], &x)               ? cx
+                    : (o->y && !ay.text && !number(row[cy], &y)) ? cy
+                    : !number(row[cz], &z)                       ? cz
+                                                                 : -1;
     if (bad >= 0) {
       snprintf(err, cap, "%s:%ld: %s = '%.40s' is not a number; plot --sweep takes numeric columns", o->results,
                r + 1, t.cell[bad], row[bad]);
@@ -447,7 +508,7 @@ int tsp_sweep_plot(const tsp_sweep_plot_options *o, char *path, size_t pcap, tsp
     file_name(path, pcap, o, dir);
     rc = tsp_make_dir(dir, err, cap);
     if (rc == 0)
-      rc = figure(o, pt, np, flag, t.cell[cx], o->y ? t.cell[cy] : "", t.cell[cz], path, err, cap);
+      rc = figure(o, pt, np, flag, t.cell[cx], o->y ? t.cell[cy] : "", t.cell[cz], &ax, &ay, path, err, cap);
   }
   ts_free(v);
   ts_free(pt);

@@ -51,7 +51,16 @@ void tsv_heatmap_build(tsv_scene *sc, const tsv_heatmap *m, int w, int h)
   sc->screen.unit_per_px = 1.0;
   const double fs = floor(h / 42.0 + 0.5) < 10 ? 10 : floor(h / 42.0 + 0.5);
   /* plot area: tick labels and titles left and below, the title above, the colour bar right */
-  const double X0 = 6.5 * fs, X1 = w - 9.0 * fs, Y0 = 4.2 * fs, Y1 = h - 3.2 * fs;
+  double ylw = 0; /* the widest y tick label sets the left margin */
+  char buf[64];
+  for (int j = 0; j < m->ny && j < 512; j++) {
+    if (m->ynames)
+      snprintf(buf, sizeof buf, "%s", m->ynames[j]);
+    else
+      snprintf(buf, sizeof buf, "%.6g", m->y[j]);
+    ylw = fmax(ylw, tsv_text_width_of(buf, fs));
+  }
+  const double X0 = fmax(6.5 * fs, ylw + 1.5 * fs), X1 = w - 9.0 * fs, Y0 = 4.2 * fs, Y1 = h - 3.2 * fs;
   if (m->nx < 1 || m->ny < 1 || m->nx > 512 || m->ny > 512 || X1 <= X0 || Y1 <= Y0)
     return;
   double zl = m->zmin, zh = m->zmax;
@@ -71,7 +80,6 @@ void tsv_heatmap_build(tsv_scene *sc, const tsv_heatmap *m, int w, int h)
   /* one cell per grid value, all the same size: a sweep's grid is a table, whatever its spacing */
   const double cw = (X1 - X0) / m->nx, ch = (Y1 - Y0) / m->ny;
   const char *fmt = m->zformat ? m->zformat : "%.3g";
-  char buf[64];
   for (int j = 0; j < m->ny; j++)
     for (int i = 0; i < m->nx; i++) {
       const double cx0 = X0 + i * cw, cx1 = X0 + (i + 1) * cw, cy0 = Y0 + j * ch, cy1 = Y0 + (j + 1) * ch;
@@ -99,20 +107,29 @@ void tsv_heatmap_build(tsv_scene *sc, const tsv_heatmap *m, int w, int h)
   /* tick labels at the cells' centres, thinned so that neighbours never overlap */
   double wmax = 0;
   for (int i = 0; i < m->nx; i++) {
-    snprintf(buf, sizeof buf, "%.6g", m->x[i]);
+    if (m->xnames)
+      snprintf(buf, sizeof buf, "%s", m->xnames[i]);
+    else
+      snprintf(buf, sizeof buf, "%.6g", m->x[i]);
     wmax = fmax(wmax, tsv_text_width_of(buf, fs));
   }
   const int every = (int)ceil((wmax + fs) / cw);
   for (int i = 0; i < m->nx; i += every > 1 ? every : 1) {
     const double X = X0 + (i + 0.5) * cw;
     tsv_stroke(&sc->screen, X, Y0, X, Y0 - 0.4 * fs, 1.0, AXIS);
-    tsv_text_add(sc, TSV_SCREEN, X, Y0 - 1.3 * fs, fs, TSV_CENTER, INK, "%.6g", m->x[i]);
+    if (m->xnames)
+      tsv_text_add(sc, TSV_SCREEN, X, Y0 - 1.3 * fs, fs, TSV_CENTER, INK, "%s", m->xnames[i]);
+    else
+      tsv_text_add(sc, TSV_SCREEN, X, Y0 - 1.3 * fs, fs, TSV_CENTER, INK, "%.6g", m->x[i]);
   }
   const int yevery = (int)ceil(1.3 * fs / ch);
   for (int j = 0; j < m->ny; j += yevery > 1 ? yevery : 1) {
     const double Y = Y0 + (j + 0.5) * ch;
     tsv_stroke(&sc->screen, X0, Y, X0 - 0.4 * fs, Y, 1.0, AXIS);
-    tsv_text_add(sc, TSV_SCREEN, X0 - 0.6 * fs, Y - 0.35 * fs, fs, TSV_RIGHT, INK, "%.6g", m->y[j]);
+    if (m->ynames)
+      tsv_text_add(sc, TSV_SCREEN, X0 - 0.6 * fs, Y - 0.35 * fs, fs, TSV_RIGHT, INK, "%s", m->ynames[j]);
+    else
+      tsv_text_add(sc, TSV_SCREEN, X0 - 0.6 * fs, Y - 0.35 * fs, fs, TSV_RIGHT, INK, "%.6g", m->y[j]);
   }
   tsv_text_add(sc, TSV_SCREEN, 0.5 * (X0 + X1), Y0 - 2.8 * fs, 1.1 * fs, TSV_CENTER, INK, "%s", m->xlabel);
   tsv_text_add(sc, TSV_SCREEN, X0, Y1 + 0.6 * fs, 1.1 * fs, TSV_LEFT, INK, "%s", m->ylabel);

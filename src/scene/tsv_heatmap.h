@@ -13,6 +13,8 @@ typedef struct tsv_heatmap {
   const double *z;             /* nx * ny values, z[j * nx + i] at (x[i], y[j]); NAN = no value */
   double zmin, zmax;           /* the colour scale; zmin >= zmax: the values' own range */
   const char *zformat;         /* printf format of a cell's value, e.g. "%.3g" (NULL: "%.3g") */
+  const char *const *xnames;   /* nx tick labels for an axis of texts (runway conditions), or NULL: x's values */
+  const char *const *ynames;
 } tsv_heatmap;
 
 /* Fills sc (cleared first) with the heat map on a w x h white canvas. */
