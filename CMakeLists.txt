@@ -103,6 +103,7 @@ add_library(tsv_scene STATIC
   src/scene/tsv_hud.c
   src/scene/tsv_charts.c
   src/scene/tsv_plot.c
+  src/scene/tsv_layout.c
   src/scene/tsv_frame.c)
 target_include_directories(tsv_scene PUBLIC src/scene)
 target_link_libraries(tsv_scene PUBLIC ts_core)

@@ -42,8 +42,11 @@ static void follow_centres_on_the_cg(void **st)
   ts_sample s;
   ts_trajectory_at(&tr, 7.5, &s);
   tsv_camera c = tsv_frames_camera(&f, &s);
-  assert_near(c.cx, s.s.x, 1e-12);
-  assert_near(c.cy, s.s.y, 1e-12);
+  double px, py; /* the CG at the centre of the free area, left of the north arrow and scale bar */
+  tsv_camera_to_px(&c, s.s.x, s.s.y, &px, &py);
+  assert_near(px, 0.5 * (f.free[0] + f.free[2]), 1e-6);
+  assert_near(py, 0.5 * (f.free[1] + f.free[3]), 1e-6);
+  assert_true(f.free[0] > 0 && f.free[2] < c.w && f.free[2] > f.free[0] + 0.3 * c.w);
   assert_near(c.up, s.s.psi, 1e-12);        /* heading up */
   assert_near(c.mpp * c.w, 120.0, 1e-9);    /* metres across the frame */
   v.camera = TS_CAMERA_FOLLOW_NORTH;

@@ -25,15 +25,15 @@ static void hud_shows_values_with_units(void **st)
   tsv_scene_init(&sc);
   sc.cam = (tsv_camera){ 0, 0, 0, 0.1, 1280, 720 };
   s.throttle_left = s.throttle_right = 0.182;
-  tsv_hud_info in = { "lane_change", &m, &s, { 0.5, 10e3 }, 10.0, 0.5, 0 };
+  tsv_hud_info in = { "lane_change", &m, &s, { 0.5, 10e3 }, 10.0, 0.5, 0, 0 };
   tsv_hud_draw(&sc, &in);
   const char *want[] = { "lane_change  0.5x", "12.50 s", "12.12 m/s", "-0.249 m/s", "9.66 deg/s", "28.4 deg",
                          "10.0 deg", "17.1 kN 18.2 %", "62400 kg", "21.0 % MAC", "travel in 0.5 s",
-                         "10 kN per m", "20 m", "grid 10 m", "N" };
+                         "10 kN per m", "10 m", "grid 10 m", "runway dry  RWYCC 6", "N" };
   for (size_t i = 0; i < sizeof want / sizeof want[0]; i++)
     if (!has_text(&sc, want[i]))
       fail_msg("no HUD text '%s'", want[i]);
-  /* aviation units: kt and ft, labelled; 12.12 m/s = 23.56 kt; a fifth of the 128 m view is 84 ft, whose
+  /* aviation units: kt and ft, labelled; 12.12 m/s = 23.56 kt; 0.14 of the 128 m view is 58.8 ft, whose
    * 1-2-5 floor is 50 ft */
   tsv_scene_clear_frame(&sc);
   in.aviation_units = 1;

@@ -44,21 +44,25 @@ static int title_lines(const tsc_scenario *sc, char (*l)[TSV_TEXT_BYTES])
   return n;
 }
 
-/* The end card: the run's key figures. */
-static int end_lines(const ts_stats *st, char (*l)[TSV_TEXT_BYTES])
+/* The end card: the run's key figures, speeds and distances in the display units. */
+static int end_lines(const ts_stats *st, int aviation, char (*l)[TSV_TEXT_BYTES])
 {
   const double d = 180.0 / TS_PI;
   const ts_state *s = &st->last.s;
+  const double v = aviation ? 1.0 / TSV_KT : 1.0, x = aviation ? 1.0 / TSV_FT : 1.0;
+  const char *vu = aviation ? "kt" : "m/s", *xu = aviation ? "ft" : "m";
   int n = 0;
   snprintf(l[n++], TSV_TEXT_BYTES, "summary");
-  snprintf(l[n++], TSV_TEXT_BYTES, "peak yaw rate %.2f deg/s   peak |Vy| %.3f m/s", st->peak[TS_F_r] * d, st->peak[TS_F_vy]);
+  snprintf(l[n++], TSV_TEXT_BYTES, "peak yaw rate %.2f deg/s   peak |Vy| %.3f %s", st->peak[TS_F_r] * d,
+           st->peak[TS_F_vy] * v, vu);
   snprintf(l[n++], TSV_TEXT_BYTES, "peak heading change %.1f deg", st->peak[TS_F_psi] * d);
   snprintf(l[n++], TSV_TEXT_BYTES, "slip peaks: nose %.1f, left %.1f, right %.1f deg", st->peak[TS_F_alpha_n] * d,
            st->peak[TS_F_alpha_l] * d, st->peak[TS_F_alpha_r] * d);
-  snprintf(l[n++], TSV_TEXT_BYTES, "at %.1f s: x %.1f m, y %.1f m, heading %.1f deg, Vx %.2f m/s", s->t, s->x, s->y, s->psi * d,
-           s->vx);
+  snprintf(l[n++], TSV_TEXT_BYTES, "at %.1f s: x %.1f %s, y %.1f %s, heading %.1f deg, Vx %.2f %s", s->t, s->x * x, xu,
+           s->y * x, xu, s->psi * d, s->vx * v, vu);
   if (st->t_stop >= 0)
-    snprintf(l[n++], TSV_TEXT_BYTES, "came to rest at %.1f s", st->t_stop);
+    snprintf(l[n++], TSV_TEXT_BYTES, "came to rest at %.1f s, %.0f %s from the start", st->t_stop,
+             st->stop_distance * x, xu);
   return n;
 }
 
@@ -122,8 +126,13 @@ void tsp_view_of(tsp_view *pv, const tsp_show *show)
     v->title_lines = (const char (*)[TSV_TEXT_BYTES])pv->title;
     v->title_until = show->timeline.start + title_s * speed; /* video seconds -> simulated */
   }
+  if (show->ncases == 1 && show->cases[0].stats && show->cases[0].stats->t_stop >= 0) {
+    v->stop = 1; /* the stop point marked, as the summary has it */
+    v->stop_t = show->cases[0].stats->t_stop;
+    v->stop_distance = show->cases[0].stats->stop_distance;
+  }
   if (look->end_card_s > 0 && show->ncases == 1 && show->cases[0].stats) {
-    v->nend = end_lines(show->cases[0].stats, pv->ending);
+    v->nend = end_lines(show->cases[0].stats, look->aviation_units, pv->ending);
     v->end_lines = (const char (*)[TSV_TEXT_BYTES])pv->ending;
     v->end_from = show->timeline.end - look->end_card_s * speed;
   }

@@ -1,6 +1,7 @@
 #include "tsv_aircraft.h"
 
 #include <math.h>
+#include <stdio.h>
 
 #include "ts_gear.h"
 
@@ -96,36 +97,112 @@ static void ray(double n, double e, double bearing, double len, double *n1, doub
   *e1 = e + len * sin(bearing);
 }
 
+tsv_rgba tsv_use_color(double u)
+{
+  static const double stops[3][3] = { { 0x3d, 0xdc, 0x84 }, { 0xff, 0xd8, 0x3d }, { 0xff, 0x3b, 0x30 } };
+  const double x = fmin(fmax(u, 0.0), 1.0) * 2.0;
+  const int k = x >= 1.0 ? 1 : 0;
+  const double f = x - k;
+  tsv_rgba c = 0xffu;
+  for (int i = 0; i < 3; i++)
+    c |= (tsv_rgba)(stops[k][i] + f * (stops[k + 1][i] - stops[k][i]) + 0.5) << (24 - 8 * i);
+  return c;
+}
+
+void tsv_aircraft_box(const tsv_camera *c, const ts_model *m, const ts_outline *o, const ts_sample *s, double box[4])
+{
+  const double x_cg = o->lemac_from_nose + m->cg * m->ac.mac;
+  box[0] = box[1] = 1e300;
+  box[2] = box[3] = -1e300;
+  for (int p = 0; p < o->nparts; p++)
+    for (int i = 0; i < o->part[p].n; i++) {
+      double n, e, px, py;
+      tsv_body_to_earth(s, x_cg - o->part[p].x[i], o->part[p].y[i], &n, &e);
+      tsv_camera_to_px(c, n, e, &px, &py);
+      box[0] = fmin(box[0], px); box[1] = fmin(box[1], py);
+      box[2] = fmax(box[2], px); box[3] = fmax(box[3], py);
+    }
+}
+
+/* the screen box of a world segment, a mark that labels avoid */
+static void mark(tsv_scene *sc, double n0, double e0, double n1, double e1, double pad)
+{
+  double x0, y0, x1, y1;
+  tsv_camera_to_px(&sc->cam, n0, e0, &x0, &y0);
+  tsv_camera_to_px(&sc->cam, n1, e1, &x1, &y1);
+  tsv_layout_reserve(&sc->layout, TSV_BOX_MARK, "arrow", fmin(x0, x1) - pad, fmin(y0, y1) - pad, fmax(x0, x1) + pad,
+                     fmax(y0, y1) + pad);
+}
+
 void tsv_gear_vectors_draw(tsv_scene *sc, tsv_layer *l, const ts_model *m, const ts_sample *s,
                            const tsv_vector_scales *vs, double label_px)
 {
-  const double upp = l->unit_per_px;
+  const double upp = l->unit_per_px, ring = 1.1 * label_px * upp;
+  if (sc->layout.w != sc->cam.w || sc->layout.h != sc->cam.h)
+    tsv_layout_reset(&sc->layout, sc->cam.w, sc->cam.h);
+  tsv_gear_geom q[TS_GEAR_COUNT];
+  double radius[TS_GEAR_COUNT];
   for (int g = 0; g < TS_GEAR_COUNT; g++) {
-    tsv_gear_geom q;
-    tsv_gear_geometry(m, s, (ts_gear_id)g, vs, &q);
-    const double head_len = fmax(q.vel_len, 60.0 * upp);
+    tsv_gear_geometry(m, s, (ts_gear_id)g, vs, &q[g]);
+    const double head_len = fmax(q[g].vel_len * 1.15, 60.0 * upp);
     double n1, e1;
-    ray(q.north, q.east, q.wheel_bearing, head_len, &n1, &e1);
-    tsv_stroke(l, q.east, q.north, e1, n1, 1.5, TSV_COLOR_HEADING);
-    if (q.vel_len > 2.0 * upp) {
-      ray(q.north, q.east, q.vel_bearing, q.vel_len, &n1, &e1);
-      tsv_arrow(l, q.east, q.north, e1, n1, 2.0, 9.0, TSV_COLOR_VELOCITY);
+    /* velocity under the wheel heading, so that the heading stays visible where they coincide */
+    if (q[g].vel_len > 2.0 * upp) {
+      ray(q[g].north, q[g].east, q[g].vel_bearing, q[g].vel_len, &n1, &e1);
+      tsv_arrow(l, q[g].east, q[g].north, e1, n1, 3.0, 9.0, TSV_COLOR_VELOCITY);
+      mark(sc, q[g].north, q[g].east, n1, e1, 2.0);
     }
-    const double radius = fmax(0.75 * fmin(head_len, fmax(q.vel_len, 40.0 * upp)), 25.0 * upp);
-    tsv_arc(l, q.east, q.north, radius, q.arc_from, q.arc_to, 2.0, TSV_COLOR_SLIP);
-    if (q.force_len > 2.0 * upp) {
-      ray(q.north, q.east, q.force_bearing, q.force_len, &n1, &e1);
-      tsv_arrow(l, q.east, q.north, e1, n1, 2.5, 10.0, TSV_COLOR_FORCE);
+    ray(q[g].north, q[g].east, q[g].wheel_bearing, head_len, &n1, &e1);
+    tsv_stroke(l, q[g].east, q[g].north, e1, n1, 1.2, TSV_COLOR_HEADING);
+    radius[g] = fmax(0.75 * fmin(head_len, fmax(q[g].vel_len, 40.0 * upp)), 25.0 * upp);
+    tsv_arc(l, q[g].east, q[g].north, radius[g], q[g].arc_from, q[g].arc_to, 2.0, TSV_COLOR_SLIP);
+    if (q[g].force_len > 2.0 * upp) {
+      ray(q[g].north, q[g].east, q[g].force_bearing, q[g].force_len, &n1, &e1);
+      tsv_arrow(l, q[g].east, q[g].north, e1, n1, 2.5, 10.0, TSV_COLOR_FORCE);
+      mark(sc, q[g].north, q[g].east, n1, e1, 2.0);
     }
-    /* slip label beyond the arc's outer end, in pixels so that it stays legible */
-    double nl, el, px, py;
-    const double mid = 0.5 * (q.arc_from + q.arc_to);
-    ray(q.north, q.east, mid, radius + 14.0 * upp, &nl, &el);
-    tsv_camera_to_px(&sc->cam, nl, el, &px, &py);
-    const double side = sin(mid - sc->cam.up) >= 0 ? 1.0 : -1.0;
+    /* brake force aft along the wheel: 4 ring radii at a force equal to the load */
+    if (g != TS_GEAR_NOSE && s->brake[g] > 1.0 && s->fz[g] > 0) {
+      const double len = 4.0 * ring * fmin(s->brake[g] / s->fz[g], 1.5);
+      if (len > 2.0 * upp) {
+        ray(q[g].north, q[g].east, q[g].wheel_bearing + TS_PI, len + ring, &n1, &e1);
+        double nb, eb;
+        ray(q[g].north, q[g].east, q[g].wheel_bearing + TS_PI, ring, &nb, &eb);
+        tsv_arrow(l, eb, nb, e1, n1, 3.0, 9.0, TSV_COLOR_BRAKE);
+        mark(sc, nb, eb, n1, e1, 2.0);
+      }
+    }
+    /* friction use: a faint full ring, and the used fraction of it from the top, clockwise */
+    const double u = s->use[g];
+    tsv_arc(l, q[g].east, q[g].north, ring, 0.0, 2 * TS_PI, 1.5, 0xffffff50u);
+    if (u > 0.005)
+      tsv_arc(l, q[g].east, q[g].north, ring, sc->cam.up, sc->cam.up + 2 * TS_PI * fmin(u, 1.0), 3.0, tsv_use_color(u));
+  }
+  /* slip labels beyond each arc's outer end, in pixels so that they stay legible, placed clear of
+   * the panels, the other labels and (when they can) the arrows */
+  for (int g = 0; g < TS_GEAR_COUNT; g++) {
     const double deg = s->alpha[g] * 180.0 / TS_PI;
-    tsv_text_add(sc, TSV_SCREEN, px + side * 4.0, py - 0.35 * label_px, label_px, side > 0 ? TSV_LEFT : TSV_RIGHT,
-                 TSV_COLOR_SLIP, "%+.1f\xc2\xb0", fabs(deg) < 0.05 ? 0.0 : deg);
+    char txt[32];
+    snprintf(txt, sizeof txt, "%+.1f\xc2\xb0", fabs(deg) < 0.05 ? 0.0 : deg);
+    const double tw = tsv_text_width_of(txt, label_px), th = 1.05 * label_px, asc = 0.3 * label_px;
+    const double mid = 0.5 * (q[g].arc_from + q[g].arc_to);
+    enum { NC = 24 };
+    double xs[NC], ys[NC];
+    int nc = 0;
+    for (int ring_k = 0; ring_k < 3; ring_k++)
+      for (int k = 0; k < 8 && nc < NC; k++) {
+        static const double turn[8] = { 0, 0.35, -0.35, 0.8, -0.8, 1.6, -1.6, 3.14159265358979 };
+        double nl, el, px, py;
+        ray(q[g].north, q[g].east, mid + turn[k], radius[g] + (10.0 + 18.0 * ring_k) * upp, &nl, &el);
+        tsv_camera_to_px(&sc->cam, nl, el, &px, &py);
+        const double side = sin(mid + turn[k] - sc->cam.up) >= 0 ? 1.0 : -1.0;
+        xs[nc] = side > 0 ? px + 2.0 : px - 2.0 - tw;
+        ys[nc] = py - 0.5 * th;
+        nc++;
+      }
+    const int at = tsv_layout_place(&sc->layout, "slip label", xs, ys, nc, tw, th);
+    if (at >= 0)
+      tsv_text_add(sc, TSV_SCREEN, xs[at], ys[at] + asc, label_px, TSV_LEFT, TSV_COLOR_SLIP, "%s", txt);
   }
 }
 

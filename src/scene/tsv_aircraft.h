@@ -38,9 +38,19 @@ void tsv_aircraft_draw(tsv_layer *l, const ts_model *m, const ts_outline *o, con
 /* The same in one colour (RGB of tint, alpha a), for several aircraft at once. */
 void tsv_aircraft_draw_tinted(tsv_layer *l, const ts_model *m, const ts_outline *o, const ts_sample *s, tsv_rgba tint);
 
-/* Gear vectors into l, slip labels (pixels of size label_px) into sc. */
+/* Gear vectors into l, slip labels (pixels of size label_px) into sc. At each gear a ring of
+ * radius 1.1 label_px whose arc is the friction use |F| / (mu Fz) (full circle = 1, coloured by
+ * tsv_use_color) and, at a braking main gear, the brake force as an arrow aft along the wheel,
+ * 4 ring radii long at a brake force equal to the gear's load. The slip labels go through the
+ * scene's layout: clear of panels, cards and each other, inside the frame, or not drawn. */
 void tsv_gear_vectors_draw(tsv_scene *sc, tsv_layer *l, const ts_model *m, const ts_sample *s,
                            const tsv_vector_scales *vs, double label_px);
+
+/* The aircraft's bounding box on screen [px] (x0, y0, x1, y1) under camera c. */
+void tsv_aircraft_box(const tsv_camera *c, const ts_model *m, const ts_outline *o, const ts_sample *s, double box[4]);
+
+/* Colour of a friction use u (0 green, 0.5 yellow, 1 and above red). */
+tsv_rgba tsv_use_color(double u);
 
 /* CG trail and main-gear tracks up to the time of `now`. */
 void tsv_trail_draw(tsv_layer *l, const ts_model *m, const ts_trajectory *tr, const ts_sample *now);
@@ -55,5 +65,7 @@ void tsv_trail_draw_color(tsv_layer *l, const ts_trajectory *tr, const ts_sample
 #define TSV_COLOR_FORCE 0xff4fd8ffu
 #define TSV_COLOR_TRAIL 0xff9a1fffu
 #define TSV_COLOR_TRACK 0x9fe6ffb0u
+#define TSV_COLOR_BRAKE 0xff5a4affu
+#define TSV_COLOR_STOP 0xff3b30ffu
 
 #endif

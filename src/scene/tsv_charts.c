@@ -1,19 +1,38 @@
 #include "tsv_charts.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "tsv_camera.h"
 
+static int is_force(tsv_channel c) { return strcmp(ts_fields[c].unit, "N") == 0; }
+
 double tsv_channel_display(tsv_channel c, const ts_sample *s, int aviation_units)
 {
   const double v = TS_FIELD_VALUE(s, c) * ts_fields[c].scale;
+  if (is_force(c))
+    return v / 1e3;
   return aviation_units && ts_fields[c].speed ? v / TSV_KT : v;
 }
 
 const char *tsv_channel_unit(tsv_channel c, int aviation_units)
 {
+  if (is_force(c))
+    return "kN";
   return aviation_units && ts_fields[c].speed ? "kt" : ts_fields[c].unit;
+}
+
+double tsv_channel_min_span(tsv_channel c, int aviation_units)
+{
+  const char *u = tsv_channel_unit(c, aviation_units);
+  if (strcmp(u, "deg") == 0) return 2.0;
+  if (strcmp(u, "deg/s") == 0) return 1.0;
+  if (strcmp(u, "m/s") == 0) return 1.0;
+  if (strcmp(u, "kt") == 0) return 2.0;
+  if (strcmp(u, "kN") == 0) return 10.0;
+  if (strcmp(u, "m/s^2") == 0) return 1.0;
+  return 0.2; /* ratios: slip, friction use */
 }
 
 void tsv_charts_init(tsv_charts *c, const tsv_channel *ch, int n, const ts_trajectory *const *tr, int ntr,
@@ -40,9 +59,12 @@ void tsv_charts_init(tsv_charts *c, const tsv_channel *ch, int n, const ts_traje
         lo = fmin(lo, v);
         hi = fmax(hi, v);
       }
-    if (hi - lo < 1e-9) { /* a flat line sits in the middle */
-      lo -= 1.0;
-      hi += 1.0;
+    /* never narrower than the channel's minimum span, centred on the data (no +-6e-05 deg axes) */
+    const double span = tsv_channel_min_span(ch[i], aviation_units);
+    if (hi - lo < span) {
+      const double mid = 0.5 * (lo + hi);
+      lo = mid - 0.5 * span;
+      hi = mid + 0.5 * span;
     }
     const double pad = 0.08 * (hi - lo);
     c->lo[i] = lo - pad;
@@ -50,28 +72,53 @@ void tsv_charts_init(tsv_charts *c, const tsv_channel *ch, int n, const ts_traje
   }
 }
 
+/* a tick value with the decimals its step needs, never "-0" */
+static void tick_text(char *buf, size_t cap, double v, double step)
+{
+  int dec = (int)ceil(-log10(step) - 1e-9);
+  if (dec < 0) dec = 0;
+  if (dec > 4) dec = 4;
+  const double q = pow(10.0, -dec);
+  snprintf(buf, cap, "%.*f", dec, fabs(v) < 0.5 * q ? 0.0 : v);
+}
+
 void tsv_charts_draw(tsv_scene *sc, const tsv_charts *c, const ts_trajectory *tr, double t, double x0, double y0,
                      double x1, double y1, double fs)
 {
   if (c->n == 0)
     return;
-  const double gap = 0.5 * fs, h = (y1 - y0 - (c->n - 1) * gap) / c->n, small = 0.8 * fs;
+  const double gap = 0.5 * fs, h = (y1 - y0 - (c->n - 1) * gap) / c->n, small = fmax(0.8 * fs, fmin(7.0, fs));
   ts_sample now;
   ts_trajectory_at(tr, t, &now);
   for (int i = 0; i < c->n; i++) {
     const double top = y1 - i * (h + gap), bottom = top - h;
-    const double px0 = x0 + 4.2 * small, px1 = x1 - 0.4 * fs;   /* plot area, room for tick labels */
-    const double py0 = bottom + 0.4 * fs, py1 = top - 1.3 * fs; /* room for the title */
-    tsv_rect(&sc->screen, x0, bottom, x1, top, 0x0d1117c0u);
     const double lo = c->lo[i], hi = c->hi[i];
-    /* ticks: the ends of the range and zero where it lies inside */
-    double ticks[3] = { lo, hi, 0.0 };
-    const int nt = (lo < 0 && hi > 0) ? 3 : 2;
+    /* ticks: 1-2-5 steps inside the range, two to four of them; their labels set the left margin */
+    const double step = tsv_nice_step((hi - lo) / 3.5);
+    double ticks[6];
+    int nt = 0;
+    for (double v = ceil(lo / step) * step; v <= hi + 1e-9 * step && nt < 6; v += step)
+      ticks[nt++] = fabs(v) < 1e-9 * step ? 0.0 : v;
+    char lab[6][32];
+    double lw = 0;
+    for (int k = 0; k < nt; k++) {
+      tick_text(lab[k], sizeof lab[k], ticks[k], step);
+      lw = fmax(lw, tsv_text_width_of(lab[k], small));
+    }
+    const double px0 = x0 + 0.4 * fs + lw + 0.4 * small, px1 = x1 - 0.4 * fs; /* plot area */
+    const double py0 = bottom + 0.5 * fs, py1 = top - 1.8 * fs; /* room for the title above the top tick */
+    tsv_rect(&sc->screen, x0, bottom, x1, top, 0x0d1117c0u);
+    /* the rendered window on the whole run's axis: a lighter band */
+    if (c->w1 > c->w0) {
+      const double a = px0 + (px1 - px0) * fmax(0.0, (c->w0 - c->t0) / (c->t1 - c->t0));
+      const double b = px0 + (px1 - px0) * fmin(1.0, (c->w1 - c->t0) / (c->t1 - c->t0));
+      if (b > a)
+        tsv_rect(&sc->screen, a, py0, b, py1, 0xffffff1cu);
+    }
     for (int k = 0; k < nt; k++) {
       const double y = py0 + (ticks[k] - lo) / (hi - lo) * (py1 - py0);
-      tsv_stroke(&sc->screen, px0, y, px1, y, 1.0, k == 2 ? 0xffffff55u : 0xffffff30u);
-      tsv_text_add(sc, TSV_SCREEN, px0 - 0.3 * small, y - 0.35 * small, small, TSV_RIGHT, 0xaab4bfffu, "%.3g",
-                   fabs(ticks[k]) < 1e-9 ? 0.0 : ticks[k]);
+      tsv_stroke(&sc->screen, px0, y, px1, y, 1.0, ticks[k] == 0.0 ? 0xffffff55u : 0xffffff30u);
+      tsv_text_add(sc, TSV_SCREEN, px0 - 0.4 * small, y - 0.35 * small, small, TSV_RIGHT, 0xaab4bfffu, "%s", lab[k]);
     }
     tsv_stroke(&sc->screen, px0, py0, px0, py1, 1.0, 0xffffff60u);
     double xs[TSV_CHART_POINTS], ys[TSV_CHART_POINTS];
@@ -90,9 +137,9 @@ void tsv_charts_draw(tsv_scene *sc, const tsv_charts *c, const ts_trajectory *tr
     char name[32];
     ts_field_chart_name(c->ch[i], name, sizeof name);
     if (c->ncases > 1)
-      tsv_text_add(sc, TSV_SCREEN, x0 + 0.4 * fs, top - 1.0 * fs, fs, TSV_LEFT, 0xd8dee6ffu, "%s, %s", name, unit);
+      tsv_text_add(sc, TSV_SCREEN, x0 + 0.4 * fs, top - 1.05 * fs, fs, TSV_LEFT, 0xd8dee6ffu, "%s, %s", name, unit);
     else
-      tsv_text_add(sc, TSV_SCREEN, x0 + 0.4 * fs, top - 1.0 * fs, fs, TSV_LEFT, ts_fields[c->ch[i]].color,
+      tsv_text_add(sc, TSV_SCREEN, x0 + 0.4 * fs, top - 1.05 * fs, fs, TSV_LEFT, ts_fields[c->ch[i]].color,
                    "%s %+.2f %s", name, fabs(v) < 0.005 ? 0.0 : v, unit);
   }
 }

@@ -14,8 +14,8 @@ typedef ts_field_id tsv_channel;
 #define TSV_CHART_POINTS 240
 #define TSV_CHART_CASES 6
 
-/* Value of channel c at sample s in its display unit (deg, deg/s, m/s; aviation: speeds in kt),
- * and that unit's name. */
+/* Value of channel c at sample s in its display unit (deg, deg/s, m/s, forces in kN; aviation:
+ * speeds in kt), and that unit's name. */
 double tsv_channel_display(tsv_channel c, const ts_sample *s, int aviation_units);
 const char *tsv_channel_unit(tsv_channel c, int aviation_units);
 
@@ -26,10 +26,14 @@ typedef struct tsv_charts {
   int aviation_units;                     /* speeds in kt instead of m/s */
   tsv_rgba case_color[TSV_CHART_CASES];   /* line colours when ncases > 1 */
   double t0, t1;                          /* [s] time axis */
+  double w0, w1;                          /* [s] the rendered window, marked on the axis; w1 <= w0: none */
   double lo[TSV_CHART_MAX], hi[TSV_CHART_MAX];
   int npts;
   double pt[TSV_CHART_CASES][TSV_CHART_MAX][TSV_CHART_POINTS]; /* values at t0 + k (t1 - t0) / (npts - 1) */
 } tsv_charts;
+
+/* The smallest axis span of channel c in its display unit (so that noise never fills an axis). */
+double tsv_channel_min_span(tsv_channel c, int aviation_units);
 
 /* Samples the channels over [t0, t1] from each of ntr trajectories once per run (colors: one per
  * trajectory, used when ntr > 1; may be NULL for one). */

@@ -12,9 +12,48 @@ static const tsv_rgba compare_colors[TSV_CHART_CASES] = { 0x3d8bffffu, 0xff8c1af
 
 tsv_rgba tsv_compare_color(int i) { return compare_colors[i % TSV_CHART_CASES]; }
 
+static void panels(tsv_frames *f, double t, const ts_sample *s, tsv_scene *sc, double fs, const char *caption);
+
+/* earth position of the camera centre that puts the point at (right, fwd) metres in the camera's
+ * axes at pixel (px, py) */
+static void centre_for(tsv_camera *c, double right, double fwd, double px, double py)
+{
+  const double r = right - (px - 0.5 * c->w) * c->mpp, fw = fwd - (py - 0.5 * c->h) * c->mpp;
+  const double cs = cos(c->up), sn = sin(c->up);
+  c->cx = fw * cs - r * sn;
+  c->cy = fw * sn + r * cs;
+}
+
+/* the overview camera: the whole path (every case), runway direction pointing right, inside the
+ * free area (fx0..fx1, fy0..fy1) with a margin */
+static tsv_camera overview_camera(const tsv_frames *f, const double *fr)
+{
+  const tsv_view *v = &f->view;
+  double lo_f = 1e300, hi_f = -1e300, lo_r = 1e300, hi_r = -1e300;
+  tsv_camera c = { 0, 0, v->runway_heading - 0.5 * TS_PI, 1.0, v->width, v->height };
+  const int ncases = v->ncompare > 0 ? v->ncompare : 1;
+  for (int j = 0; j < ncases; j++) {
+    const ts_trajectory *tj = v->ncompare > 0 ? v->compare_traj[j] : f->traj;
+    for (size_t i = 0; i < tj->n; i++) {
+      double px, py;
+      tsv_camera_to_px(&c, tj->s[i].s.x, tj->s[i].s.y, &px, &py);
+      lo_r = fmin(lo_r, px); hi_r = fmax(hi_r, px);
+      lo_f = fmin(lo_f, py); hi_f = fmax(hi_f, py);
+    }
+  }
+  /* the aircraft's half length and span around the CG path, at least 60 m */
+  const double span_r = fmax(hi_r - lo_r + 40.0, 60.0), span_f = fmax(hi_f - lo_f + 40.0, 60.0);
+  const double fw = fmax(fr[2] - fr[0], 16.0), fh = fmax(fr[3] - fr[1], 16.0);
+  c.mpp = 1.1 * fmax(span_r / fw, span_f / fh);
+  const double mr = 0.5 * (lo_r + hi_r) - 0.5 * v->width, mf = 0.5 * (lo_f + hi_f) - 0.5 * v->height;
+  centre_for(&c, mr, mf, 0.5 * (fr[0] + fr[2]), 0.5 * (fr[1] + fr[3]));
+  return c;
+}
+
 void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, const ts_trajectory *tr,
                      const tsv_view *view)
 {
+  memset(f, 0, sizeof *f);
   f->view = *view;
   tsv_view *v = &f->view;
   if (!v->width) v->width = 1280;
@@ -26,53 +65,60 @@ void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, cons
   f->outline = o;
   f->traj = tr;
   tsv_runway_place(&f->runway, &tr->s[0].s, v->runway_heading, v->threshold_behind, v->runway_length);
-
-  /* overview: the whole path, runway direction pointing right, 15 % margin, at least 60 m */
-  double lo_f = 1e300, hi_f = -1e300, lo_r = 1e300, hi_r = -1e300;
-  tsv_camera c = { 0, 0, v->runway_heading - 0.5 * TS_PI, 1.0, v->width, v->height };
-  const int ncases = v->ncompare > 0 ? v->ncompare : 1;
-  for (int j = 0; j < ncases; j++) {
-    const ts_trajectory *tj = v->ncompare > 0 ? v->compare_traj[j] : tr;
-    for (size_t i = 0; i < tj->n; i++) {
-      double px, py;
-      tsv_camera_to_px(&c, tj->s[i].s.x, tj->s[i].s.y, &px, &py);
-      lo_r = fmin(lo_r, px); hi_r = fmax(hi_r, px);
-      lo_f = fmin(lo_f, py); hi_f = fmax(hi_f, py);
-    }
-  }
-  const double span_r = fmax(hi_r - lo_r + 40.0, 60.0), span_f = fmax(hi_f - lo_f + 40.0, 60.0);
-  c.mpp = 1.15 * fmax(span_r / v->width, span_f / v->height);
-  /* centre: the box middle, back in earth axes */
-  const double mr = 0.5 * (lo_r + hi_r) - 0.5 * v->width, mf = 0.5 * (lo_f + hi_f) - 0.5 * v->height;
-  const double cs = cos(c.up), sn = sin(c.up);
-  c.cx = mf * cs - mr * sn;
-  c.cy = mf * sn + mr * cs;
-  f->overview = c;
-
   if (v->ncompare > 0)
     v->camera = TS_CAMERA_OVERVIEW; /* one camera frames them all */
-  const double view_m = v->camera == TS_CAMERA_OVERVIEW ? c.mpp * v->width : v->view_width;
-  f->mpp = view_m / v->width;
-  /* the grid is laid in the display unit, so that its label is a round number of it */
-  const double unit = v->aviation_units ? TSV_FT : 1.0;
-  f->grid = tsv_nice_step(view_m / 14.0 / unit) * unit;
+  for (size_t i = 0; i < tr->n && !f->brakes; i++)
+    f->brakes = tr->s[i].brake_cmd[TS_GEAR_LEFT] > 0 || tr->s[i].brake_cmd[TS_GEAR_RIGHT] > 0 ||
+                tr->s[i].thrust_reverse > 0;
 
+  /* the charts: the whole run on their axis, the rendered window marked */
+  const ts_trajectory *one[1] = { tr };
+  double ct0 = tr->s[0].s.t, ct1 = tr->s[tr->n - 1].s.t;
+  for (int j = 0; j < v->ncompare; j++)
+    ct1 = fmax(ct1, v->compare_traj[j]->s[v->compare_traj[j]->n - 1].s.t);
+  if (v->ncompare > 0)
+    tsv_charts_init(&f->charts, v->charts, v->ncharts, v->compare_traj, v->ncompare, compare_colors, ct0, ct1,
+                    v->aviation_units);
+  else
+    tsv_charts_init(&f->charts, v->charts, v->ncharts, one, 1, NULL, ct0, ct1, v->aviation_units);
+  if (v->chart_t1 > v->chart_t0 && (v->chart_t0 > ct0 + 1e-9 || v->chart_t1 < ct1 - 1e-9)) {
+    f->charts.w0 = v->chart_t0;
+    f->charts.w1 = v->chart_t1;
+  }
+
+  /* a first camera, the panels it gets (with the longest caption), and the free area they leave */
+  double whole[4] = { 0, 0, v->width, v->height };
+  f->overview = overview_camera(f, whole);
+  double view_m = v->camera == TS_CAMERA_OVERVIEW ? f->overview.mpp * v->width : v->view_width;
   double vmax = 1.0, fmax_n = 1e4; /* a straight run has no side force: keep a legible scale */
   for (size_t i = 0; i < tr->n; i++) {
     vmax = fmax(vmax, hypot(tr->s[i].s.vx, tr->s[i].s.vy));
     for (int g = 0; g < TS_GEAR_COUNT; g++)
       fmax_n = fmax(fmax_n, fabs(tr->s[i].fy[g]));
   }
-  f->scales.travel_s = tsv_nice_floor(0.12 * view_m / vmax);
-  const double ct0 = v->chart_t1 > v->chart_t0 ? v->chart_t0 : tr->s[0].s.t;
-  const double ct1 = v->chart_t1 > v->chart_t0 ? v->chart_t1 : tr->s[tr->n - 1].s.t;
-  const ts_trajectory *one[1] = { tr };
-  if (v->ncompare > 0)
-    tsv_charts_init(&f->charts, v->charts, v->ncharts, v->compare_traj, v->ncompare, compare_colors, ct0, ct1,
-                    v->aviation_units);
-  else
-    tsv_charts_init(&f->charts, v->charts, v->ncharts, one, 1, NULL, ct0, ct1, v->aviation_units);
-  f->scales.n_per_m = tsv_nice_step(fmax_n / (0.12 * view_m));
+  for (int pass = 0; pass < 2; pass++) {
+    f->mpp = view_m / v->width;
+    /* the grid is laid in the display unit, so that its label is a round number of it */
+    const double unit = v->aviation_units ? TSV_FT : 1.0;
+    f->grid = tsv_nice_step(view_m / 14.0 / unit) * unit;
+    f->scales.travel_s = tsv_nice_floor(0.12 * view_m / vmax);
+    f->scales.n_per_m = tsv_nice_step(fmax_n / (0.12 * view_m));
+    if (pass == 1)
+      break;
+    const char *longest = NULL;
+    for (int i = 0; i < v->ncaptions; i++)
+      if (!longest || ts_utf8_chars(v->caption_text[i]) > ts_utf8_chars(longest))
+        longest = v->caption_text[i];
+    tsv_scene sc;
+    tsv_scene_init(&sc);
+    sc.cam = v->camera == TS_CAMERA_OVERVIEW ? f->overview : (tsv_camera){ 0, 0, 0, f->mpp, v->width, v->height };
+    tsv_scene_clear_frame(&sc);
+    panels(f, tr->s[0].s.t, &tr->s[0], &sc, tsv_hud_text_px(v->height), longest);
+    tsv_layout_free(&sc.layout, &f->free[0], &f->free[1], &f->free[2], &f->free[3]);
+    tsv_scene_free(&sc);
+    f->overview = overview_camera(f, f->free);
+    view_m = v->camera == TS_CAMERA_OVERVIEW ? f->overview.mpp * v->width : v->view_width;
+  }
 }
 
 tsv_camera tsv_frames_camera(const tsv_frames *f, const ts_sample *s)
@@ -81,6 +127,9 @@ tsv_camera tsv_frames_camera(const tsv_frames *f, const ts_sample *s)
     return f->overview;
   tsv_camera c = { s->s.x, s->s.y, f->view.camera == TS_CAMERA_FOLLOW ? s->s.psi : 0.0, f->mpp, f->view.width,
                    f->view.height };
+  const double cs = cos(c.up), sn = sin(c.up);
+  const double fwd = s->s.x * cs + s->s.y * sn, right = -s->s.x * sn + s->s.y * cs;
+  centre_for(&c, right, fwd, 0.5 * (f->free[0] + f->free[2]), 0.5 * (f->free[1] + f->free[3]));
   return c;
 }
 
@@ -103,20 +152,101 @@ static void build_ground(tsv_frames *f, tsv_scene *sc)
   sc->ground_version++;
 }
 
-/* The overlays every frame shares: charts, captions, cards. */
-static void overlays(tsv_frames *f, double t, tsv_scene *sc, double fs)
+/* the compare legend: colour, name, mass, CG, and each case's state now (greyed once it ended) */
+static void compare_legend(tsv_frames *f, double t, tsv_scene *sc, double fs0)
 {
-  if (f->charts.n > 0) { /* down the right side, between the north arrow and the scale bar */
-    const double w = 0.27 * f->view.width;
-    tsv_charts_draw(sc, &f->charts, f->traj, t, f->view.width - w - 0.6 * fs, 4.6 * fs, f->view.width - 0.6 * fs,
-                    f->view.height - 5.0 * fs, 0.8 * fs);
+  const tsv_view *v = &f->view;
+  const int av = v->aviation_units;
+  char line[TSV_CHART_CASES][160];
+  int ended[TSV_CHART_CASES];
+  /* the names cut, then the text made smaller, until the legend fits left of the north arrow */
+  const double room = v->width - 6.0 * fs0;
+  double fs = fs0;
+  for (int tries = 0; tries < 12; tries++) {
+    const int name_chars = tries < 5 ? 22 - 4 * tries : 6;
+    if (tries >= 5)
+      fs = fmax(6.0, fs0 * pow(0.9, tries - 4));
+    size_t wmax = 0;
+    for (int j = 0; j < v->ncompare; j++) {
+      ts_sample s;
+      ts_trajectory_at(v->compare_traj[j], t, &s);
+      ended[j] = t > v->compare_traj[j]->s[v->compare_traj[j]->n - 1].s.t + 1e-9;
+      char name[TSV_TEXT_BYTES];
+      tsv_text_fit(name, sizeof name, v->compare_name[j], (size_t)name_chars);
+      for (size_t k = ts_utf8_chars(name); k < (size_t)name_chars && strlen(name) + 1 < sizeof name; k++)
+        strcat(name, " "); /* pad by characters, not bytes */
+      snprintf(line[j], sizeof line[j], "%s %6.0f kg CG %4.1f %%  Vx %5.2f  r %+6.2f  psi %+6.1f%s", name,
+               v->compare_model[j]->mass, 100 * v->compare_model[j]->cg, av ? s.s.vx / TSV_KT : s.s.vx,
+               fabs(s.s.r) < 5e-5 ? 0.0 : s.s.r * 180 / TS_PI, s.s.psi * 180 / TS_PI, ended[j] ? " ended" : "");
+      if (ts_utf8_chars(line[j]) > wmax)
+        wmax = ts_utf8_chars(line[j]);
+    }
+    const double lh = 1.35 * fs, pad = 0.6 * fs0;
+    const double w = tsv_text_width(wmax, fs) + 3.0 * fs, h = (v->ncompare + 1) * lh + 2 * pad;
+    const double top = v->height - pad;
+    if (w > room && tries < 11)
+      continue;
+    if (!tsv_layout_reserve(&sc->layout, TSV_BOX_PANEL, "compare legend", pad, top - h, pad + w, top))
+      return;
+    tsv_rect(&sc->screen, pad, top - h, pad + w, top, 0x0d1117c8u);
+    tsv_text_add(sc, TSV_SCREEN, 2 * pad, top - pad - fs, fs, TSV_LEFT, 0xf0f3f6ffu,
+                 "t %6.2f s   (Vx %s, r deg/s, psi deg)", t, av ? "kt" : "m/s");
+    for (int j = 0; j < v->ncompare; j++) {
+      const double y = top - pad - (j + 2) * lh + 0.3 * fs;
+      const tsv_rgba c = compare_colors[j % TSV_CHART_CASES];
+      tsv_rect(&sc->screen, 2 * pad, y, 2 * pad + 1.6 * fs, y + 0.7 * fs, ended[j] ? (c & 0xffffff00u) | 0x60u : c);
+      tsv_text_add(sc, TSV_SCREEN, 2 * pad + 2.2 * fs, y, fs, TSV_LEFT, ended[j] ? 0x7d8590ffu : 0xd8dee6ffu, "%s",
+                   line[j]);
+    }
+    return;
   }
-  /* the latest caption whose window holds t */
+}
+
+/* the vertical room in the column x0..x1 between the panels above and below the middle */
+static void column_room(const tsv_layout *l, double x0, double x1, double gap, double *y0, double *y1)
+{
+  for (int i = 0; i < l->n; i++) {
+    const tsv_box *b = &l->box[i];
+    if (b->kind != TSV_BOX_PANEL || b->x1 <= x0 || b->x0 >= x1)
+      continue;
+    if (0.5 * (b->y0 + b->y1) > 0.5 * l->h)
+      *y1 = fmin(*y1, b->y0 - gap);
+    else
+      *y0 = fmax(*y0, b->y1 + gap);
+  }
+}
+
+/* the panels: HUD or compare legend, compass, charts, then the caption in the free area */
+static void panels(tsv_frames *f, double t, const ts_sample *s, tsv_scene *sc, double fs, const char *caption)
+{
+  const tsv_view *v = &f->view;
+  if (v->ncompare > 0) {
+    compare_legend(f, t, sc, fs);
+    tsv_hud_compass(sc, f->grid, v->aviation_units);
+  } else {
+    tsv_hud_info info = { v->title, f->model, s, f->scales, f->grid, v->speed, v->aviation_units, f->brakes };
+    tsv_hud_draw(sc, &info);
+  }
+  if (f->charts.n > 0) { /* down the right side, between the north arrow and the scale bar */
+    const double w = 0.27 * v->width, x0 = v->width - w - 0.6 * fs, x1 = v->width - 0.6 * fs;
+    double y0 = 0.6 * fs, y1 = v->height - 0.6 * fs;
+    column_room(&sc->layout, x0, x1, 0.4 * fs, &y0, &y1);
+    if (y1 - y0 > f->charts.n * 3.0 * fs &&
+        tsv_layout_reserve(&sc->layout, TSV_BOX_PANEL, "charts", x0, y0, x1, y1))
+      tsv_charts_draw(sc, &f->charts, f->traj, t, x0, y0, x1, y1, 0.8 * fs);
+  }
+  if (caption)
+    tsv_hud_caption(sc, caption, 0);
+}
+
+/* the caption whose window holds t, then the cards */
+static void overlays(tsv_frames *f, double t, tsv_scene *sc)
+{
   const double show = f->view.caption_seconds > 0 ? f->view.caption_seconds : 3.0;
   for (int i = f->view.ncaptions - 1; i >= 0; i--)
     if (f->view.caption_t[i] <= t + 1e-9) {
       if (t < f->view.caption_t[i] + show)
-        tsv_hud_caption(sc, f->view.caption_text[i], f->view.ncompare > 0); /* the compare legend has the top */
+        tsv_hud_caption(sc, f->view.caption_text[i], 0);
       break;
     }
   if (f->view.ntitle > 0 && t < f->view.title_until)
@@ -125,50 +255,32 @@ static void overlays(tsv_frames *f, double t, tsv_scene *sc, double fs)
     tsv_hud_card(sc, f->view.end_lines, f->view.nend);
 }
 
-/* Several cases on one runway: each aircraft and trail in its colour, a legend naming them. */
-static int build_compare(tsv_frames *f, double t, tsv_scene *sc, double fs)
+/* the stop point: a bar across the path where the aircraft comes to rest, and its distance */
+static void stop_mark(tsv_frames *f, tsv_scene *sc, double fs)
 {
-  const tsv_view *v = &f->view;
-  for (int j = 0; j < v->ncompare; j++) {
-    ts_sample s;
-    ts_trajectory_at(v->compare_traj[j], t, &s);
-    tsv_trail_draw_color(&sc->world, v->compare_traj[j], &s, compare_colors[j % TSV_CHART_CASES]);
-  }
-  for (int j = 0; j < v->ncompare; j++) {
-    ts_sample s;
-    ts_trajectory_at(v->compare_traj[j], t, &s);
-    tsv_aircraft_draw_tinted(&sc->world, v->compare_model[j], v->compare_outline[j], &s,
-                             (compare_colors[j % TSV_CHART_CASES] & 0xffffff00u) | 0xa0u);
-  }
-  /* legend: colour, name, mass, CG, and each case's state now */
-  const double lh = 1.35 * fs, pad = 0.6 * fs;
-  char line[TSV_CHART_CASES][100];
-  size_t wmax = 0;
-  for (int j = 0; j < v->ncompare; j++) {
-    ts_sample s;
-    ts_trajectory_at(v->compare_traj[j], t, &s);
-    char name[TSV_TEXT_BYTES];
-    tsv_text_fit(name, sizeof name, v->compare_name[j], 22);
-    for (size_t k = ts_utf8_chars(name); k < 22 && strlen(name) + 1 < sizeof name; k++)
-      strcat(name, " "); /* pad by characters, not bytes */
-    snprintf(line[j], sizeof line[j], "%s %6.0f kg CG %4.1f %%  Vx %5.2f  r %+6.2f  psi %+6.1f",
-             name, v->compare_model[j]->mass, 100 * v->compare_model[j]->cg, s.s.vx,
-             fabs(s.s.r) < 5e-5 ? 0.0 : s.s.r * 180 / TS_PI, s.s.psi * 180 / TS_PI);
-    if (ts_utf8_chars(line[j]) > wmax)
-      wmax = ts_utf8_chars(line[j]);
-  }
-  const double w = tsv_text_width(wmax, fs) + 3.0 * fs, h = (v->ncompare + 1) * lh + 2 * pad;
-  const double top = v->height - pad;
-  tsv_rect(&sc->screen, pad, top - h, pad + w, top, 0x0d1117c8u);
-  tsv_text_add(sc, TSV_SCREEN, 2 * pad, top - pad - fs, fs, TSV_LEFT, 0xf0f3f6ffu,
-               "t %6.2f s   (Vx m/s, r deg/s, psi deg)", t);
-  for (int j = 0; j < v->ncompare; j++) {
-    const double y = top - pad - (j + 2) * lh + 0.3 * fs;
-    tsv_rect(&sc->screen, 2 * pad, y, 2 * pad + 1.6 * fs, y + 0.7 * fs, compare_colors[j % TSV_CHART_CASES]);
-    tsv_text_add(sc, TSV_SCREEN, 2 * pad + 2.2 * fs, y, fs, TSV_LEFT, 0xd8dee6ffu, "%s", line[j]);
-  }
-  overlays(f, t, sc, fs);
-  return tsv_scene_failed(sc) ? -1 : 0;
+  if (!f->view.stop)
+    return;
+  ts_sample s;
+  ts_trajectory_at(f->traj, f->view.stop_t, &s);
+  const double half = 0.5 * TSV_RUNWAY_WIDTH, cs = cos(s.s.psi), sn = sin(s.s.psi);
+  const double n0 = s.s.x + half * sn, e0 = s.s.y - half * cs, n1 = s.s.x - half * sn, e1 = s.s.y + half * cs;
+  tsv_stroke(&sc->world, e0, n0, e1, n1, 4.0, TSV_COLOR_STOP);
+  tsv_stroke(&sc->world, s.s.y, s.s.x, s.s.y + 6.0 * f->mpp * sn, s.s.x + 6.0 * f->mpp * cs, 2.0, TSV_COLOR_STOP);
+  double x, y;
+  tsv_camera_to_px(&sc->cam, n1, e1, &x, &y);
+  char txt[64];
+  if (f->view.aviation_units)
+    snprintf(txt, sizeof txt, "stop %.0f ft, %.1f s", f->view.stop_distance / TSV_FT, f->view.stop_t);
+  else
+    snprintf(txt, sizeof txt, "stop %.0f m, %.1f s", f->view.stop_distance, f->view.stop_t);
+  const double ls = 0.9 * fs, tw = tsv_text_width_of(txt, ls), th = 1.05 * ls;
+  double x2, y2;
+  tsv_camera_to_px(&sc->cam, n0, e0, &x2, &y2);
+  const double xs[6] = { x + 4, x - 4 - tw, x2 + 4, x2 - 4 - tw, x - 0.5 * tw, x2 - 0.5 * tw };
+  const double ys[6] = { y - 0.5 * th, y - 0.5 * th, y2 - 0.5 * th, y2 - 0.5 * th, y + 6, y2 + 6 };
+  const int at = tsv_layout_place(&sc->layout, "stop label", xs, ys, 6, tw, th);
+  if (at >= 0)
+    tsv_text_add(sc, TSV_SCREEN, xs[at], ys[at] + 0.3 * ls, ls, TSV_LEFT, TSV_COLOR_STOP, "%s", txt);
 }
 
 int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
@@ -185,14 +297,32 @@ int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
 
   tsv_ground_texts(sc, &f->runway);
   const double fs = tsv_hud_text_px(f->view.height);
-  if (f->view.ncompare > 0)
-    return build_compare(f, t, sc, fs);
+  panels(f, t, &s, sc, fs, NULL);
+  overlays(f, t, sc);
+  if (f->view.ncompare > 0) {
+    const tsv_view *v = &f->view;
+    for (int j = 0; j < v->ncompare; j++) {
+      ts_sample sj;
+      ts_trajectory_at(v->compare_traj[j], t, &sj);
+      tsv_trail_draw_color(&sc->world, v->compare_traj[j], &sj, compare_colors[j % TSV_CHART_CASES]);
+    }
+    for (int j = 0; j < v->ncompare; j++) {
+      ts_sample sj;
+      ts_trajectory_at(v->compare_traj[j], t, &sj);
+      tsv_aircraft_draw_tinted(&sc->world, v->compare_model[j], v->compare_outline[j], &sj,
+                               (compare_colors[j % TSV_CHART_CASES] & 0xffffff00u) | 0xa0u);
+      double b[4];
+      tsv_aircraft_box(&sc->cam, v->compare_model[j], v->compare_outline[j], &sj, b);
+      tsv_layout_reserve(&sc->layout, TSV_BOX_AIRCRAFT, "aircraft", b[0], b[1], b[2], b[3]);
+    }
+    return tsv_scene_failed(sc) ? -1 : 0;
+  }
+  stop_mark(f, sc, fs);
   tsv_trail_draw(&sc->world, f->model, f->traj, &s);
   tsv_aircraft_draw(&sc->world, f->model, f->outline, &s);
+  double b[4];
+  tsv_aircraft_box(&sc->cam, f->model, f->outline, &s, b);
+  tsv_layout_reserve(&sc->layout, TSV_BOX_AIRCRAFT, "aircraft", b[0], b[1], b[2], b[3]);
   tsv_gear_vectors_draw(sc, &sc->world, f->model, &s, &f->scales, 0.9 * fs);
-
-  tsv_hud_info info = { f->view.title, f->model, &s, f->scales, f->grid, f->view.speed, f->view.aviation_units };
-  tsv_hud_draw(sc, &info);
-  overlays(f, t, sc, fs);
   return tsv_scene_failed(sc) ? -1 : 0;
 }

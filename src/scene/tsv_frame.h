@@ -26,7 +26,8 @@ typedef struct tsv_view {
   int aviation_units;         /* display: 0 SI (m/s, m), 1 aviation (kt, ft); data stay SI */
   int ncharts;                /* strip charts down the right side, 0 = none */
   tsv_channel charts[TSV_CHART_MAX];
-  double chart_t0, chart_t1;  /* [s] their time axis; 0, 0 = the whole trajectory */
+  double chart_t0, chart_t1;  /* [s] the rendered window, marked on the charts' axis (the whole run);
+                                 0, 0 = no window marked */
   int ncompare;               /* compare mode: these cases at once (2..TSV_CHART_CASES); 0 = off */
   const ts_trajectory *const *compare_traj;
   const ts_model *const *compare_model;
@@ -42,6 +43,9 @@ typedef struct tsv_view {
   int nend;                   /* end card lines, shown from t >= end_from */
   const char (*end_lines)[TSV_TEXT_BYTES];
   double end_from;            /* [s] simulated time */
+  int stop;                   /* 1: the aircraft comes to rest at stop_t: the stop point is marked */
+  double stop_t;              /* [s] */
+  double stop_distance;       /* [m] along the path from the start (the summary's stop.distance_m) */
 } tsv_view;
 
 typedef struct tsv_frames {
@@ -55,6 +59,8 @@ typedef struct tsv_frames {
   tsv_camera overview;        /* the fixed camera of the overview mode */
   double mpp;                 /* [m/px] of the camera in use */
   tsv_charts charts;
+  int brakes;                 /* the run brakes or reverses (brake lines in the HUD) */
+  double free[4];             /* [px] x0, y0, x1, y1: the free area the cameras frame the aircraft in */
 } tsv_frames;
 
 /* Colour of case i in compare mode. */
@@ -65,7 +71,7 @@ tsv_rgba tsv_compare_color(int i);
 void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, const ts_trajectory *tr,
                      const tsv_view *view);
 
-/* The camera at sample s. */
+/* The camera at sample s: the follow cameras put the CG at the centre of the free area. */
 tsv_camera tsv_frames_camera(const tsv_frames *f, const ts_sample *s);
 
 /* Fills sc with the frame at time t (the ground only on the first call). Returns 0, or -1 when

@@ -1,4 +1,6 @@
-/* tsv_hud.h: screen-space overlays: telemetry panel, legend, scale bar and north arrow. */
+/* tsv_hud.h: screen-space overlays: telemetry panel, legend, scale bar and north arrow, captions
+ * and cards. Each reserves its rectangle in the scene's layout (tsv_layout.h) first; one that
+ * would cover another panel is left out (a legend on a frame too small for it). */
 #ifndef TSV_HUD_H
 #define TSV_HUD_H
 
@@ -15,17 +17,26 @@ typedef struct tsv_hud_info {
   double grid;                            /* [m] grid spacing */
   double speed;                           /* playback speed; 1 (or 0) is not shown */
   int aviation_units;                     /* kt and ft instead of m/s and m */
+  int brakes;                             /* 1: the run brakes or reverses: brake lines and legend */
 } tsv_hud_info;
 
 /* Text em size [px] for a frame of height h. */
 double tsv_hud_text_px(int h);
 
+/* Telemetry (top left), legend (bottom left), scale bar (bottom right), north arrow (top right). */
 void tsv_hud_draw(tsv_scene *sc, const tsv_hud_info *info);
 
-/* A card in the middle of the frame: lines[0] large, the rest below it. */
-void tsv_hud_card(tsv_scene *sc, const char (*lines)[TSV_TEXT_BYTES], int n);
+/* The scale bar and the north arrow alone (compare mode). */
+void tsv_hud_compass(tsv_scene *sc, double grid, int aviation_units);
 
-/* A caption banner at the top (or bottom) centre of the frame. */
+/* A card in the free area of the layout (between the panels): lines[0] large, the rest below it;
+ * smaller text, then fewer lines, when it does not fit. Returns 1 when drawn. */
+int tsv_hud_card(tsv_scene *sc, const char (*lines)[TSV_TEXT_BYTES], int n);
+
+/* A caption banner at the top (or bottom) centre of the free area, cut to its width. */
 void tsv_hud_caption(tsv_scene *sc, const char *text, int bottom);
+
+/* Runway condition line of the HUD, e.g. "runway wet  RWYCC 5" or "... mu 0.30 (set)". */
+const char *tsv_hud_runway_text(char *buf, size_t cap, const ts_model *m);
 
 #endif

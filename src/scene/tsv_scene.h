@@ -12,6 +12,7 @@
 #include <stdint.h>
 
 #include "tsv_camera.h"
+#include "tsv_layout.h"
 
 #define TSV_FILL 1.0e4f           /* half width marking a fill (no edge fade) */
 #define TSV_MONO_ADVANCE 0.6021   /* advance of the monospace font, in ems (DejaVu Sans Mono) */
@@ -57,11 +58,12 @@ typedef struct tsv_scene {
   tsv_text *texts;
   size_t ntexts, text_cap;
   int text_failed;
+  tsv_layout layout;              /* the frame's reserved rectangles, emptied with each frame */
 } tsv_scene;
 
 void tsv_scene_init(tsv_scene *sc);
 void tsv_scene_free(tsv_scene *sc);
-/* Empties the per-frame layers and texts (keeps their memory and the ground). */
+/* Empties the per-frame layers, texts and layout (keeps their memory and the ground). */
 void tsv_scene_clear_frame(tsv_scene *sc);
 /* 1 if any list ran out of memory. */
 int tsv_scene_failed(const tsv_scene *sc);

@@ -1,0 +1,233 @@
+/* The frame layout: panels reserve rectangles, labels avoid them and each other, the cameras frame
+ * the aircraft in the free area. Checked on real runs (the heavy lane change, with its slip
+ * labels; the dry RTO, with brakes and a stop) at 640x360, 1280x720 and 1920x1080, for the follow,
+ * overview and compare views with charts, captions and cards: no panel overlaps a panel, no label
+ * a panel, a card or another label, every label and panel is inside the frame, and the aircraft's
+ * box overlaps no panel. */
+#include "tt.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "ts_sim.h"
+#include "tsv_frame.h"
+
+static ts_model lc, rto;
+static ts_outline o;
+static ts_trajectory tr_lc, tr_rto;
+
+static void simulate(const ts_model *m, ts_trajectory *tr)
+{
+  ts_sim sim;
+  assert_int_equal(ts_sim_init(&sim, m), 0);
+  *tr = (ts_trajectory){ 0 };
+  ts_sample s;
+  while (ts_sim_next(&sim, &s) == TS_SIM_SAMPLE)
+    ts_trajectory_push(tr, &s);
+  ts_sim_free(&sim);
+  assert_true(tr->n > 100);
+}
+
+static int setup(void **st)
+{
+  (void)st;
+  tt_scenario_model("scenarios/lane_change_heavy_fwd.ini", &lc);
+  tt_scenario_model("scenarios/rto_dry.ini", &rto);
+  tt_outline(&o);
+  simulate(&lc, &tr_lc);
+  simulate(&rto, &tr_rto);
+  return 0;
+}
+
+static int teardown(void **st)
+{
+  (void)st;
+  ts_trajectory_free(&tr_lc);
+  ts_trajectory_free(&tr_rto);
+  return 0;
+}
+
+/* --- the module's own rules -------------------------------------------------------------- */
+
+static void panels_refuse_overlaps_and_labels_take_a_free_place(void **st)
+{
+  (void)st;
+  tsv_layout l;
+  tsv_layout_reset(&l, 640, 360);
+  assert_int_equal(tsv_layout_reserve(&l, TSV_BOX_PANEL, "a", 0, 200, 200, 360), 1);
+  assert_int_equal(tsv_layout_reserve(&l, TSV_BOX_PANEL, "b", 150, 250, 300, 300), 0); /* overlaps a */
+  assert_int_equal(tsv_layout_reserve(&l, TSV_BOX_PANEL, "c", 600, 300, 700, 360), 0); /* leaves the frame */
+  assert_int_equal(tsv_layout_reserve(&l, TSV_BOX_CARD, "d", 100, 100, 300, 220), 0);  /* a card over a panel */
+  assert_int_equal(l.n, 1);
+  /* the first candidate is on the panel, the second leaves the frame, the third is free */
+  const double xs[3] = { 50, 630, 300 }, ys[3] = { 300, 100, 100 };
+  assert_int_equal(tsv_layout_place(&l, "x", xs, ys, 3, 40, 10), 2);
+  assert_int_equal(tsv_layout_place(&l, "y", xs, ys, 3, 40, 10), -1); /* the third is taken now */
+  /* a tall panel on the left is a column: the free area starts at its right edge */
+  double x0, y0, x1, y1;
+  tsv_layout_free(&l, &x0, &y0, &x1, &y1);
+  assert_near(x0, 200, 0);
+  assert_near(x1, 640, 0);
+  assert_near(y0, 0, 0);
+  assert_near(y1, 360, 0);
+  /* a short wide one at the top is a band */
+  assert_int_equal(tsv_layout_reserve(&l, TSV_BOX_PANEL, "band", 250, 330, 600, 360), 1);
+  tsv_layout_free(&l, &x0, &y0, &x1, &y1);
+  assert_near(y1, 330, 0);
+}
+
+/* --- whole frames ------------------------------------------------------------------------ */
+
+static const char cap_t[3] = { 0 };
+static const double cap_times[2] = { 0.0, 8.0 };
+static const char cap_text[2][TSV_TEXT_BYTES] = { "steering step to +10 deg, a long caption line", "reverse" };
+static const char card[7][TSV_TEXT_BYTES] = { "lane_change_heavy_fwd", "Lane change, heavy, forward CG",
+                                              "Airbus A319-100, CFM56-5B5/P", "mass 62400 kg   CG 21.0 % MAC",
+                                              "thrust 14.6 % left, 14.6 % right (of maximum)",
+                                              "steering (s:deg) 0:0, 2:10, 9:-10, 16:0", "from 10.0 m/s, 30 s" };
+
+static void check_frame(const tsv_scene *sc, const char *what, double t)
+{
+  const tsv_layout *l = &sc->layout;
+  int labels = 0;
+  for (int i = 0; i < l->n; i++) {
+    const tsv_box *a = &l->box[i];
+    if (a->kind & (TSV_BOX_PANEL | TSV_BOX_CARD | TSV_BOX_LABEL)) {
+      if (a->x0 < -0.5 || a->y0 < -0.5 || a->x1 > l->w + 0.5 || a->y1 > l->h + 0.5)
+        fail_msg("%s t %g: %s leaves the %dx%d frame (%g %g %g %g)", what, t, a->what, l->w, l->h, a->x0, a->y0,
+                 a->x1, a->y1);
+    }
+    labels += a->kind == TSV_BOX_LABEL;
+    for (int j = 0; j < l->n; j++) {
+      const tsv_box *b = &l->box[j];
+      if (i == j || !tsv_box_overlap(a, b, 0.0))
+        continue;
+      const int pp = (a->kind & (TSV_BOX_PANEL | TSV_BOX_CARD)) && (b->kind & TSV_BOX_PANEL);
+      const int lp = a->kind == TSV_BOX_LABEL && (b->kind & (TSV_BOX_PANEL | TSV_BOX_CARD | TSV_BOX_LABEL));
+      const int ap = a->kind == TSV_BOX_AIRCRAFT && b->kind == TSV_BOX_PANEL;
+      if (pp || lp || ap)
+        fail_msg("%s %dx%d t %g: %s (%.0f %.0f %.0f %.0f) overlaps %s (%.0f %.0f %.0f %.0f)", what, l->w, l->h, t,
+                 a->what, a->x0, a->y0, a->x1, a->y1, b->what, b->x0, b->y0, b->x1, b->y1);
+    }
+  }
+  (void)labels;
+}
+
+static int count(const tsv_scene *sc, const char *what)
+{
+  int n = 0;
+  for (int i = 0; i < sc->layout.n; i++)
+    n += strcmp(sc->layout.box[i].what, what) == 0;
+  return n;
+}
+
+static void run_views(const ts_model *m, const ts_trajectory *tr, const double *times, int nt, int stop)
+{
+  static const int sizes[3][2] = { { 640, 360 }, { 1280, 720 }, { 1920, 1080 } };
+  static const ts_camera_mode cams[3] = { TS_CAMERA_FOLLOW, TS_CAMERA_OVERVIEW, TS_CAMERA_FOLLOW_NORTH };
+  const ts_trajectory *ctr[2] = { tr, tr };
+  const ts_model *cm[2] = { m, m };
+  const ts_outline *co[2] = { &o, &o };
+  const char *cn[2] = { "case one", "case two" };
+  for (int z = 0; z < 3; z++)
+    for (int k = 0; k < 4; k++) { /* follow, overview, follow north, compare */
+      tsv_view v = { 0 };
+      v.width = sizes[z][0];
+      v.height = sizes[z][1];
+      v.camera = cams[k % 3];
+      v.title = "lane_change_heavy_fwd";
+      v.ncharts = 3;
+      v.charts[0] = TS_F_vx;
+      v.charts[1] = TS_F_r;
+      v.charts[2] = TS_F_delta;
+      v.ncaptions = 2;
+      v.caption_t = cap_times;
+      v.caption_text = cap_text;
+      v.caption_seconds = 3;
+      v.ntitle = 7;
+      v.title_lines = card;
+      v.title_until = 1.0;
+      v.nend = 4;
+      v.end_lines = card;
+      v.end_from = times[nt - 1] - 0.5;
+      v.stop = stop;
+      v.stop_t = stop ? 50.0 : 0;
+      v.stop_distance = 1000;
+      if (k == 3) {
+        v.ncompare = 2;
+        v.compare_traj = ctr;
+        v.compare_model = cm;
+        v.compare_outline = co;
+        v.compare_name = cn;
+      }
+      tsv_frames f;
+      tsv_frames_init(&f, m, &o, tr, &v);
+      tsv_scene sc;
+      tsv_scene_init(&sc);
+      for (int i = 0; i < nt; i++) {
+        assert_int_equal(tsv_frames_build(&f, times[i], &sc), 0);
+        char what[64];
+        snprintf(what, sizeof what, "camera %d%s", (int)v.camera, k == 3 ? " compare" : "");
+        check_frame(&sc, what, times[i]);
+        /* at 1280x720 and above every panel is there, and the charts in every view */
+        assert_int_equal(count(&sc, "charts"), 1);
+        if (k < 3)
+          assert_int_equal(count(&sc, "telemetry") + count(&sc, "legend"), 2);
+        assert_int_equal(count(&sc, "north") + count(&sc, "scale"), 2);
+        if (times[i] < 1.0)
+          assert_int_equal(count(&sc, "card"), 1);
+        if (k < 3 && m == &lc && !count(&sc, "card") && count(&sc, "slip label") != 3) /* none dropped but under a card */
+          fail_msg("%s %dx%d t %g: %d slip labels", what, v.width, v.height, times[i], count(&sc, "slip label"));
+      }
+      tsv_scene_free(&sc);
+    }
+}
+
+static void lane_change_frames_have_no_overlaps(void **st)
+{
+  (void)st;
+  const double times[] = { 0.5, 3.0, 8.5, 12.0, 16.0, 22.0, 29.8 };
+  run_views(&lc, &tr_lc, times, (int)(sizeof times / sizeof times[0]), 0);
+}
+
+static void rto_frames_have_no_overlaps(void **st)
+{
+  (void)st;
+  const double times[] = { 0.5, 20.0, 33.0, 36.0, 45.0, 59.8 };
+  run_views(&rto, &tr_rto, times, (int)(sizeof times / sizeof times[0]), 1);
+}
+
+/* the overview keeps the whole path in the free area: no path point under a panel */
+static void overview_keeps_the_path_in_the_free_area(void **st)
+{
+  (void)st;
+  tsv_view v = { 0 };
+  v.width = 640;
+  v.height = 360;
+  v.camera = TS_CAMERA_OVERVIEW;
+  v.ncharts = 3;
+  v.charts[0] = TS_F_vx;
+  v.charts[1] = TS_F_vy;
+  v.charts[2] = TS_F_r;
+  tsv_frames f;
+  tsv_frames_init(&f, &lc, &o, &tr_lc, &v);
+  for (size_t i = 0; i < tr_lc.n; i += 10) {
+    double px, py;
+    tsv_camera_to_px(&f.overview, tr_lc.s[i].s.x, tr_lc.s[i].s.y, &px, &py);
+    assert_true(px >= f.free[0] && px <= f.free[2] && py >= f.free[1] && py <= f.free[3]);
+  }
+  assert_true(f.free[2] < 640 - 0.27 * 640 + 1); /* left of the chart column */
+}
+
+int main(void)
+{
+  (void)cap_t;
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(panels_refuse_overlaps_and_labels_take_a_free_place),
+    cmocka_unit_test(lane_change_frames_have_no_overlaps),
+    cmocka_unit_test(rto_frames_have_no_overlaps),
+    cmocka_unit_test(overview_keeps_the_path_in_the_free_area),
+  };
+  return cmocka_run_group_tests(tests, setup, teardown);
+}
