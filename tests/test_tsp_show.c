@@ -58,9 +58,35 @@ static void one_scenario(void **st)
   assert_true(v.view.nend >= 5);
   assert_near(v.view.end_from, 29.5, 1e-12);
   assert_non_null(strstr(v.ending[1], "peak yaw rate"));
+  assert_non_null(strstr(v.ending[1], "0.574 m/s"));
+  show.look.aviation_units = 1;                  /* the end card follows --units: 0.574 m/s = 1.116 kt */
+  tsp_view_of(&v, &show);
+  assert_null(strstr(v.ending[1], "m/s"));
+  assert_non_null(strstr(v.ending[1], "kt"));
+  assert_non_null(strstr(v.ending[4], " ft"));
+  show.look.aviation_units = 0;
   show.look.title_card_s = 0;                    /* none */
   tsp_view_of(&v, &show);
   assert_int_equal(v.view.ntitle, 0);
+  assert_int_equal(v.view.stop, 0);              /* the lane change never stops */
+}
+
+/* a run that comes to rest has its stop point marked where the summary puts it */
+static void the_stop_point_comes_from_the_summary(void **st)
+{
+  (void)st;
+  ts_stats stats;
+  ts_stats_init(&stats);
+  for (size_t i = 0; i < tr[0].n; i++)
+    ts_stats_add(&stats, &tr[0].s[i]);
+  stats.t_stop = 21.5;
+  stats.stop_distance = 250.0;
+  tsp_show show = tsp_show_one(&sc[0], &tr[0], &stats);
+  tsp_view v;
+  tsp_view_of(&v, &show);
+  assert_int_equal(v.view.stop, 1);
+  assert_near(v.view.stop_t, 21.5, 0);
+  assert_near(v.view.stop_distance, 250.0, 0);
 }
 
 static void charts_come_from_the_scenario(void **st)
@@ -98,6 +124,7 @@ int main(void)
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(one_scenario),
     cmocka_unit_test(charts_come_from_the_scenario),
+    cmocka_unit_test(the_stop_point_comes_from_the_summary),
     cmocka_unit_test(compare_mode),
   };
   return cmocka_run_group_tests(tests, setup, teardown);

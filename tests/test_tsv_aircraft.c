@@ -128,6 +128,17 @@ static void trail_ends_at_the_aircraft(void **st)
   ts_trajectory_free(&tr);
 }
 
+/* the friction-use colour: green at 0, yellow at 0.5, red at the limit and beyond */
+static void friction_use_colours(void **st)
+{
+  (void)st;
+  assert_int_equal(tsv_use_color(0.0), 0x3ddc84ffu);
+  assert_int_equal(tsv_use_color(0.5), 0xffd83dffu);
+  assert_int_equal(tsv_use_color(1.0), 0xff3b30ffu);
+  assert_int_equal(tsv_use_color(1.7), 0xff3b30ffu);
+  assert_int_equal(tsv_use_color(-1.0), 0x3ddc84ffu);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -135,6 +146,7 @@ int main(void)
     cmocka_unit_test(vectors_follow_the_sample),
     cmocka_unit_test(silhouette_is_to_scale),
     cmocka_unit_test(trail_ends_at_the_aircraft),
+    cmocka_unit_test(friction_use_colours),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

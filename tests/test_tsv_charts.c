@@ -34,6 +34,26 @@ static void channels(void **st)
   assert_string_equal(tsv_channel_unit(TS_F_vx, 1), "kt");
   assert_string_equal(tsv_channel_unit(TS_F_vx, 0), "m/s");
   assert_string_equal(tsv_channel_unit(TS_F_alpha_l, 1), "deg");
+  s.brake[TS_GEAR_LEFT] = 98700.0;                                                   /* forces in kN */
+  assert_near(tsv_channel_display(TS_F_brake_l, &s, 0), 98.7, 1e-12);
+  assert_string_equal(tsv_channel_unit(TS_F_brake_l, 0), "kN");
+}
+
+/* a flat or nearly flat channel gets its minimum span, centred on the data (no +-6e-05 deg axes) */
+static void axes_never_below_their_minimum_span(void **st)
+{
+  (void)st;
+  ramp(); /* r is constant: 5.73 deg/s */
+  const tsv_channel ch[2] = { TS_F_r, TS_F_vx };
+  const ts_trajectory *one[1] = { &tr };
+  tsv_charts c;
+  tsv_charts_init(&c, ch, 2, one, 1, NULL, 0.0, 10.0, 0);
+  const double r = 0.1 * 180 / TS_PI, span = tsv_channel_min_span(TS_F_r, 0);
+  assert_near(span, 1.0, 0);
+  assert_near(c.hi[0] - c.lo[0], 1.16 * span, 1e-9);  /* the span and 8 % on each side */
+  assert_near(0.5 * (c.lo[0] + c.hi[0]), r, 1e-9);
+  assert_near(c.hi[1] - c.lo[1], 1.16 * 10.0, 1e-9);  /* 10 m/s of data: wider than the minimum */
+  ts_trajectory_free(&tr);
 }
 
 static void curves_fit_their_boxes(void **st)
@@ -78,6 +98,7 @@ int main(void)
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(channels),
     cmocka_unit_test(curves_fit_their_boxes),
+    cmocka_unit_test(axes_never_below_their_minimum_span),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -44,6 +44,31 @@ static void hud_shows_values_with_units(void **st)
     if (!has_text(&sc, aviation[i]))
       fail_msg("no aviation HUD text '%s'", aviation[i]);
   assert_false(has_text(&sc, "m/s"));
+  /* brakes: per main gear, force and slip; the autobrake and reverse; the friction use of each gear */
+  tsv_scene_clear_frame(&sc);
+  in.aviation_units = 0;
+  in.brakes = 1;
+  s.brake[TS_GEAR_LEFT] = 98700;
+  s.brake[TS_GEAR_RIGHT] = 50000;
+  s.slip[TS_GEAR_LEFT] = 0.13;
+  s.use[TS_GEAR_LEFT] = 0.89;
+  s.thrust_reverse = 48900;
+  s.autobrake = 1;
+  m.ctl.autobrake = TS_AUTOBRAKE_MAX;
+  tsv_hud_draw(&sc, &in);
+  const char *brakes[] = { "brake L   98.7 kN slip 0.13", "brake R   50.0 kN", "autobrake MAX  on  rev 48.9 kN",
+                           "friction use n 0.00 l 0.89", "brake force, aft" };
+  for (size_t i = 0; i < sizeof brakes / sizeof brakes[0]; i++)
+    if (!has_text(&sc, brakes[i]))
+      fail_msg("no brake HUD text '%s'", brakes[i]);
+  /* the runway condition: RWYCC of the condition (ICAO RCAM), or the set friction */
+  char buf[64];
+  m.env.runway = TS_RWY_WET;
+  assert_string_equal(tsv_hud_runway_text(buf, sizeof buf, &m), "runway wet  RWYCC 5");
+  m.env.runway = TS_RWY_ICE;
+  assert_string_equal(tsv_hud_runway_text(buf, sizeof buf, &m), "runway ice  RWYCC 1");
+  m.env.friction = 0.3;
+  assert_string_equal(tsv_hud_runway_text(buf, sizeof buf, &m), "runway ice  mu 0.30 (set)");
   assert_near(tsv_hud_text_px(720), 17.0, 0.0);
   assert_near(tsv_hud_text_px(180), 7.0, 0.0);
   tsv_scene_free(&sc);
