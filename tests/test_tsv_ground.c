@@ -45,11 +45,61 @@ static void markings_stay_on_the_runway(void **st)
   free(l.v);
 }
 
+static int count_kind(const tsv_mark *m, int n, int kind, double *first)
+{
+  int k = 0;
+  *first = 1e300;
+  for (int i = 0; i < n; i++)
+    if (m[i].kind == kind) {
+      k++;
+      *first = fmin(*first, m[i].a0);
+    }
+  return k;
+}
+
+/* Annex 14 5.2: threshold stripes by width, aiming point (Table 5-2) and touchdown-zone pairs
+ * (Table 5-3) by length; nothing of one end past the middle, so the two ends never overlap */
+static void markings_follow_annex_14(void **st)
+{
+  (void)st;
+  static const struct { double len, aim, aim_len, aim_w, inner; int tdz_bars; } cases[] = {
+    { 500, 150, 30, 4, 3, 0 },     /* 1 pair at 150 m, coincident with the aiming point: left out */
+    { 1000, 250, 45, 6, 4.5, 3 },  /* 2 pairs: 150 m (3 bars) and 300 m (within 50 m of the aiming point) */
+    { 1800, 300, 45, 6, 9, 3 + 2 + 2 + 2 - 2 }, /* 4 pairs; 300 m is the aiming point's */
+    { 3000, 400, 60, 10, 9, 3 + 2 + 2 + 1 + 1 }, /* 6 pairs, 450 m left out */
+  };
+  for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+    tsv_mark m[64];
+    const int n = tsv_runway_marks(45.0, cases[c].len, m, 64);
+    double first;
+    assert_int_equal(count_kind(m, n, 0, &first), 12);  /* 45 m wide: 12 stripes from 6 m */
+    assert_near(first, 6.0, 0);
+    assert_int_equal(count_kind(m, n, 1, &first), 2);
+    assert_near(first, cases[c].aim, 0);
+    if (count_kind(m, n, 2, &first) != 2 * cases[c].tdz_bars)
+      fail_msg("%g m: %d touchdown-zone bars, want %d", cases[c].len, count_kind(m, n, 2, &first),
+               2 * cases[c].tdz_bars);
+    for (int i = 0; i < n; i++) {
+      assert_true(m[i].a1 <= 0.5 * cases[c].len);
+      if (m[i].kind == 1) {
+        assert_near(m[i].a1 - m[i].a0, cases[c].aim_len, 1e-12);
+        assert_near(m[i].r1 - m[i].r0, cases[c].aim_w, 1e-12);
+        assert_near(fmin(fabs(m[i].r0), fabs(m[i].r1)), cases[c].inner, 1e-12);
+      }
+      assert_true(fabs(m[i].r0) <= 22.5 && fabs(m[i].r1) <= 22.5);
+    }
+  }
+  tsv_mark m[64];
+  assert_int_equal(count_kind(m, tsv_runway_marks(30.0, 3000, m, 64), 0, &(double){ 0 }), 8);
+  assert_int_equal(count_kind(m, tsv_runway_marks(18.0, 3000, m, 64), 0, &(double){ 0 }), 4);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(runway_is_placed_and_numbered),
     cmocka_unit_test(markings_stay_on_the_runway),
+    cmocka_unit_test(markings_follow_annex_14),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -41,6 +41,14 @@ static tsv_camera overview_camera(const tsv_frames *f, const double *fr)
       lo_f = fmin(lo_f, py); hi_f = fmax(hi_f, py);
     }
   }
+  /* and the pavement the path starts on: the runway's threshold, across its width */
+  for (int k = -1; k <= 1; k += 2) {
+    double n, e, px, py;
+    tsv_runway_point(&f->runway, 0.0, k * 0.5 * TSV_RUNWAY_WIDTH, &n, &e);
+    tsv_camera_to_px(&c, n, e, &px, &py);
+    lo_r = fmin(lo_r, px); hi_r = fmax(hi_r, px);
+    lo_f = fmin(lo_f, py); hi_f = fmax(hi_f, py);
+  }
   /* the aircraft's half length and span around the CG path, at least 60 m */
   const double span_r = fmax(hi_r - lo_r + 40.0, 60.0), span_f = fmax(hi_f - lo_f + 40.0, 60.0);
   const double fw = fmax(fr[2] - fr[0], 16.0), fh = fmax(fr[3] - fr[1], 16.0);

@@ -47,25 +47,57 @@ static void paint(tsv_layer *l, const tsv_runway *rw, int end, double a0, double
   tsv_convex_aa(l, e, n, 4, c);
 }
 
+static int push(tsv_mark *out, int n, int cap, double a0, double a1, double r0, double r1, int kind)
+{
+  if (n < cap)
+    out[n] = (tsv_mark){ a0, a1, r0, r1, kind };
+  return n + 1;
+}
+
+int tsv_runway_marks(double width, double length, tsv_mark *out, int cap)
+{
+  int n = 0;
+  const double half = 0.5 * length; /* one end's markings stay in its half */
+  /* threshold stripes, by runway width (Annex 14 5.2.4.6): symmetric, 1.8 m wide, 1.8 m apart */
+  const int stripes = width >= 60 ? 16 : width >= 45 ? 12 : width >= 30 ? 8 : width >= 23 ? 6 : 4;
+  if (36.0 <= half)
+    for (int i = 0; i < stripes / 2; i++) {
+      const double off = 2.7 + 3.6 * i;
+      n = push(out, n, cap, 6, 36, off - 0.9, off + 0.9, 0);
+      n = push(out, n, cap, 6, 36, -off - 0.9, -off + 0.9, 0);
+    }
+  /* aiming point, Table 5-2 */
+  double aim, aim_len, aim_w, inner;
+  if (length < 800) { aim = 150; aim_len = 30; aim_w = 4; inner = 3; }
+  else if (length < 1200) { aim = 250; aim_len = 45; aim_w = 6; inner = 4.5; }
+  else if (length < 2400) { aim = 300; aim_len = 45; aim_w = 6; inner = 9; }
+  else { aim = 400; aim_len = 60; aim_w = 10; inner = 9; }
+  if (aim + aim_len <= half) {
+    n = push(out, n, cap, aim, aim + aim_len, inner, inner + aim_w, 1);
+    n = push(out, n, cap, aim, aim + aim_len, -inner - aim_w, -inner, 1);
+  }
+  /* touchdown zone, Table 5-3 */
+  static const int bars[6] = { 3, 2, 2, 2, 1, 1 };
+  const int pairs = length < 900 ? 1 : length < 1200 ? 2 : length < 1500 ? 3 : length < 2400 ? 4 : 6;
+  for (int k = 0; k < pairs; k++) {
+    const double a = 150.0 * (k + 1);
+    if (a + 22.5 > half || (a + 22.5 > aim - 50.0 && a < aim + aim_len + 50.0))
+      continue;
+    for (int b = 0; b < bars[k]; b++) {
+      const double r = inner + 4.5 * b;
+      n = push(out, n, cap, a, a + 22.5, r, r + 3.0, 2);
+      n = push(out, n, cap, a, a + 22.5, -r - 3.0, -r, 2);
+    }
+  }
+  return n < cap ? n : cap;
+}
+
 static void end_markings(tsv_layer *l, const tsv_runway *rw, int end)
 {
-  /* threshold: 12 stripes of 30 x 1.8 m for a 45 m runway, starting 6 m in */
-  for (int i = 0; i < 6; i++) {
-    const double off = 2.7 + 3.6 * i;
-    paint(l, rw, end, 6, 36, off - 0.9, off + 0.9, PAINT);
-    paint(l, rw, end, 6, 36, -off - 0.9, -off + 0.9, PAINT);
-  }
-  /* touchdown zone: pairs of 22.5 x 3 m bars at 150 m intervals, inner edges 9 m off the centre line */
-  static const int bars[] = { 3, 2, 0, 2, 1, 1 }; /* at 150, 300, (450: aiming point), 600, 750, 900 m */
-  for (int k = 0; k < 6; k++)
-    for (int b = 0; b < bars[k]; b++) {
-      const double a = 150.0 * (k + 1), r = 9.0 + 4.5 * b;
-      paint(l, rw, end, a, a + 22.5, r, r + 3.0, PAINT);
-      paint(l, rw, end, a, a + 22.5, -r - 3.0, -r, PAINT);
-    }
-  /* aiming point: 60 x 10 m blocks from 400 m, inner edges 9 m off the centre line */
-  paint(l, rw, end, 400, 460, 9.0, 19.0, PAINT);
-  paint(l, rw, end, 400, 460, -19.0, -9.0, PAINT);
+  tsv_mark m[64];
+  const int n = tsv_runway_marks(TSV_RUNWAY_WIDTH, rw->length, m, 64);
+  for (int i = 0; i < n; i++)
+    paint(l, rw, end, m[i].a0, m[i].a1, m[i].r0, m[i].r1, PAINT);
 }
 
 void tsv_ground_build(tsv_layer *l, const tsv_runway *rw, int apron, double grid, double n0, double n1, double e0,
