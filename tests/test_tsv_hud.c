@@ -25,7 +25,7 @@ static void hud_shows_values_with_units(void **st)
   tsv_scene_init(&sc);
   sc.cam = (tsv_camera){ 0, 0, 0, 0.1, 1280, 720 };
   s.throttle_left = s.throttle_right = 0.182;
-  tsv_hud_info in = { "lane_change", &m, &s, { 0.5, 10e3 }, 10.0, 0.5, 0, 0 };
+  tsv_hud_info in = { "lane_change", &m, &s, { 0.5, 10e3 }, 10.0, 0.5, 0, 0, 0, 0, 0 };
   tsv_hud_draw(&sc, &in);
   const char *want[] = { "lane_change  0.5x", "12.50 s", "12.12 m/s", "-0.249 m/s", "9.66 deg/s", "28.4 deg",
                          "10.0 deg", "17.1 kN 18.2 %", "62400 kg", "21.0 % MAC", "travel in 0.5 s",
@@ -55,9 +55,12 @@ static void hud_shows_values_with_units(void **st)
   s.thrust_reverse = 48900;
   s.autobrake = 1;
   m.ctl.autobrake = TS_AUTOBRAKE_MAX;
+  in.stop = 1;
+  in.stop_t = 48.08;
+  in.stop_distance = 1653.4;
   tsv_hud_draw(&sc, &in);
-  const char *brakes[] = { "brake L   98.7 kN slip 0.13", "brake R   50.0 kN", "autobrake MAX  on  rev 48.9 kN",
-                           "friction use n 0.00 l 0.89", "brake force, aft" };
+  const char *brakes[] = { "stop   1653 m at 48.1 s",        "brake L   98.7 kN slip 0.13", "brake R   50.0 kN",
+                           "autobrake MAX  on  rev 48.9 kN", "friction use n 0.00 l 0.89",  "brake force, aft" };
   for (size_t i = 0; i < sizeof brakes / sizeof brakes[0]; i++)
     if (!has_text(&sc, brakes[i]))
       fail_msg("no brake HUD text '%s'", brakes[i]);

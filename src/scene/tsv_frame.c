@@ -232,7 +232,8 @@ static void panels(tsv_frames *f, double t, const ts_sample *s, tsv_scene *sc, d
     compare_legend(f, t, sc, fs);
     tsv_hud_compass(sc, f->grid, v->aviation_units);
   } else {
-    tsv_hud_info info = { v->title, f->model, s, f->scales, f->grid, v->speed, v->aviation_units, f->brakes };
+    tsv_hud_info info = { v->title, f->model, s, f->scales, f->grid, v->speed, v->aviation_units, f->brakes,
+                          v->stop, v->stop_t, v->stop_distance };
     tsv_hud_draw(sc, &info);
   }
   if (f->charts.n > 0) { /* down the right side, between the north arrow and the scale bar */
@@ -263,7 +264,7 @@ static void overlays(tsv_frames *f, double t, tsv_scene *sc)
     tsv_hud_card(sc, f->view.end_lines, f->view.nend);
 }
 
-/* the stop point: a bar across the path where the aircraft comes to rest, and its distance */
+/* the stop point: a bar across the path where the aircraft comes to rest, labelled */
 static void stop_mark(tsv_frames *f, tsv_scene *sc, double fs)
 {
   if (!f->view.stop)
@@ -276,17 +277,16 @@ static void stop_mark(tsv_frames *f, tsv_scene *sc, double fs)
   tsv_stroke(&sc->world, s.s.y, s.s.x, s.s.y + 6.0 * f->mpp * sn, s.s.x + 6.0 * f->mpp * cs, 2.0, TSV_COLOR_STOP);
   double x, y;
   tsv_camera_to_px(&sc->cam, n1, e1, &x, &y);
-  char txt[64];
-  if (f->view.aviation_units)
-    snprintf(txt, sizeof txt, "stop %.0f ft, %.1f s", f->view.stop_distance / TSV_FT, f->view.stop_t);
-  else
-    snprintf(txt, sizeof txt, "stop %.0f m, %.1f s", f->view.stop_distance, f->view.stop_t);
+  const char *txt = "stop"; /* its distance and time are in the telemetry panel */
   const double ls = 0.9 * fs, tw = tsv_text_width_of(txt, ls), th = 1.05 * ls;
   double x2, y2;
   tsv_camera_to_px(&sc->cam, n0, e0, &x2, &y2);
-  const double xs[6] = { x + 4, x - 4 - tw, x2 + 4, x2 - 4 - tw, x - 0.5 * tw, x2 - 0.5 * tw };
-  const double ys[6] = { y - 0.5 * th, y - 0.5 * th, y2 - 0.5 * th, y2 - 0.5 * th, y + 6, y2 + 6 };
-  const int at = tsv_layout_place(&sc->layout, "stop label", xs, ys, 6, tw, th);
+  /* beside either end of the bar, then above or below them */
+  const double xs[8] = { x + 4, x2 - 4 - tw, x - 4 - tw, x2 + 4, x - 0.5 * tw, x2 - 0.5 * tw, x - 0.5 * tw,
+                         x2 - 0.5 * tw };
+  const double ys[8] = { y - 0.5 * th, y2 - 0.5 * th, y - 0.5 * th, y2 - 0.5 * th, y + 6, y2 + 6, y - 6 - th,
+                         y2 - 6 - th };
+  const int at = tsv_layout_place(&sc->layout, "stop label", xs, ys, 8, tw, th);
   if (at >= 0)
     tsv_text_add(sc, TSV_SCREEN, xs[at], ys[at] + 0.3 * ls, ls, TSV_LEFT, TSV_COLOR_STOP, "%s", txt);
 }
@@ -325,12 +325,12 @@ int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
     }
     return tsv_scene_failed(sc) ? -1 : 0;
   }
-  stop_mark(f, sc, fs);
-  tsv_trail_draw(&sc->world, f->model, f->traj, &s);
-  tsv_aircraft_draw(&sc->world, f->model, f->outline, &s);
   double b[4];
   tsv_aircraft_box(&sc->cam, f->model, f->outline, &s, b);
   tsv_layout_reserve(&sc->layout, TSV_BOX_AIRCRAFT, "aircraft", b[0], b[1], b[2], b[3]);
+  stop_mark(f, sc, fs);
+  tsv_trail_draw(&sc->world, f->model, f->traj, &s);
+  tsv_aircraft_draw(&sc->world, f->model, f->outline, &s);
   tsv_gear_vectors_draw(sc, &sc->world, f->model, &s, &f->scales, 0.9 * fs);
   return tsv_scene_failed(sc) ? -1 : 0;
 }

@@ -57,7 +57,7 @@ static void telemetry(tsv_scene *sc, const tsv_hud_info *in, double fs)
   static const char *const ab[] = { "off", "LO", "MED", "MAX" };
   const ts_sample *s = in->sample;
   const ts_model *m = in->model;
-  char lines[16][64];
+  char lines[18][64];
   int n = 0;
   snprintf(lines[n++], 64, "t       %7.2f s", s->s.t);
   if (in->aviation_units) {
@@ -82,6 +82,12 @@ static void telemetry(tsv_scene *sc, const tsv_hud_info *in, double fs)
   snprintf(lines[n++], 64, "friction use n %4.2f l %4.2f r %4.2f", s->use[TS_GEAR_NOSE], s->use[TS_GEAR_LEFT],
            s->use[TS_GEAR_RIGHT]);
   tsv_hud_runway_text(lines[n++], 64, m);
+  if (in->stop) {
+    if (in->aviation_units)
+      snprintf(lines[n++], 64, "stop %6.0f ft at %.1f s", in->stop_distance / TSV_FT, in->stop_t);
+    else
+      snprintf(lines[n++], 64, "stop %6.0f m at %.1f s", in->stop_distance, in->stop_t);
+  }
   snprintf(lines[n++], 64, "mass %6.0f kg  CG %4.1f %% MAC", m->mass, 100.0 * m->cg);
   const double lh = 1.3 * fs, pad = 0.6 * fs;
   char title[TSV_TEXT_BYTES + 16], name[TSV_TEXT_BYTES];

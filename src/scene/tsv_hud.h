@@ -18,6 +18,8 @@ typedef struct tsv_hud_info {
   double speed;                           /* playback speed; 1 (or 0) is not shown */
   int aviation_units;                     /* kt and ft instead of m/s and m */
   int brakes;                             /* 1: the run brakes or reverses: brake lines and legend */
+  int stop;                               /* 1: the run comes to rest: a stop line */
+  double stop_t, stop_distance;           /* [s], [m] along the path */
 } tsv_hud_info;
 
 /* Text em size [px] for a frame of height h. */

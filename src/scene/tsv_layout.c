@@ -53,7 +53,7 @@ int tsv_layout_place(tsv_layout *l, const char *what, const double *xs, const do
       const double x0 = xs[i], y0 = ys[i], x1 = x0 + w, y1 = y0 + h;
       if (!inside(l, x0, y0, x1, y1))
         continue;
-      if (tsv_layout_hit(l, x0, y0, x1, y1, pass == 0 ? hard | TSV_BOX_MARK : hard) >= 0)
+      if (tsv_layout_hit(l, x0, y0, x1, y1, pass == 0 ? hard | TSV_BOX_MARK | TSV_BOX_AIRCRAFT : hard) >= 0)
         continue;
       add(l, TSV_BOX_LABEL, what, x0, y0, x1, y1);
       return i;
