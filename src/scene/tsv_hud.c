@@ -235,7 +235,7 @@ int tsv_hud_card(tsv_scene *sc, const char (*lines)[TSV_TEXT_BYTES], int n)
   const double base = tsv_hud_text_px(sc->cam.h), gap = 0.5 * base;
   fx0 += gap; fx1 -= gap; fy0 += gap; fy1 -= gap;
   for (int tries = 0; tries < 6; tries++) {
-    const double fs = base * pow(0.85, tries < 3 ? tries : 2);
+    const double fs = fmax(fmin(base, 7.0), base * pow(0.85, tries < 3 ? tries : 2)); /* never below 7 px */
     const int nl = tries < 3 ? n : n - (tries - 2) * 2 > 1 ? n - (tries - 2) * 2 : 1;
     const double big = 1.8 * fs, lh = 1.45 * fs, pad = 1.2 * fs;
     size_t wmax = 0;
