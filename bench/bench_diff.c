@@ -91,7 +91,7 @@ int main(int argc, char **argv)
   sc.render.height = H;
   /* the frames come from the pipeline `taxisim run` uses: 61 frames from 7 s at 30 frames/s */
   tsp_show show = tsp_show_one(&sc, &tr, NULL);
-  show.timeline = (tsp_timeline){ 7.0, 9.0, 30.0, 1.0 };
+  show.timeline = (tsp_timeline){ 7.0, 9.0, 30.0, 1.0, 0.0 };
 
   char dir[256];
   snprintf(dir, sizeof dir, "%s/taxisim-bench-diff-%d", access("/dev/shm", W_OK) == 0 ? "/dev/shm" : "/tmp", (int)getpid());

@@ -176,7 +176,7 @@ static int scene_op(char *err, size_t cap)
 static int pipeline_op(char *err, size_t cap)
 {
   tsp_show show = tsp_show_one(&loaded, &traj, NULL);
-  show.timeline = (tsp_timeline){ 6, 6.4, 5, 1 }; /* 3 frames */
+  show.timeline = (tsp_timeline){ 6, 6.4, 5, 1, 0 }; /* 3 frames */
   char dir[600];
   snprintf(dir, sizeof dir, "%s/frames", tt_tmpdir());
   mkdir(dir, 0755);

@@ -136,7 +136,7 @@ static const char *render_case_with(const golden_case *c, tsr_backend backend, u
   ts_trajectory tr = { 0 };
   assert_int_equal(ts_trajectory_simulate(&sc.model, &tr), 0);
   tsp_show show = tsp_show_one(&sc, &tr, NULL);
-  show.timeline = (tsp_timeline){ c->t, c->t, sc.render.fps, 1.0 };
+  show.timeline = (tsp_timeline){ c->t, c->t, sc.render.fps, 1.0, 0.0 };
   tso_sink *keep = tso_sink_callback(keep_frame, rgba);
   const tsp_render_options ro = { .backend = backend, .info = keep_info };
   if (tsp_render(&show, &ro, &keep, 1, err, sizeof err) != 0)

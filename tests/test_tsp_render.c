@@ -53,7 +53,7 @@ static void every_frame_in_order(void **st)
 {
   (void)st;
   tsp_show show = tsp_show_one(&sc, &tr, NULL);
-  show.timeline = (tsp_timeline){ 6, 8, 10, 1 };   /* 21 frames */
+  show.timeline = (tsp_timeline){ 6, 8, 10, 1, 0 };   /* 21 frames */
   seen a = { .fail_at = -1 }, b = { .fail_at = -1 };
   tso_sink *sinks[2] = { tso_sink_callback(record, &a), tso_sink_callback(record, &b) };
   char err[600];
@@ -72,7 +72,7 @@ static void a_failing_sink_stops_the_run(void **st)
 {
   (void)st;
   tsp_show show = tsp_show_one(&sc, &tr, NULL);
-  show.timeline = (tsp_timeline){ 0, 30, 10, 1 };  /* 301 frames; the sink fails at 5 */
+  show.timeline = (tsp_timeline){ 0, 30, 10, 1, 0 };  /* 301 frames; the sink fails at 5 */
   seen a = { .fail_at = 5 };
   tso_sink *sink = tso_sink_callback(record, &a);
   char err[600];
@@ -92,7 +92,7 @@ static void an_interrupt_abandons_the_sinks(void **st)
 {
   (void)st;
   tsp_show show = tsp_show_one(&sc, &tr, NULL);
-  show.timeline = (tsp_timeline){ 0, 30, 10, 1 };
+  show.timeline = (tsp_timeline){ 0, 30, 10, 1, 0 };
   seen a = { .fail_at = -1 };
   tso_sink *sink = tso_sink_callback(record, &a);
   int calls = 0;

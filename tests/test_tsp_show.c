@@ -107,7 +107,7 @@ static void charts_come_from_the_scenario(void **st)
 static void compare_mode(void **st)
 {
   (void)st;
-  tsp_show show = { .name = "compare", .ncases = 2, .timeline = { 0, 30, 30, 1 }, .look = { .title_card_s = 2 } };
+  tsp_show show = { .name = "compare", .ncases = 2, .timeline = { 0, 30, 30, 1, 0 }, .look = { .title_card_s = 2 } };
   show.cases[0] = (tsp_case){ &sc[0], &tr[0], NULL };
   show.cases[1] = (tsp_case){ &sc[1], &tr[1], NULL };
   tsp_view v;

@@ -39,7 +39,7 @@ static const cli_option options[] = {
   { "--end", 0, CLI_NUMBER, "T", V(end), 0, 1e9, NULL, "the end time", "last frame at or before T seconds (default: the duration)" },
   { "--speed", 0, CLI_NUMBER, "S", V(speed), 0.05, 20, NULL, "the playback speed (0.05 is slow motion)", "playback speed: 0.5 = slow motion, twice the frames (default 1)" },
   { "--units", 0, CLI_CHOICE, "NAME", V(units), 0, 0, units, "units", "display units: si (m/s, m; default) or aviation (kt, ft); the CSV stays SI" },
-  { "--title-card", 0, CLI_NUMBER, "S", V(title_card), 0, 60, NULL, "the title card (seconds of video)", "the scenario's set-up over the first S seconds of video (default 2, 0 = none)" },
+  { "--title-card", 0, CLI_NUMBER, "S", V(title_card), 0, 60, NULL, "the title card (seconds of video)", "the scenario's set-up over the first S seconds of video (default 2, 0 = none); with --start T > 0, S seconds of frames of its own before the window (default none there)" },
   { "--end-card", 0, CLI_NUMBER, "S", V(end_card), 0, 60, NULL, "the end card (seconds of video)", "the summary figures over the last S seconds of video (default 0 = none)" },
   { "--png-level", 0, CLI_WHOLE, "N", V(png_level), 0, 9, NULL, "the PNG level", "PNG compression 0-9: 0 stored, 1 fastest (default), 2-5 smaller,\n6-9 smallest (slow)" },
   { "--msaa", 0, CLI_WHOLE, "N", V(msaa), 0, 16, NULL, "the sample count", "multisampling, 0 or up to the GL limit (default 0: shader anti-aliasing)" },
@@ -311,6 +311,8 @@ int cli_run(int argc, char **argv)
   o.look.aviation_units = v.units == 1;
   if (!isnan(v.title_card))
     o.look.title_card_s = v.title_card;
+  else if (o.start > 0)
+    o.look.title_card_s = 0; /* a window from --start has no card unless asked: it would need frames of its own */
   if (!isnan(v.end_card))
     o.look.end_card_s = v.end_card;
   if (v.codec == 1)

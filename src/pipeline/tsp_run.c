@@ -62,7 +62,9 @@ tsp_run_options tsp_run_defaults(void)
 
 tsp_timeline tsp_run_timeline(const tsc_scenario *sc, const tsp_run_options *o)
 {
-  tsp_timeline t = { o->start, isnan(o->end) ? sc->model.duration : o->end, sc->render.fps, o->speed };
+  /* with --start, the title card comes before the window, on frames of its own */
+  tsp_timeline t = { o->start, isnan(o->end) ? sc->model.duration : o->end, sc->render.fps, o->speed,
+                     o->start > 0 ? o->look.title_card_s : 0.0 };
   return t;
 }
 
@@ -197,7 +199,7 @@ static int write_acmi(const tsc_scenario *sc, const tsp_timeline *tl, const ts_t
   if (tso_file_open(&f, path, err, cap) != 0)
     return -1;
   /* one ACMI frame per video frame, stamped with the video's clock (so slow motion stays in step) */
-  if (tso_acmi_write(f.f, &place, sc->name, sc->aircraft.name, tr, tl->start, tsp_timeline_speed(tl) / tl->fps,
+  if (tso_acmi_write(f.f, &place, sc->name, sc->aircraft.name, tr, tsp_timeline_time(tl, 0), tsp_timeline_speed(tl) / tl->fps,
                      1.0 / tl->fps, tsp_timeline_frames(tl)) < 0) {
     const int saved = errno;
     tso_file_abort(&f);
@@ -240,7 +242,8 @@ int tsp_run_compare(const tsc_scenario *sc, int n, const tsp_run_options *o, cha
     show.cases[i] = (tsp_case){ &sc[i], &tr[i], NULL };
     longest = fmax(longest, sc[i].model.duration);
   }
-  show.timeline = (tsp_timeline){ o->start, isnan(o->end) ? longest : o->end, sc[0].render.fps, o->speed };
+  show.timeline = (tsp_timeline){ o->start, isnan(o->end) ? longest : o->end, sc[0].render.fps, o->speed,
+                                  o->start > 0 ? o->look.title_card_s : 0.0 };
   if (r == 0)
     r = tsp_run_folder(o, "compare", dir, sizeof dir, err, cap);
   if (r == 0)

@@ -7,7 +7,7 @@ tsp_show tsp_show_one(const tsc_scenario *sc, const ts_trajectory *tr, const ts_
 {
   tsp_show s = { .name = sc->name, .ncases = 1 };
   s.cases[0] = (tsp_case){ sc, tr, st };
-  s.timeline = (tsp_timeline){ 0.0, sc->model.duration, sc->render.fps, 1.0 };
+  s.timeline = (tsp_timeline){ 0.0, sc->model.duration, sc->render.fps, 1.0, 0.0 };
   return s;
 }
 
@@ -125,6 +125,12 @@ void tsp_view_of(tsp_view *pv, const tsp_show *show)
   if (v->ntitle > 0) {
     v->title_lines = (const char (*)[TSV_TEXT_BYTES])pv->title;
     v->title_until = show->timeline.start + title_s * speed; /* video seconds -> simulated */
+  }
+  if (show->timeline.lead > 0) { /* frames of their own before the window: the card on them only */
+    v->hold = 1;
+    v->hold_until = show->timeline.start;
+    if (v->ntitle > 0)
+      v->title_until = show->timeline.start;
   }
   if (show->ncases == 1 && show->cases[0].stats && show->cases[0].stats->t_stop >= 0) {
     v->stop = 1; /* the stop point marked, as the summary has it */

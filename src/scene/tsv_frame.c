@@ -121,6 +121,8 @@ void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, cons
     tsv_scene_init(&sc);
     sc.cam = v->camera == TS_CAMERA_OVERVIEW ? f->overview : (tsv_camera){ 0, 0, 0, f->mpp, v->width, v->height };
     tsv_scene_clear_frame(&sc);
+    /* measured, not drawn: the layers and texts refuse everything, so nothing is allocated */
+    sc.ground.failed = sc.world.failed = sc.screen.failed = sc.text_failed = 1;
     panels(f, tr->s[0].s.t, &tr->s[0], &sc, tsv_hud_text_px(v->height), longest);
     tsv_layout_free(&sc.layout, &f->free[0], &f->free[1], &f->free[2], &f->free[3]);
     tsv_scene_free(&sc);
@@ -249,7 +251,7 @@ static void panels(tsv_frames *f, double t, const ts_sample *s, tsv_scene *sc, d
 }
 
 /* the caption whose window holds t, then the cards */
-static void overlays(tsv_frames *f, double t, tsv_scene *sc)
+static void overlays(tsv_frames *f, double t, double t_card, tsv_scene *sc)
 {
   const double show = f->view.caption_seconds > 0 ? f->view.caption_seconds : 3.0;
   for (int i = f->view.ncaptions - 1; i >= 0; i--)
@@ -258,7 +260,7 @@ static void overlays(tsv_frames *f, double t, tsv_scene *sc)
         tsv_hud_caption(sc, f->view.caption_text[i], 0);
       break;
     }
-  if (f->view.ntitle > 0 && t < f->view.title_until)
+  if (f->view.ntitle > 0 && t_card < f->view.title_until)
     tsv_hud_card(sc, f->view.title_lines, f->view.ntitle);
   else if (f->view.nend > 0 && t >= f->view.end_from)
     tsv_hud_card(sc, f->view.end_lines, f->view.nend);
@@ -293,6 +295,9 @@ static void stop_mark(tsv_frames *f, tsv_scene *sc, double fs)
 
 int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
 {
+  const double t_card = t; /* the cards go by the frame's own time; the scene may hold */
+  if (f->view.hold && t < f->view.hold_until)
+    t = f->view.hold_until;
   ts_sample s;
   ts_trajectory_at(f->traj, t, &s);
   sc->cam = tsv_frames_camera(f, &s);
@@ -306,7 +311,7 @@ int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
   tsv_ground_texts(sc, &f->runway);
   const double fs = tsv_hud_text_px(f->view.height);
   panels(f, t, &s, sc, fs, NULL);
-  overlays(f, t, sc);
+  overlays(f, t, t_card, sc);
   if (f->view.ncompare > 0) {
     const tsv_view *v = &f->view;
     for (int j = 0; j < v->ncompare; j++) {

@@ -43,6 +43,9 @@ typedef struct tsv_view {
   int nend;                   /* end card lines, shown from t >= end_from */
   const char (*end_lines)[TSV_TEXT_BYTES];
   double end_from;            /* [s] simulated time */
+  int hold;                   /* 1: frames before hold_until show the instant hold_until (frames before
+                                 the window, under a title card) */
+  double hold_until;          /* [s] */
   int stop;                   /* 1: the aircraft comes to rest at stop_t: the stop point is marked */
   double stop_t;              /* [s] */
   double stop_distance;       /* [m] along the path from the start (the summary's stop.distance_m) */

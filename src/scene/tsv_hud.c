@@ -90,6 +90,10 @@ static void telemetry(tsv_scene *sc, const tsv_hud_info *in, double fs)
   }
   snprintf(lines[n++], 64, "mass %6.0f kg  CG %4.1f %% MAC", m->mass, 100.0 * m->cg);
   const double lh = 1.3 * fs, pad = 0.6 * fs;
+  /* a frame too small for every line keeps the first ones (time and speeds) */
+  const int room = (int)floor((sc->cam.h - 2 * pad - 2 * pad - 0.3 * fs) / lh) - 1;
+  if (n > room)
+    n = room > 1 ? room : 1;
   char title[TSV_TEXT_BYTES + 16], name[TSV_TEXT_BYTES];
   tsv_text_fit(name, sizeof name, in->scenario, 32); /* UTF-8: cut by characters */
   if (in->speed > 0 && in->speed != 1.0)

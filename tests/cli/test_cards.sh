@@ -33,6 +33,20 @@ done
 for k in 4 5 6; do
   differs "$(f end $k)" "$(f none $k)"; check "end card on frame $k (last second)" $?
 done
+# --start: no card unless asked; asked, it gets frames of its own before the window (1 s at 2 frames/s)
+run win --start 2 --title-card 1 --end-card 0
+run plain --start 2 --title-card 0 --end-card 0
+run nocard --start 2 --end-card 0
+w() { echo "$tmp/$1/lane_change_heavy_fwd/frames/frame_00000$2.png"; }
+[ "$(ls "$tmp/win/lane_change_heavy_fwd/frames" | wc -l)" -eq 5 ]; check "--start 2 --title-card 1: 2 card frames + 3" $?
+[ "$(ls "$tmp/nocard/lane_change_heavy_fwd/frames" | wc -l)" -eq 3 ]; check "--start 2: no card, 3 frames" $?
+for k in 0 1; do
+  differs "$(w win $k)" "$(w plain 0)"; check "--start: card frame $k before the window" $?
+done
+for k in 0 1 2; do
+  same "$(w win $((k + 2)))" "$(w plain $k)"; check "--start: window frame $k without the card" $?
+  same "$(w nocard $k)" "$(w plain $k)"; check "--start without --title-card: frame $k has no card" $?
+done
 "$bin" run "$lc" -o "$tmp/bad" --title-card 61 --quiet 2>/dev/null
 [ $? -eq 2 ]; check "--title-card 61: exit 2" $?
 differs "$(f title 0)" "$tmp/nonexistent.png"; [ $? -ne 0 ]; check "differs does not pass a comparison that failed (exit 2)" $?
