@@ -53,6 +53,10 @@ static void axes_never_below_their_minimum_span(void **st)
   assert_near(c.hi[0] - c.lo[0], 1.16 * span, 1e-9);  /* the span and 8 % on each side */
   assert_near(0.5 * (c.lo[0] + c.hi[0]), r, 1e-9);
   assert_near(c.hi[1] - c.lo[1], 1.16 * 10.0, 1e-9);  /* 10 m/s of data: wider than the minimum */
+  /* a case that ends at 10 s on a 20 s axis: its line stops half way */
+  const ts_trajectory *two[2] = { &tr, &tr };
+  tsv_charts_init(&c, ch, 2, two, 2, NULL, 0.0, 20.0, 0);
+  assert_int_equal(c.case_points[0], (TSV_CHART_POINTS - 1) / 2 + 1);
   ts_trajectory_free(&tr);
 }
 

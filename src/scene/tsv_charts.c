@@ -44,6 +44,11 @@ void tsv_charts_init(tsv_charts *c, const tsv_channel *ch, int n, const ts_traje
   c->ncases = ntr < TSV_CHART_CASES ? ntr : TSV_CHART_CASES;
   for (int j = 0; j < c->ncases; j++)
     c->case_color[j] = colors ? colors[j] : 0xffffffffu;
+  for (int j = 0; j < c->ncases; j++) {
+    const double tend = tr[j]->s[tr[j]->n - 1].s.t;
+    int k = (int)floor((tend - t0) / ((t1 > t0 ? t1 : t0 + 1.0) - t0) * (TSV_CHART_POINTS - 1) + 1e-9) + 1;
+    c->case_points[j] = k < 2 ? 2 : k > TSV_CHART_POINTS ? TSV_CHART_POINTS : k;
+  }
   c->t0 = t0;
   c->t1 = t1 > t0 ? t1 : t0 + 1.0;
   c->npts = TSV_CHART_POINTS;
@@ -127,7 +132,8 @@ void tsv_charts_draw(tsv_scene *sc, const tsv_charts *c, const ts_trajectory *tr
         xs[k] = px0 + (px1 - px0) * k / (c->npts - 1);
         ys[k] = py0 + (c->pt[j][i][k] - lo) / (hi - lo) * (py1 - py0);
       }
-      tsv_polyline(&sc->screen, xs, ys, c->npts, 1.5, c->ncases > 1 ? c->case_color[j] : ts_fields[c->ch[i]].color);
+      tsv_polyline(&sc->screen, xs, ys, c->ncases > 1 ? c->case_points[j] : c->npts, 1.5,
+                   c->ncases > 1 ? c->case_color[j] : ts_fields[c->ch[i]].color);
     }
     /* the "now" cursor and the current value */
     const double u = (t - c->t0) / (c->t1 - c->t0), xc = px0 + (px1 - px0) * fmin(fmax(u, 0.0), 1.0);

@@ -25,6 +25,7 @@ typedef struct tsv_charts {
   int ncases;                             /* trajectories drawn in each chart (compare mode: several) */
   int aviation_units;                     /* speeds in kt instead of m/s */
   tsv_rgba case_color[TSV_CHART_CASES];   /* line colours when ncases > 1 */
+  int case_points[TSV_CHART_CASES];       /* points up to each trajectory's end (a case that ends early) */
   double t0, t1;                          /* [s] time axis */
   double w0, w1;                          /* [s] the rendered window, marked on the axis; w1 <= w0: none */
   double lo[TSV_CHART_MAX], hi[TSV_CHART_MAX];

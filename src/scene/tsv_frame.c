@@ -322,8 +322,9 @@ int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
     for (int j = 0; j < v->ncompare; j++) {
       ts_sample sj;
       ts_trajectory_at(v->compare_traj[j], t, &sj);
+      const int ended = t > v->compare_traj[j]->s[v->compare_traj[j]->n - 1].s.t + 1e-9;
       tsv_aircraft_draw_tinted(&sc->world, v->compare_model[j], v->compare_outline[j], &sj,
-                               (compare_colors[j % TSV_CHART_CASES] & 0xffffff00u) | 0xa0u);
+                               ended ? 0x8a919a90u : (compare_colors[j % TSV_CHART_CASES] & 0xffffff00u) | 0xa0u);
       double b[4];
       tsv_aircraft_box(&sc->cam, v->compare_model[j], v->compare_outline[j], &sj, b);
       tsv_layout_reserve(&sc->layout, TSV_BOX_AIRCRAFT, "aircraft", b[0], b[1], b[2], b[3]);
