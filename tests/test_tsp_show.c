@@ -64,6 +64,7 @@ static void one_scenario(void **st)
   assert_null(strstr(v.ending[1], "m/s"));
   assert_non_null(strstr(v.ending[1], "kt"));
   assert_non_null(strstr(v.ending[4], " ft"));
+  assert_non_null(strstr(v.title[v.view.ntitle - 1], "from 19.4 kt"));  /* 10 m/s */
   show.look.aviation_units = 0;
   show.look.title_card_s = 0;                    /* none */
   tsp_view_of(&v, &show);

@@ -127,6 +127,25 @@ static void captions_show_for_their_window(void **st)
   tsv_scene_free(&sc);
 }
 
+/* the stop point: a labelled bar, the distance in the telemetry panel */
+static void the_stop_point_is_marked(void **st)
+{
+  (void)st;
+  tsv_view v = { 0 };
+  v.title = "stops";
+  v.stop = 1;
+  v.stop_t = 10.0;
+  v.stop_distance = 100.0;
+  tsv_frames f;
+  tsv_frames_init(&f, &m, &o, &tr, &v);
+  tsv_scene sc;
+  tsv_scene_init(&sc);
+  assert_int_equal(tsv_frames_build(&f, 10.0, &sc), 0);
+  assert_true(has_text(&sc, "stop"));
+  assert_true(has_text(&sc, "stop    100 m at 10.0 s"));
+  tsv_scene_free(&sc);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -134,6 +153,7 @@ int main(void)
     cmocka_unit_test(overview_frames_the_whole_path),
     cmocka_unit_test(a_frame_has_every_layer),
     cmocka_unit_test(captions_show_for_their_window),
+    cmocka_unit_test(the_stop_point_is_marked),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -12,7 +12,7 @@ tsp_show tsp_show_one(const tsc_scenario *sc, const ts_trajectory *tr, const ts_
 }
 
 /* The title card: the scenario's set-up. */
-static int title_lines(const tsc_scenario *sc, char (*l)[TSV_TEXT_BYTES])
+static int title_lines(const tsc_scenario *sc, int aviation, char (*l)[TSV_TEXT_BYTES])
 {
   const ts_model *m = &sc->model;
   int n = 0;
@@ -40,7 +40,10 @@ static int title_lines(const tsc_scenario *sc, char (*l)[TSV_TEXT_BYTES])
     strcat(steer, pt);
   }
   snprintf(l[n++], TSV_TEXT_BYTES, "%s", steer);
-  snprintf(l[n++], TSV_TEXT_BYTES, "from %.1f m/s, %g s", m->initial.vx, m->duration);
+  if (aviation)
+    snprintf(l[n++], TSV_TEXT_BYTES, "from %.1f kt, %g s", m->initial.vx / TSV_KT, m->duration);
+  else
+    snprintf(l[n++], TSV_TEXT_BYTES, "from %.1f m/s, %g s", m->initial.vx, m->duration);
   return n;
 }
 
@@ -120,7 +123,7 @@ void tsp_view_of(tsp_view *pv, const tsp_show *show)
       v->ntitle = n;
     }
   } else if (title_s > 0) {
-    v->ntitle = title_lines(sc, pv->title);
+    v->ntitle = title_lines(sc, look->aviation_units, pv->title);
   }
   if (v->ntitle > 0) {
     v->title_lines = (const char (*)[TSV_TEXT_BYTES])pv->title;
