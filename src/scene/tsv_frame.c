@@ -311,9 +311,19 @@ int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
   tsv_ground_texts(sc, &f->runway);
   const double fs = tsv_hud_text_px(f->view.height);
   panels(f, t, &s, sc, fs, NULL);
+  /* the aircraft's boxes first: the cards keep clear of them where the free area allows */
+  const tsv_view *v = &f->view;
+  for (int j = 0; j < (v->ncompare > 0 ? v->ncompare : 1); j++) {
+    ts_sample sj = s;
+    if (v->ncompare > 0)
+      ts_trajectory_at(v->compare_traj[j], t, &sj);
+    double b[4];
+    tsv_aircraft_box(&sc->cam, v->ncompare > 0 ? v->compare_model[j] : f->model,
+                     v->ncompare > 0 ? v->compare_outline[j] : f->outline, &sj, b);
+    tsv_layout_reserve(&sc->layout, TSV_BOX_AIRCRAFT, "aircraft", b[0], b[1], b[2], b[3]);
+  }
   overlays(f, t, t_card, sc);
-  if (f->view.ncompare > 0) {
-    const tsv_view *v = &f->view;
+  if (v->ncompare > 0) {
     for (int j = 0; j < v->ncompare; j++) {
       ts_sample sj;
       ts_trajectory_at(v->compare_traj[j], t, &sj);
@@ -325,15 +335,9 @@ int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
       const int ended = t > v->compare_traj[j]->s[v->compare_traj[j]->n - 1].s.t + 1e-9;
       tsv_aircraft_draw_tinted(&sc->world, v->compare_model[j], v->compare_outline[j], &sj,
                                ended ? 0x8a919a90u : (compare_colors[j % TSV_CHART_CASES] & 0xffffff00u) | 0xa0u);
-      double b[4];
-      tsv_aircraft_box(&sc->cam, v->compare_model[j], v->compare_outline[j], &sj, b);
-      tsv_layout_reserve(&sc->layout, TSV_BOX_AIRCRAFT, "aircraft", b[0], b[1], b[2], b[3]);
     }
     return tsv_scene_failed(sc) ? -1 : 0;
   }
-  double b[4];
-  tsv_aircraft_box(&sc->cam, f->model, f->outline, &s, b);
-  tsv_layout_reserve(&sc->layout, TSV_BOX_AIRCRAFT, "aircraft", b[0], b[1], b[2], b[3]);
   stop_mark(f, sc, fs);
   tsv_trail_draw(&sc->world, f->model, f->traj, &s);
   tsv_aircraft_draw(&sc->world, f->model, f->outline, &s);

@@ -253,7 +253,16 @@ int tsv_hud_card(tsv_scene *sc, const char (*lines)[TSV_TEXT_BYTES], int n)
       w = fx1 - fx0;
     }
     const double h = big + 0.6 * fs + (nl - 1) * lh + 2 * pad;
-    const double x0 = 0.5 * (fx0 + fx1 - w), y1 = 0.5 * (fy0 + fy1 + h);
+    /* centred in the free area, or above or below the aircraft when that keeps it clear */
+    const double x0 = 0.5 * (fx0 + fx1 - w);
+    const double tops[3] = { 0.5 * (fy0 + fy1 + h), fy1, fy0 + h };
+    double y1 = tops[0];
+    for (int k = 0; k < 3; k++)
+      if (tops[k] - h >= fy0 - 1e-9 && tops[k] <= fy1 + 1e-9 &&
+          tsv_layout_hit(lay(sc), x0, tops[k] - h, x0 + w, tops[k], TSV_BOX_AIRCRAFT) < 0) {
+        y1 = tops[k];
+        break;
+      }
     if (w < 8 * fs || !tsv_layout_reserve(lay(sc), TSV_BOX_CARD, "card", x0, y1 - h, x0 + w, y1))
       continue;
     tsv_rect(&sc->screen, x0, y1 - h, x0 + w, y1, 0x0d1117d8u);

@@ -32,6 +32,7 @@ void tsv_hud_draw(tsv_scene *sc, const tsv_hud_info *info);
 void tsv_hud_compass(tsv_scene *sc, double grid, int aviation_units);
 
 /* A card in the free area of the layout (between the panels): lines[0] large, the rest below it;
+ * centred, or at the top or bottom of the free area when that keeps it off the aircraft's box;
  * smaller text, then fewer lines, when it does not fit. Returns 1 when drawn. */
 int tsv_hud_card(tsv_scene *sc, const char (*lines)[TSV_TEXT_BYTES], int n);
 
