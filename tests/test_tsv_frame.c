@@ -42,8 +42,11 @@ static void follow_centres_on_the_cg(void **st)
   ts_sample s;
   ts_trajectory_at(&tr, 7.5, &s);
   tsv_camera c = tsv_frames_camera(&f, &s);
-  assert_near(c.cx, s.s.x, 1e-12);
-  assert_near(c.cy, s.s.y, 1e-12);
+  double px, py; /* the CG at the centre of the free area, left of the north arrow and scale bar */
+  tsv_camera_to_px(&c, s.s.x, s.s.y, &px, &py);
+  assert_near(px, 0.5 * (f.free[0] + f.free[2]), 1e-6);
+  assert_near(py, 0.5 * (f.free[1] + f.free[3]), 1e-6);
+  assert_true(f.free[0] > 0 && f.free[2] < c.w && f.free[2] > f.free[0] + 0.3 * c.w);
   assert_near(c.up, s.s.psi, 1e-12);        /* heading up */
   assert_near(c.mpp * c.w, 120.0, 1e-9);    /* metres across the frame */
   v.camera = TS_CAMERA_FOLLOW_NORTH;
@@ -124,6 +127,25 @@ static void captions_show_for_their_window(void **st)
   tsv_scene_free(&sc);
 }
 
+/* the stop point: a labelled bar, the distance in the telemetry panel */
+static void the_stop_point_is_marked(void **st)
+{
+  (void)st;
+  tsv_view v = { 0 };
+  v.title = "stops";
+  v.stop = 1;
+  v.stop_t = 10.0;
+  v.stop_distance = 100.0;
+  tsv_frames f;
+  tsv_frames_init(&f, &m, &o, &tr, &v);
+  tsv_scene sc;
+  tsv_scene_init(&sc);
+  assert_int_equal(tsv_frames_build(&f, 10.0, &sc), 0);
+  assert_true(has_text(&sc, "stop"));
+  assert_true(has_text(&sc, "stop    100 m at 10.0 s"));
+  tsv_scene_free(&sc);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -131,6 +153,7 @@ int main(void)
     cmocka_unit_test(overview_frames_the_whole_path),
     cmocka_unit_test(a_frame_has_every_layer),
     cmocka_unit_test(captions_show_for_their_window),
+    cmocka_unit_test(the_stop_point_is_marked),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

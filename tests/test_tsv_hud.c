@@ -25,15 +25,15 @@ static void hud_shows_values_with_units(void **st)
   tsv_scene_init(&sc);
   sc.cam = (tsv_camera){ 0, 0, 0, 0.1, 1280, 720 };
   s.throttle_left = s.throttle_right = 0.182;
-  tsv_hud_info in = { "lane_change", &m, &s, { 0.5, 10e3 }, 10.0, 0.5, 0 };
+  tsv_hud_info in = { "lane_change", &m, &s, { 0.5, 10e3 }, 10.0, 0.5, 0, 0, 0, 0, 0 };
   tsv_hud_draw(&sc, &in);
   const char *want[] = { "lane_change  0.5x", "12.50 s", "12.12 m/s", "-0.249 m/s", "9.66 deg/s", "28.4 deg",
                          "10.0 deg", "17.1 kN 18.2 %", "62400 kg", "21.0 % MAC", "travel in 0.5 s",
-                         "10 kN per m", "20 m", "grid 10 m", "N" };
+                         "10 kN per m", "10 m", "grid 10 m", "runway dry  RWYCC 6", "N" };
   for (size_t i = 0; i < sizeof want / sizeof want[0]; i++)
     if (!has_text(&sc, want[i]))
       fail_msg("no HUD text '%s'", want[i]);
-  /* aviation units: kt and ft, labelled; 12.12 m/s = 23.56 kt; a fifth of the 128 m view is 84 ft, whose
+  /* aviation units: kt and ft, labelled; 12.12 m/s = 23.56 kt; 0.14 of the 128 m view is 58.8 ft, whose
    * 1-2-5 floor is 50 ft */
   tsv_scene_clear_frame(&sc);
   in.aviation_units = 1;
@@ -44,6 +44,34 @@ static void hud_shows_values_with_units(void **st)
     if (!has_text(&sc, aviation[i]))
       fail_msg("no aviation HUD text '%s'", aviation[i]);
   assert_false(has_text(&sc, "m/s"));
+  /* brakes: per main gear, force and slip; the autobrake and reverse; the friction use of each gear */
+  tsv_scene_clear_frame(&sc);
+  in.aviation_units = 0;
+  in.brakes = 1;
+  s.brake[TS_GEAR_LEFT] = 98700;
+  s.brake[TS_GEAR_RIGHT] = 50000;
+  s.slip[TS_GEAR_LEFT] = 0.13;
+  s.use[TS_GEAR_LEFT] = 0.89;
+  s.thrust_reverse = 48900;
+  s.autobrake = 1;
+  m.ctl.autobrake = TS_AUTOBRAKE_MAX;
+  in.stop = 1;
+  in.stop_t = 48.08;
+  in.stop_distance = 1653.4;
+  tsv_hud_draw(&sc, &in);
+  const char *brakes[] = { "stop   1653 m at 48.1 s",        "brake L   98.7 kN slip 0.13", "brake R   50.0 kN",
+                           "autobrake MAX  on  rev 48.9 kN", "friction use n 0.00 l 0.89",  "brake force, aft" };
+  for (size_t i = 0; i < sizeof brakes / sizeof brakes[0]; i++)
+    if (!has_text(&sc, brakes[i]))
+      fail_msg("no brake HUD text '%s'", brakes[i]);
+  /* the runway condition: RWYCC of the condition (ICAO RCAM), or the set friction */
+  char buf[64];
+  m.env.runway = TS_RWY_WET;
+  assert_string_equal(tsv_hud_runway_text(buf, sizeof buf, &m), "runway wet  RWYCC 5");
+  m.env.runway = TS_RWY_ICE;
+  assert_string_equal(tsv_hud_runway_text(buf, sizeof buf, &m), "runway ice  RWYCC 1");
+  m.env.friction = 0.3;
+  assert_string_equal(tsv_hud_runway_text(buf, sizeof buf, &m), "runway ice  mu 0.30 (set)");
   assert_near(tsv_hud_text_px(720), 17.0, 0.0);
   assert_near(tsv_hud_text_px(180), 7.0, 0.0);
   tsv_scene_free(&sc);
