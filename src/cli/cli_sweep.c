@@ -111,7 +111,7 @@ static long pick_index(const char *text, long ncases)
 
 static void list_cases(const tsc_plan *p)
 {
-  printf("# %s: %ld cases (%ld grid points x %ld runs), seed %llu\ncase", p->name, p->ncases, p->ngrid, p->runs,
+  printf("# %s: %ld cases (%ld grid points x %ld run%s), seed %llu\ncase", p->name, p->ncases, p->ngrid, p->runs, p->runs == 1 ? "" : "s",
          (unsigned long long)p->seed);
   for (int i = 0; i < p->naxes; i++)
     printf(",%s", p->axes[i].column);

@@ -145,6 +145,6 @@ PARALLEL_SEQ=0 "$bin" sweep "$tmp/p.ini" --index env -o "$tmp/i" 2>/dev/null; [ 
 "$bin" sweep merge 2>/dev/null; [ $? -eq 2 ]; check "merge without a folder: exit 2" $?
 "$bin" sweep merge "$tmp/nothere" 2>/dev/null; [ $? -eq 1 ]; check "merge of no sweep: exit 1" $?
 # the shipped plan: valid, 5 masses x 6 CGs
-"$bin" sweep "$src/sweeps/crosswind_envelope.ini" --list >"$tmp/cw" && head -1 "$tmp/cw" | grep -q "30 cases (30 grid points x 1 runs)"
+"$bin" sweep "$src/sweeps/crosswind_envelope.ini" --list >"$tmp/cw" && head -1 "$tmp/cw" | grep -q "30 cases (30 grid points x 1 run)"
 check "sweeps/crosswind_envelope.ini: 30 cases" $?
 finish
