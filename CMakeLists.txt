@@ -105,6 +105,7 @@ add_library(tsv_scene STATIC
   src/scene/tsv_hud.c
   src/scene/tsv_charts.c
   src/scene/tsv_plot.c
+  src/scene/tsv_heatmap.c
   src/scene/tsv_frame.c)
 target_include_directories(tsv_scene PUBLIC src/scene)
 target_link_libraries(tsv_scene PUBLIC ts_core)
@@ -165,7 +166,8 @@ add_library(tsp_pipeline STATIC
   src/pipeline/tsp_run.c
   src/pipeline/tsp_plot.c
   src/pipeline/tsp_sweep.c
-  src/pipeline/tsp_sweep_merge.c)
+  src/pipeline/tsp_sweep_merge.c
+  src/pipeline/tsp_sweep_plot.c)
 target_include_directories(tsp_pipeline PUBLIC src/pipeline)
 target_link_libraries(tsp_pipeline PUBLIC ts_core tsc_scenario tsv_scene tsr_render tso_output)
 taxisim_target_defaults(tsp_pipeline)

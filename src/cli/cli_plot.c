@@ -4,9 +4,10 @@
 
 #include "cli.h"
 #include "tsp_plot.h"
+#include "tsp_sweep_plot.h"
 
 typedef struct plot_values {
-  const char *out, *assets;
+  const char *out, *assets, *sweep, *x, *y, *metric;
   double width, height;
   int backend;
 } plot_values;
@@ -18,18 +19,55 @@ static const cli_option options[] = {
   { "--height", 0, CLI_WHOLE, "H", V(height), 160, 7680, NULL, "the figure height in pixels", "figure height in pixels, 160-7680 (default 1000)" },
   { "--backend", 0, CLI_CHOICE, "NAME", V(backend), 0, 0, tsr_backend_names, "backend", "osmesa or egl (default osmesa, or $TAXISIM_GL_BACKEND)" },
   { "--assets", 0, CLI_TEXT, "DIR", V(assets), 0, 0, NULL, NULL, "look for aircraft files in DIR/aircraft/ first" },
+  { "--sweep", 0, CLI_TEXT, "CSV", V(sweep), 0, 0, NULL, NULL, "instead of scenarios: a sweep's results.csv (taxisim sweep merge)" },
+  { "--x", 0, CLI_TEXT, "KEY", V(x), 0, 0, NULL, NULL, "with --sweep: the varied value across (aircraft.mass or aircraft.mass_kg)" },
+  { "--y", 0, CLI_TEXT, "KEY", V(y), 0, 0, NULL, NULL, "with --sweep: a second varied value: a heat map of the median" },
+  { "--metric", 0, CLI_TEXT, "NAME", V(metric), 0, 0, NULL, NULL, "with --sweep: the metric column shown (its min, median and max)" },
 };
 #undef V
 
 const cli_command cli_plot_command = {
-  "plot", "SCENARIO...", 1, TSV_PLOT_SERIES,
+  "plot", "SCENARIO... | --sweep CSV --x KEY [--y KEY] --metric NAME", 0, TSV_PLOT_SERIES,
   "Simulates each scenario (up to 6) and writes figures like the paper's, one line per case:\n"
   "  DIR/vx.png (Fig. 2), vy.png (Fig. 3), r.png (Fig. 4), psi.png (Fig. 5), xy.png (Fig. 6),\n"
   "  delta.png, alpha_n.png, alpha_l.png, alpha_r.png (slip angle per gear)\n"
-  "with axis titles and units, ticks, grid and a legend.",
+  "with axis titles and units, ticks, grid and a legend. With --sweep: DIR/sweep_METRIC_X.png, the\n"
+  "metric's min, median and max over the cases at each value of X (the probability, for a 0/1\n"
+  "flag), or DIR/sweep_METRIC_X_Y.png, a heat map of its median over X and Y.",
   options, (int)(sizeof options / sizeof options[0]),
   "Exit status: 0 ok, 1 runtime failure, 2 bad usage or input."
 };
+
+static void file_part(char *out, size_t cap, const char *key)
+{
+  snprintf(out, cap, "%s", key);
+  for (char *c = out; *c; c++)
+    if (!((*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9') || *c == '_' || *c == '-'))
+      *c = '.';
+}
+
+static int plot_sweep(const plot_values *v, int w, int h, tsr_backend backend)
+{
+  char err[4600], m[160], x[160], y[160], png[4600];
+  tsp_table t;
+  if (tsp_table_load(v->sweep, &t, err, sizeof err) != 0) {
+    fprintf(stderr, "taxisim plot: %s\n", err);
+    return CLI_USAGE;
+  }
+  file_part(m, sizeof m, v->metric);
+  file_part(x, sizeof x, v->x);
+  file_part(y, sizeof y, v->y ? v->y : "");
+  snprintf(png, sizeof png, "%s/sweep_%s_%s%s%s.png", v->out, m, x, v->y ? "_" : "", y);
+  const tsp_sweep_plot_options o = { v->x, v->y, v->metric, v->out, png, w, h, backend };
+  const int rc = tsp_sweep_plot(&t, &o, err, sizeof err);
+  tsp_table_free(&t);
+  if (rc != 0) {
+    fprintf(stderr, "taxisim plot: %s\n", err);
+    return rc == -2 ? CLI_USAGE : CLI_RUNTIME;
+  }
+  printf("plot: %s\n", png);
+  return CLI_OK;
+}
 
 int cli_plot(int argc, char **argv)
 {
@@ -45,6 +83,11 @@ int cli_plot(int argc, char **argv)
   }
   if (cli_check_folder("plot", "--assets", v.assets) != 0)
     return CLI_USAGE;
+  if (v.sweep ? n > 0 || !v.x || !v.metric : n == 0 || v.x || v.y || v.metric) {
+    fprintf(stderr, "taxisim plot: %s\n", v.sweep ? (n > 0 ? "--sweep takes no scenarios" : "--sweep needs --x KEY and --metric NAME")
+                                                   : n == 0 ? "give scenarios, or --sweep CSV" : "--x, --y and --metric go with --sweep");
+    return CLI_USAGE;
+  }
   const char *out = v.out, *assets = v.assets;
   const int w = isnan(v.width) ? 1600 : (int)v.width, h = isnan(v.height) ? 1000 : (int)v.height;
   char err[4600];
@@ -53,6 +96,8 @@ int cli_plot(int argc, char **argv)
     fprintf(stderr, "taxisim plot: %s\n", err);
     return CLI_USAGE;
   }
+  if (v.sweep)
+    return plot_sweep(&v, w, h, backend);
   static tsc_scenario sc[TSV_PLOT_SERIES];
   for (int i = 0; i < n; i++) {
     tsc_error e;

@@ -144,6 +144,16 @@ PARALLEL_SEQ=0 "$bin" sweep "$tmp/p.ini" --index env -o "$tmp/i" 2>/dev/null; [ 
 "$bin" sweep "$tmp/p.ini" -j 0 2>/dev/null; [ $? -eq 2 ]; check "-j 0: exit 2" $?
 "$bin" sweep merge 2>/dev/null; [ $? -eq 2 ]; check "merge without a folder: exit 2" $?
 "$bin" sweep merge "$tmp/nothere" 2>/dev/null; [ $? -eq 1 ]; check "merge of no sweep: exit 1" $?
+# figures of the results: spread over one value, heat map over two, bad keys refused
+"$bin" plot --sweep "$r" --x aircraft.mass --metric peaks.abs_yaw_rate_degps -o "$tmp/fig" --width 640 --height 400 >/dev/null \
+  && pngcheck -q "$tmp/fig/sweep_peaks.abs_yaw_rate_degps_aircraft.mass.png" >/dev/null; check "plot --sweep: line plot" $?
+"$bin" plot --sweep "$r" --x aircraft.mass --y aircraft.cg --metric final.y_m -o "$tmp/fig" >/dev/null \
+  && pngcheck -q "$tmp/fig/sweep_final.y_m_aircraft.mass_aircraft.cg.png" >/dev/null; check "plot --sweep: heat map" $?
+"$bin" plot --sweep "$r" --x aircraft.mas --metric final.y_m -o "$tmp/fig2" 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "no such column" "$tmp/err" && [ ! -e "$tmp/fig2" ]
+check "plot --sweep: unknown column, exit 2" $?
+"$bin" plot --sweep "$r" --metric final.y_m -o "$tmp/fig2" 2>/dev/null; [ $? -eq 2 ]; check "plot --sweep without --x: exit 2" $?
+"$bin" plot "$base" --x a -o "$tmp/fig2" 2>/dev/null; [ $? -eq 2 ] && [ ! -e "$tmp/fig2" ]; check "plot --x without --sweep: exit 2" $?
+
 # the shipped plan: valid, 5 masses x 6 CGs
 "$bin" sweep "$src/sweeps/crosswind_envelope.ini" --list >"$tmp/cw" && head -1 "$tmp/cw" | grep -q "30 cases (30 grid points x 1 run)"
 check "sweeps/crosswind_envelope.ini: 30 cases" $?
