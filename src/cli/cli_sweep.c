@@ -6,10 +6,12 @@
 
 #include "cli.h"
 #include "ts_alloc.h"
+#include "tso_video.h"
+#include "tsp_run.h"
 #include "tsp_sweep.h"
 
 typedef struct sweep_values {
-  const char *out, *index, *assets;
+  const char *out, *index, *assets, *render, *metric;
   double jobs;
   int list, force, quiet;
 } sweep_values;
@@ -23,6 +25,9 @@ static const cli_option options[] = {
     "run case K only (0-based); env: K from $SLURM_ARRAY_TASK_ID, else\n$JOB_COMPLETION_INDEX (Kubernetes), else $PARALLEL_SEQ - 1 (GNU parallel)" },
   { "--force", 0, CLI_FLAG, NULL, V(force), 0, 0, NULL, NULL, "run cases that have a result already (default: skip them)" },
   { "--assets", 0, CLI_TEXT, "DIR", V(assets), 0, 0, NULL, NULL, "look for aircraft files in DIR/aircraft/ first" },
+  { "--render", 0, CLI_TEXT, "K|worst", V(render), 0, 0, NULL, NULL,
+    "render case K, or the worst finished case (the largest --metric), as `run`\ndoes: DIR/NAME/render/case_K/ (frames, video); runs no other case" },
+  { "--metric", 0, CLI_TEXT, "NAME", V(metric), 0, 0, NULL, NULL, "with --render worst: the metric (default the plan's first)" },
   { "--quiet", 'q', CLI_FLAG, NULL, V(quiet), 0, 0, NULL, NULL, "no report line" },
 };
 #undef V
@@ -73,7 +78,7 @@ static int merge(int argc, char **argv)
 }
 
 /* --index K or env: the case number, or -1 after a message */
-static long pick_index(const char *text, long ncases)
+static long pick_index(const char *option, const char *text, long ncases)
 {
   const char *from = NULL;
   char buf[64];
@@ -89,8 +94,8 @@ static long pick_index(const char *text, long ncases)
       }
     }
     if (!from) {
-      fprintf(stderr, "taxisim sweep: --index env: none of SLURM_ARRAY_TASK_ID, JOB_COMPLETION_INDEX, PARALLEL_SEQ "
-                      "is set\n");
+      fprintf(stderr, "taxisim sweep: %s env: none of SLURM_ARRAY_TASK_ID, JOB_COMPLETION_INDEX, PARALLEL_SEQ "
+                      "is set\n", option);
       return -1;
     }
     text = buf;
@@ -99,7 +104,7 @@ static long pick_index(const char *text, long ncases)
   errno = 0;
   const long k = strtol(text, &end, 10) - offset;
   if (!text[0] || strspn(text, "0123456789") != strlen(text) || errno == ERANGE || k < 0 || k >= ncases) {
-    fprintf(stderr, "taxisim sweep: --index %s%s%s: not a case of this plan; cases are 0 to %ld%s\n", text,
+    fprintf(stderr, "taxisim sweep: %s %s%s%s: not a case of this plan; cases are 0 to %ld%s\n", option, text,
             from ? " from " : "", from ? from : "", ncases - 1,
             from && offset ? " ($PARALLEL_SEQ counts from 1)" : "");
     return -1;
@@ -107,6 +112,57 @@ static long pick_index(const char *text, long ncases)
   if (from)
     fprintf(stderr, "taxisim sweep: case %ld from %s=%s\n", k, from, text);
   return k;
+}
+
+/* --render K|worst: case K simulated and rendered to DIR/NAME/render/case_K as `run` does */
+static int render_case(tsp_sweep *s, const sweep_values *v)
+{
+  char err[4600];
+  long k = -1;
+  if (strcmp(v->render, "worst") == 0) {
+    const char *metric = v->metric ? v->metric : s->plan.metrics[0];
+    double value = 0;
+    if (tsp_sweep_worst(s->dir, metric, &k, &value, err, sizeof err) != 0) {
+      fprintf(stderr, "taxisim sweep: --render worst: %s\n", err);
+      return CLI_RUNTIME;
+    }
+    char num[40];
+    tsc_format_number(value, num, sizeof num);
+    fprintf(stderr, "taxisim sweep: the worst case by %s is %ld (%s)\n", metric, k, num);
+  } else if ((k = pick_index("--render", v->render, s->plan.ncases)) < 0) {
+    return CLI_USAGE;
+  }
+  tsc_scenario *sc = ts_malloc(sizeof *sc);
+  if (!sc) {
+    fprintf(stderr, "taxisim: out of memory\n");
+    return CLI_RUNTIME;
+  }
+  int rc = CLI_OK;
+  tsp_run_options o = tsp_run_defaults();
+  char dir[4300];
+  snprintf(dir, sizeof dir, "%s/render", s->dir);
+  o.out_dir = dir;
+  tsr_backend backend;
+  static char ffmpeg[4096];
+  if (tsp_sweep_scenario(s, k, v->assets, sc, err, sizeof err) != 0) {
+    fprintf(stderr, "taxisim sweep: case %ld: %s\n", k, err);
+    rc = CLI_RUNTIME;
+  } else if (tsr_backend_default(&backend, err, sizeof err) != 0 || tso_video_find_ffmpeg(ffmpeg, sizeof ffmpeg, err, sizeof err) != 0) {
+    fprintf(stderr, "taxisim sweep: %s\n", err);
+    rc = CLI_RUNTIME;
+  } else {
+    o.ffmpeg = ffmpeg;
+    o.render = (tsp_render_options){ .backend = backend, .interrupted = interrupted };
+    const int r = tsp_run_one(sc, &o, err, sizeof err);
+    if (r != 0) {
+      fprintf(stderr, "taxisim sweep: case %ld: %s\n", k, err);
+      rc = r == -2 ? 128 + cli_interrupted() : CLI_RUNTIME;
+    } else if (!v->quiet) {
+      fprintf(stderr, "taxisim sweep: case %ld rendered to %s/case_%ld/\n", k, dir, k);
+    }
+  }
+  ts_free(sc);
+  return rc;
 }
 
 static void list_cases(const tsc_plan *p)
@@ -140,6 +196,14 @@ int cli_sweep(int argc, char **argv)
     fprintf(stderr, "taxisim sweep: one plan at a time ('%s' is extra)\n", ops[1]);
     return CLI_USAGE;
   }
+  if (v.render && (v.list || v.index || v.force || v.jobs != 1)) {
+    fprintf(stderr, "taxisim sweep: --render renders one case; it does not go with --list, --index, --force or -j\n");
+    return CLI_USAGE;
+  }
+  if (v.metric && !(v.render && strcmp(v.render, "worst") == 0)) {
+    fprintf(stderr, "taxisim sweep: --metric goes with --render worst\n");
+    return CLI_USAGE;
+  }
   if (v.list && (v.index || v.force)) {
     fprintf(stderr, "taxisim sweep: --list runs nothing; it does not go with %s\n", v.index ? "--index" : "--force");
     return CLI_USAGE;
@@ -166,10 +230,14 @@ int cli_sweep(int argc, char **argv)
     list_cases(&s->plan);
     goto done;
   }
+  if (v.render) {
+    rc = render_case(s, &v);
+    goto done;
+  }
   first = 0;
   last = s->plan.ncases - 1;
   if (v.index) {
-    if ((first = last = pick_index(v.index, s->plan.ncases)) < 0) {
+    if ((first = last = pick_index("--index", v.index, s->plan.ncases)) < 0) {
       rc = CLI_USAGE;
       goto done;
     }

@@ -236,6 +236,24 @@ char *tsp_sweep_case_json(const tsp_sweep *s, long k, const char *assets, int (*
   return out;
 }
 
+int tsp_sweep_scenario(const tsp_sweep *s, long k, const char *assets, tsc_scenario *sc, char *err, size_t cap)
+{
+  char values[TSC_PLAN_MAX_AXES][TSC_PLAN_VALUE];
+  tsc_override ov[TSC_PLAN_MAX_AXES];
+  if (tsc_plan_case(&s->plan, k, values) != 0) {
+    snprintf(err, cap, "case %ld: not a case of this plan; cases are 0 to %ld", k, s->plan.ncases - 1);
+    return -1;
+  }
+  tsc_plan_overrides(&s->plan, values, ov);
+  tsc_error e;
+  if (tsc_scenario_parse_with(s->plan.base, s->base_text, s->base_len, assets, ov, s->plan.naxes, sc, &e) != 0) {
+    snprintf(err, cap, "%s", e.msg);
+    return -1;
+  }
+  snprintf(sc->name, sizeof sc->name, "case_%ld", k);
+  return 0;
+}
+
 typedef struct pool {
   tsp_sweep *s;
   const tsp_sweep_options *o;

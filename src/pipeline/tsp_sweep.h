@@ -17,6 +17,7 @@
 #include <stddef.h>
 
 #include "tsc_plan.h"
+#include "tsc_scenario.h"
 
 typedef struct tsp_sweep_options {
   const char *out_dir;        /* NULL: "out" */
@@ -59,6 +60,15 @@ int tsp_sweep_run(tsp_sweep *s, long first, long last, const tsp_sweep_options *
  * when out of memory. *failed is set when the case failed; -2 in *failed when interrupted. */
 char *tsp_sweep_case_json(const tsp_sweep *s, long k, const char *assets, int (*interrupted)(void *user), void *user,
                           int *failed);
+
+/* Case k's scenario (the base with the case's values), named "case_K", for rendering it as
+ * `taxisim run` does. Returns 0, or -1 with the reader's message. */
+int tsp_sweep_scenario(const tsp_sweep *s, long k, const char *assets, tsc_scenario *sc, char *err, size_t cap);
+
+/* Among the cases of dir (DIR/NAME) that ran without an error, the one whose metric (a dotted
+ * path into summary.json, a number) is largest; the lowest index on a tie. Returns 0 with *k and
+ * *value, or -1 with the reason (no case has it). */
+int tsp_sweep_worst(const char *dir, const char *metric, long *k, double *value, char *err, size_t cap);
 
 /* DIR/NAME/results.csv from sweep.json and every cases/K/summary.json there:
  *   case,<value columns>,<metrics>,error

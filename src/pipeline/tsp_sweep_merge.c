@@ -107,6 +107,38 @@ static void note_missing(char *out, size_t cap, long *run_start, long k, int flu
   }
 }
 
+int tsp_sweep_worst(const char *dir, const char *metric, long *k, double *value, char *err, size_t cap)
+{
+  char path[4400];
+  int missing = 0;
+  snprintf(path, sizeof path, "%s/sweep.json", dir);
+  cJSON *man = read_json(path, &missing);
+  const cJSON *ncases = at_path(man, "cases");
+  if (!cJSON_IsNumber(ncases)) {
+    snprintf(err, cap, "%s: %s", path, missing ? "no such file: run the sweep first" : "not a sweep's manifest");
+    cJSON_Delete(man);
+    return -1;
+  }
+  const long n = (long)ncases->valuedouble;
+  cJSON_Delete(man);
+  *k = -1;
+  for (long i = 0; i < n; i++) {
+    snprintf(path, sizeof path, "%s/cases/%ld/summary.json", dir, i);
+    cJSON *c = read_json(path, &missing);
+    const cJSON *v = at_path(c, metric);
+    if (c && !at_path(c, "sweep.error") && cJSON_IsNumber(v) && (*k < 0 || v->valuedouble > *value)) {
+      *k = i;
+      *value = v->valuedouble;
+    }
+    cJSON_Delete(c);
+  }
+  if (*k < 0) {
+    snprintf(err, cap, "%s: no case that ran has a number at %s", dir, metric);
+    return -1;
+  }
+  return 0;
+}
+
 int tsp_sweep_merge(const char *dir, long *rows, char *err, size_t cap)
 {
   char path[4400];

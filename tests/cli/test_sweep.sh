@@ -154,6 +154,29 @@ check "plot --sweep: unknown column, exit 2" $?
 "$bin" plot --sweep "$r" --metric final.y_m -o "$tmp/fig2" 2>/dev/null; [ $? -eq 2 ]; check "plot --sweep without --x: exit 2" $?
 "$bin" plot "$base" --x a -o "$tmp/fig2" 2>/dev/null; [ $? -eq 2 ] && [ ! -e "$tmp/fig2" ]; check "plot --x without --sweep: exit 2" $?
 
+# --render: the worst case by a metric, rendered as run does (small frames, 2 fps)
+cat >"$tmp/r.ini" <<EOT
+[sweep]
+name = rend
+base = $base
+metrics = final.y_m
+[vary]
+scenario.duration = 20
+render.width = 160
+render.height = 96
+render.fps = 2
+aircraft.mass = 50000, 70000, 60000
+EOT
+"$bin" sweep "$tmp/r.ini" -o "$tmp/rd" -q -j 2 && "$bin" sweep merge "$tmp/rd/rend"; check "render plan: run and merge" $?
+worst=$(awk -F, 'NR > 1 && (w == "" || $7 > best) { best = $7; w = $1 } END { print w }' "$tmp/rd/rend/results.csv")
+"$bin" sweep "$tmp/r.ini" -o "$tmp/rd" --render worst --metric final.y_m 2>"$tmp/err"; check "--render worst: exit 0" $?
+grep -q "the worst case by final.y_m is $worst " "$tmp/err"; check "--render worst: the case with the largest metric ($worst)" $?
+ls "$tmp/rd/rend/render/case_$worst/frames/"*.png >/dev/null 2>&1 && [ -s "$tmp/rd/rend/render/case_$worst/case_$worst.mp4" ]
+check "--render worst: frames and video in DIR/NAME/render/case_K/" $?
+"$bin" sweep "$tmp/r.ini" -o "$tmp/rd" --render 3 2>"$tmp/err"; [ $? -eq 2 ] && grep -q -- "--render 3: not a case" "$tmp/err"; check "--render 3 of 3: exit 2" $?
+"$bin" sweep "$tmp/r.ini" -o "$tmp/rd" --render worst --metric nothere.x 2>/dev/null; [ $? -eq 1 ]; check "--render worst by an absent metric: exit 1" $?
+"$bin" sweep "$tmp/r.ini" --render 1 -j 2 2>/dev/null; [ $? -eq 2 ]; check "--render with -j: exit 2" $?
+
 # the shipped plan: valid, 5 masses x 6 CGs
 "$bin" sweep "$src/sweeps/crosswind_envelope.ini" --list >"$tmp/cw" && head -1 "$tmp/cw" | grep -q "30 cases (30 grid points x 1 run)"
 check "sweeps/crosswind_envelope.ini: 30 cases" $?
