@@ -190,6 +190,40 @@ static void overrides_validated_like_the_file(void **st)
   free(text);
 }
 
+/* shift: s'(t) = s(t - d), so the points move by d and a point moved before 0 gives way to s(-d)
+ * at 0; scale multiplies the values */
+static void schedules_shift_and_scale(void **st)
+{
+  (void)st;
+  tsc_error err;
+  assert_int_equal(load("[sweep]\nname = s\nbase = base.ini\n[vary]\ncontrols.steering = shift -3, -2, 1\n"
+                        "controls.thrust = scale 2\n", &err), 0);
+  assert_string_equal(plan.axes[0].column, "controls.steering_shift_s");
+  assert_string_equal(plan.axes[1].column, "controls.thrust_scale");
+  assert_int_equal(plan.ncases, 3);
+  const char *base = "0:0, 2:0, 4:10, 9:10";
+  char out[256], why[256];
+  assert_int_equal(tsc_plan_apply(&plan.axes[0], base, "1", out, sizeof out, why, sizeof why), 0);
+  assert_string_equal(out, "1:0, 3:0, 5:10, 10:10");
+  /* s(3) = 5 halfway up the 2-4 s ramp */
+  assert_int_equal(tsc_plan_apply(&plan.axes[0], base, "-3", out, sizeof out, why, sizeof why), 0);
+  assert_string_equal(out, "0:5, 1:10, 6:10");
+  assert_int_equal(tsc_plan_apply(&plan.axes[0], base, "-2", out, sizeof out, why, sizeof why), 0);
+  assert_string_equal(out, "0:0, 2:10, 7:10");
+  assert_int_equal(tsc_plan_apply(&plan.axes[0], base, "-20", out, sizeof out, why, sizeof why), 0);
+  assert_string_equal(out, "0:10");
+  assert_int_equal(tsc_plan_apply(&plan.axes[1], base, "0.5", out, sizeof out, why, sizeof why), 0);
+  assert_string_equal(out, "0:0, 2:0, 4:5, 9:5");
+  assert_int_equal(tsc_plan_apply(&plan.axes[1], "18.25", "2", out, sizeof out, why, sizeof why), 0);
+  assert_string_equal(out, "0:36.5");
+  assert_int_equal(tsc_plan_apply(&plan.axes[1], "clean", "2", out, sizeof out, why, sizeof why), -1);
+  assert_int_equal(tsc_plan_apply(&plan.axes[1], NULL, "2", out, sizeof out, why, sizeof why), -1);
+  assert_non_null(strstr(why, "scale needs a schedule or a number in the base scenario (it has none)"));
+  assert_int_equal(tsc_plan_apply(&plan.axes[0], base, "1", out, 12, why, sizeof why), -1);   /* too long */
+  rejects("[sweep]\nname = s\nbase = base.ini\n[vary]\ncontrols.steering = shift left, 1\n",
+          "plan.ini:5: [vary] controls.steering = shift left, 1: a shift takes numbers (value 1 is not one)");
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -198,6 +232,7 @@ int main(void)
     cmocka_unit_test(draws_from_seed_and_case),
     cmocka_unit_test(bad_plans_name_the_line),
     cmocka_unit_test(overrides_validated_like_the_file),
+    cmocka_unit_test(schedules_shift_and_scale),
   };
   const int rc = cmocka_run_group_tests(tests, NULL, NULL);
   tsc_plan_free(&plan);

@@ -67,6 +67,31 @@ static int check_one(const tsp_sweep *s, const char *assets, const tsc_override 
   return rc;
 }
 
+#define TEXT_CAP (TSC_INI_MAX_VALUE + 1)
+
+/* The override of axis i with case value v, its text in buf (TEXT_CAP bytes). */
+static int override_of(const tsp_sweep *s, int i, const char *v, char *buf, tsc_override *ov, char *err, size_t cap)
+{
+  const tsc_axis *a = &s->plan.axes[i];
+  char why[300];
+  if (tsc_plan_apply(a, s->base_value[i], v, buf, TEXT_CAP, why, sizeof why) != 0) {
+    snprintf(err, cap, "%s:%d: [vary] %s.%s: %s", s->plan.path, a->line, a->section, a->key, why);
+    return -1;
+  }
+  *ov = (tsc_override){ a->section, a->key, buf, s->plan.path, a->line };
+  return 0;
+}
+
+/* The overrides of case k; texts in buf (naxes x TEXT_CAP bytes). */
+static int case_overrides(const tsp_sweep *s, char values[][TSC_PLAN_VALUE], char *buf, tsc_override *ov, char *err,
+                          size_t cap)
+{
+  for (int i = 0; i < s->plan.naxes; i++)
+    if (override_of(s, i, values[i], buf + (size_t)i * TEXT_CAP, &ov[i], err, cap) != 0)
+      return -1;
+  return 0;
+}
+
 int tsp_sweep_open(tsp_sweep *s, const char *plan_path, const tsp_sweep_options *o, char *err, size_t cap)
 {
   memset(s, 0, sizeof *s);
@@ -78,6 +103,40 @@ int tsp_sweep_open(tsp_sweep *s, const char *plan_path, const tsp_sweep_options 
   s->base_text = read_all(s->plan.base, &s->base_len, err, cap);
   if (!s->base_text || check_one(s, o->assets, NULL, 0, err, cap) != 0)
     return -1;
+  int ops = 0;
+  for (int i = 0; i < s->plan.naxes; i++)
+    ops |= s->plan.axes[i].op != TSC_OP_SET;
+  if (ops) {   /* the base's values that shifts and scales start from */
+    tsc_ini ini;
+    if (tsc_ini_parse(&ini, s->plan.base, s->base_text, s->base_len, &e) != 0) {
+      snprintf(err, cap, "%s", e.msg);
+      tsc_ini_free(&ini);
+      return -1;
+    }
+    for (int i = 0; i < s->plan.naxes; i++) {
+      const tsc_axis *a = &s->plan.axes[i];
+      tsc_entry *be = a->op != TSC_OP_SET ? tsc_ini_find(&ini, a->section, a->key) : NULL;
+      if (be && !(s->base_value[i] = ts_malloc(strlen(be->value) + 1))) {
+        tsc_ini_free(&ini);
+        snprintf(err, cap, "out of memory");
+        return -1;
+      }
+      if (be)
+        strcpy(s->base_value[i], be->value);
+      else if (a->op != TSC_OP_SET) {
+        snprintf(err, cap, "%s:%d: [vary] %s.%s: a %s needs the key in the base scenario %s", s->plan.path, a->line,
+                 a->section, a->key, a->op == TSC_OP_SHIFT ? "shift" : "scale", s->plan.base);
+        tsc_ini_free(&ini);
+        return -1;
+      }
+    }
+    tsc_ini_free(&ini);
+  }
+  char *text = ts_malloc(TEXT_CAP);
+  if (!text) {
+    snprintf(err, cap, "out of memory");
+    return -1;
+  }
   for (int i = 0; i < s->plan.naxes; i++) {
     const tsc_axis *a = &s->plan.axes[i];
     for (long j = 0; j < a->n; j++) {
@@ -89,11 +148,14 @@ int tsp_sweep_open(tsp_sweep *s, const char *plan_path, const tsp_sweep_options 
           continue;
         tsc_format_number(j == 0 ? a->p[0] : a->p[0] + (double)j * a->p[1], v, sizeof v);
       }
-      const tsc_override ov = { a->section, a->key, v, s->plan.path, a->line };
-      if (check_one(s, o->assets, &ov, 1, err, cap) != 0)
+      tsc_override ov;
+      if (override_of(s, i, v, text, &ov, err, cap) != 0 || check_one(s, o->assets, &ov, 1, err, cap) != 0) {
+        ts_free(text);
         return -1;
+      }
     }
   }
+  ts_free(text);
   const char *out = o->out_dir ? o->out_dir : "out";
   if (snprintf(s->dir, sizeof s->dir, "%s/%s", out, s->plan.name) >= (int)sizeof s->dir) {
     snprintf(err, cap, "%.200s...: path too long", out);
@@ -104,6 +166,10 @@ int tsp_sweep_open(tsp_sweep *s, const char *plan_path, const tsp_sweep_options 
 
 void tsp_sweep_close(tsp_sweep *s)
 {
+  for (int i = 0; i < s->plan.naxes; i++) {
+    ts_free(s->base_value[i]);
+    s->base_value[i] = NULL;
+  }
   tsc_plan_free(&s->plan);
   ts_free(s->base_text);
   s->base_text = NULL;
@@ -188,20 +254,26 @@ char *tsp_sweep_case_json(const tsp_sweep *s, long k, const char *assets, int (*
   *failed = 0;
   if (tsc_plan_case(&s->plan, k, values) != 0)
     return NULL;
-  tsc_plan_overrides(&s->plan, values, ov);
   tsc_scenario *sc = ts_malloc(sizeof *sc);
-  if (!sc)
+  char *buf = ts_malloc((size_t)(s->plan.naxes > 0 ? s->plan.naxes : 1) * TEXT_CAP);
+  if (!sc || !buf) {
+    ts_free(sc);
+    ts_free(buf);
     return NULL;
+  }
   char msg[1200] = "";
   tsc_error e;
   cJSON *root = NULL;
-  if (tsc_scenario_parse_with(s->plan.base, s->base_text, s->base_len, assets, ov, s->plan.naxes, sc, &e) != 0) {
+  if (case_overrides(s, values, buf, ov, msg, sizeof msg) != 0) {
+    /* msg holds the reason */
+  } else if (tsc_scenario_parse_with(s->plan.base, s->base_text, s->base_len, assets, ov, s->plan.naxes, sc, &e) != 0) {
     snprintf(msg, sizeof msg, "%s", e.msg);
   } else {
     ts_stats st;
     const int r = tsp_simulate(sc, NULL, NULL, &st, interrupted, user, msg, sizeof msg);
     if (r == -2) {
       ts_free(sc);
+      ts_free(buf);
       *failed = -2;
       return NULL;
     }
@@ -212,11 +284,13 @@ char *tsp_sweep_case_json(const tsp_sweep *s, long k, const char *assets, int (*
       ts_free(txt);
       if (!root) {
         ts_free(sc);
+        ts_free(buf);
         return NULL;
       }
     }
   }
   ts_free(sc);
+  ts_free(buf);
   cJSON *sw = sweep_object(s, k, values);
   if (!root) {
     *failed = 1;
@@ -244,12 +318,20 @@ int tsp_sweep_scenario(const tsp_sweep *s, long k, const char *assets, tsc_scena
     snprintf(err, cap, "case %ld: not a case of this plan; cases are 0 to %ld", k, s->plan.ncases - 1);
     return -1;
   }
-  tsc_plan_overrides(&s->plan, values, ov);
-  tsc_error e;
-  if (tsc_scenario_parse_with(s->plan.base, s->base_text, s->base_len, assets, ov, s->plan.naxes, sc, &e) != 0) {
-    snprintf(err, cap, "%s", e.msg);
+  char *buf = ts_malloc((size_t)(s->plan.naxes > 0 ? s->plan.naxes : 1) * TEXT_CAP);
+  if (!buf) {
+    snprintf(err, cap, "out of memory");
     return -1;
   }
+  tsc_error e;
+  int rc = case_overrides(s, values, buf, ov, err, cap);
+  if (rc == 0 && tsc_scenario_parse_with(s->plan.base, s->base_text, s->base_len, assets, ov, s->plan.naxes, sc, &e) != 0) {
+    snprintf(err, cap, "%s", e.msg);
+    rc = -1;
+  }
+  ts_free(buf);
+  if (rc != 0)
+    return -1;
   snprintf(sc->name, sizeof sc->name, "case_%ld", k);
   return 0;
 }

@@ -34,6 +34,7 @@ typedef struct tsp_sweep {
   tsc_plan plan;
   char *base_text;            /* the base scenario's bytes, parsed once per case with overrides */
   size_t base_len;
+  char *base_value[TSC_PLAN_MAX_AXES]; /* the base's value of each shift or scale axis, else NULL */
   char dir[4096];             /* DIR/NAME */
 } tsp_sweep;
 

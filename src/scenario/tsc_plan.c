@@ -104,10 +104,17 @@ static int read_axis(tsc_ini *ini, tsc_entry *e, tsc_axis *a, tsc_error *err)
   for (size_t i = 0; i < sizeof units / sizeof units[0]; i++)
     if (strcmp(units[i][0], e->key) == 0)
       unit = units[i][1];
+  const char *v = e->value;
+  if (strncmp(v, "shift ", 6) == 0 || strncmp(v, "scale ", 6) == 0) {
+    a->op = v[1] == 'h' ? TSC_OP_SHIFT : TSC_OP_SCALE;
+    v += 6;
+    while (*v == ' ' || *v == '\t')
+      v++;
+    unit = a->op == TSC_OP_SHIFT ? "shift_s" : "scale";
+  }
   snprintf(a->column, sizeof a->column, "%s%s%s", e->key, unit ? "_" : "", unit ? unit : "");
 
   char why[256] = "";
-  const char *v = e->value;
   int r;
   if ((r = call_args(v, "normal", a->p, 2, why, sizeof why)) != 0) {
     if (r < 0)
@@ -183,6 +190,10 @@ static int read_axis(tsc_ini *ini, tsc_entry *e, tsc_axis *a, tsc_error *err)
       return vary_fail(ini, e, err, "empty list value");
     if (strlen(t) >= TSC_PLAN_VALUE)
       return tsc_ini_fail(ini, e, err, "value %ld is longer than %d characters", i + 1, TSC_PLAN_VALUE - 1);
+    double num;
+    if (a->op != TSC_OP_SET && tsc_parse_number(t, &num, why, sizeof why) != 0)
+      return tsc_ini_fail(ini, e, err, "a %s takes numbers (value %ld is not one)", a->op == TSC_OP_SHIFT ? "shift" : "scale",
+                          i + 1);
     a->item[i] = ts_malloc(strlen(t) + 1);
     if (!a->item[i])
       return tsc_fail(err, "out of memory reading %s", ini->path);
@@ -371,6 +382,60 @@ int tsc_plan_case(const tsc_plan *p, long k, char values[][TSC_PLAN_VALUE])
     tsc_format_number(v, values[i], TSC_PLAN_VALUE);
   }
   return 0;
+}
+
+static int put(char *out, size_t cap, size_t *n, double t, double v)
+{
+  char a[40], b[40];
+  tsc_format_number(t == 0 ? 0.0 : t, a, sizeof a);
+  tsc_format_number(v == 0 ? 0.0 : v, b, sizeof b);
+  const int w = snprintf(out + *n, cap - *n, "%s%s:%s", *n ? ", " : "", a, b);
+  if (w < 0 || (size_t)w >= cap - *n)
+    return -1;
+  *n += (size_t)w;
+  return 0;
+}
+
+int tsc_plan_apply(const tsc_axis *a, const char *base, const char *v, char *out, size_t cap, char *why, size_t wcap)
+{
+  if (a->op == TSC_OP_SET) {
+    if (snprintf(out, cap, "%s", v) >= (int)cap) {
+      snprintf(why, wcap, "value too long");
+      return -1;
+    }
+    return 0;
+  }
+  ts_schedule s;
+  double d;
+  char w[256];
+  if (!base || tsc_parse_schedule(base, &s, w, sizeof w) != 0) {
+    snprintf(why, wcap, "%s needs a schedule or a number in the base scenario (%s)", a->op == TSC_OP_SHIFT ? "shift" : "scale",
+             base ? w : "it has none");
+    return -1;
+  }
+  if (tsc_parse_number(v, &d, w, sizeof w) != 0) {
+    snprintf(why, wcap, "%s", w);
+    return -1;
+  }
+  size_t n = 0;
+  int rc = 0;
+  out[0] = '\0';
+  if (a->op == TSC_OP_SCALE) {
+    for (int i = 0; i < s.n && rc == 0; i++)
+      rc = put(out, cap, &n, s.t[i], s.v[i] * d);
+  } else if (s.n == 1) {
+    rc = put(out, cap, &n, s.t[0] + (d > 0 ? d : 0), s.v[0]);
+  } else {
+    /* s'(t) = s(t - d): the points move by d; a point moved before 0 gives way to s'(0) = s(-d) */
+    if (s.t[0] + d < 0)
+      rc = put(out, cap, &n, 0.0, ts_schedule_eval(&s, -d));
+    for (int i = 0; i < s.n && rc == 0; i++)
+      if (s.t[i] + d >= 0 && !(n > 0 && s.t[i] + d == 0))
+        rc = put(out, cap, &n, s.t[i] + d, s.v[i]);
+  }
+  if (rc != 0)
+    snprintf(why, wcap, "the %s schedule is longer than %zu characters", a->op == TSC_OP_SHIFT ? "shifted" : "scaled", cap - 1);
+  return rc;
 }
 
 void tsc_plan_overrides(const tsc_plan *p, char values[][TSC_PLAN_VALUE], tsc_override *ov)

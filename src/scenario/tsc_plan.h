@@ -29,9 +29,16 @@ typedef enum tsc_axis_kind {
   TSC_AXIS_LIST, TSC_AXIS_RANGE, TSC_AXIS_NORMAL, TSC_AXIS_UNIFORM, TSC_AXIS_TRIANGULAR
 } tsc_axis_kind;
 
+/* What a [vary] value does to its key: sets it, or (for a schedule) shifts it in time by the
+ * value in seconds, s'(t) = s(t - d), or scales its values by the value: "shift normal(0, 0.3)",
+ * "scale 0.9, 1, 1.1". */
+typedef enum tsc_axis_op { TSC_OP_SET, TSC_OP_SHIFT, TSC_OP_SCALE } tsc_axis_op;
+
 typedef struct tsc_axis {
   char section[64], key[64];
-  char column[160];    /* results.csv column: "aircraft.mass_kg" (the file's unit appended, if any) */
+  tsc_axis_op op;
+  char column[160];    /* results.csv column: "aircraft.mass_kg" (the file's unit appended, if any),
+                          "controls.steering_shift_s", "controls.thrust_scale" */
   int line;            /* of the [vary] line */
   tsc_axis_kind kind;
   long n;              /* values of a list or range; 0 for a distribution */
@@ -69,6 +76,11 @@ int tsc_plan_case(const tsc_plan *p, long k, char values[][TSC_PLAN_VALUE]);
 
 /* The overrides of a case (ov[0 .. naxes-1]), pointing into values and p: the plan's lines. */
 void tsc_plan_overrides(const tsc_plan *p, char values[][TSC_PLAN_VALUE], tsc_override *ov);
+
+/* The text case value v gives axis a's key: v itself (TSC_OP_SET), or the base scenario's value
+ * base (a schedule "t:v, ..." or a number) shifted or scaled by v. Returns 0, or -1 with the
+ * reason in why (base not a schedule, the result too long for cap). */
+int tsc_plan_apply(const tsc_axis *a, const char *base, const char *v, char *out, size_t cap, char *why, size_t wcap);
 
 /* v as the shortest %.{15,16,17}g text that strtod reads back as v. */
 void tsc_format_number(double v, char *buf, size_t cap);

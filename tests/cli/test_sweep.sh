@@ -177,6 +177,27 @@ check "--render worst: frames and video in DIR/NAME/render/case_K/" $?
 "$bin" sweep "$tmp/r.ini" -o "$tmp/rd" --render worst --metric nothere.x 2>/dev/null; [ $? -eq 1 ]; check "--render worst by an absent metric: exit 1" $?
 "$bin" sweep "$tmp/r.ini" --render 1 -j 2 2>/dev/null; [ $? -eq 2 ]; check "--render with -j: exit 2" $?
 
+# a schedule shifted in time: shift 0 is the base scenario itself, 2 s later is another run
+cat >"$tmp/sh.ini" <<EOT
+[sweep]
+name = sh
+base = $base
+metrics = final.y_m, final.psi_deg
+[vary]
+controls.steering = shift 0, 2
+EOT
+"$bin" sweep "$tmp/sh.ini" -o "$tmp/sh" -q && "$bin" sweep merge "$tmp/sh/sh"; check "shift: run and merge" $?
+head -1 "$tmp/sh/sh/results.csv" | grep -qx "case,controls.steering_shift_s,final.y_m,final.psi_deg,error"; check "shift: its column" $?
+"$bin" simulate "$base" -o /dev/null --summary "$tmp/base.json"
+cmp -s "$tmp/base.json" "$tmp/sh/sh/cases/0/summary.json"; [ $? -ne 0 ]  # the case file has "sweep" besides
+check "shift 0: a case file of its own" $?
+y0=$(sed -n 2p "$tmp/sh/sh/results.csv" | cut -d, -f3); y2=$(sed -n 3p "$tmp/sh/sh/results.csv" | cut -d, -f3)
+grep -q "\"y_m\":[[:space:]]*$y0," "$tmp/base.json"; check "shift 0: the base's final y ($y0 m)" $?
+[ "$y0" != "$y2" ]; check "shift 2: another run ($y2 m)" $?
+printf '[sweep]\nname = s\nbase = %s\n[vary]\ncontrols.brake = scale 0.5\n' "$base" >"$tmp/bad.ini"
+"$bin" sweep "$tmp/bad.ini" 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "bad.ini:5: \[vary\] controls.brake: a scale needs the key in the base scenario" "$tmp/err"
+check "scale of a key the base lacks: exit 2" $?
+
 # the shipped plan: valid, 5 masses x 6 CGs
 "$bin" sweep "$src/sweeps/crosswind_envelope.ini" --list >"$tmp/cw" && head -1 "$tmp/cw" | grep -q "30 cases (30 grid points x 1 run)"
 check "sweeps/crosswind_envelope.ini: 30 cases" $?
