@@ -25,4 +25,8 @@ f="$tmp/r/lane_change_heavy_fwd/frames"
 vg "diff of two frames" "$bin" diff "$f/frame_000000.png" "$f/frame_000005.png" --diff-out "$tmp/d.png"
 vg "diff of folders" "$bin" diff "$f" "$f" --threads 2
 vg "bad input" "$bin" simulate "$src/tests/golden/metadata.json"
+printf '[sweep]\nname = vg\nbase = %s\nseed = 5\nruns = 2\n[vary]\nscenario.duration = 5\naircraft.mass = 50000, 60000\ninitial.vx = normal(5, 5)\ncontrols.steering = shift uniform(-1, 1)\n' "$lc" >"$tmp/vg.ini"
+vg "sweep on 2 threads, a failed case" "$bin" sweep "$tmp/vg.ini" -o "$tmp/sw" -j 2
+vg "sweep merge" "$bin" sweep merge "$tmp/sw/vg"
+vg "plot --sweep" "$bin" plot --sweep "$tmp/sw/vg/results.csv" --x aircraft.mass --y initial.vx --metric final.y_m -o "$tmp/sp" --width 160 --height 160
 finish
