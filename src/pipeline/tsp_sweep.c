@@ -263,7 +263,7 @@ char *tsp_sweep_case_json(const tsp_sweep *s, long k, const char *assets, int (*
   }
   char msg[1200] = "";
   tsc_error e;
-  cJSON *root = NULL;
+  char *summary = NULL;    /* the run's summary.json text; cJSON_Parse is not used here: it writes a global */
   if (case_overrides(s, values, buf, ov, msg, sizeof msg) != 0) {
     /* msg holds the reason */
   } else if (tsc_scenario_parse_with(s->plan.base, s->base_text, s->base_len, assets, ov, s->plan.naxes, sc, &e) != 0) {
@@ -279,10 +279,8 @@ char *tsp_sweep_case_json(const tsp_sweep *s, long k, const char *assets, int (*
     }
     if (r == 0) {
       const tso_summary_meta meta = tsp_summary_meta(sc);
-      char *txt = tso_summary_json(&meta, &sc->model, &st);
-      root = txt ? cJSON_Parse(txt) : NULL;
-      ts_free(txt);
-      if (!root) {
+      summary = tso_summary_json(&meta, &sc->model, &st);
+      if (!summary) {
         ts_free(sc);
         ts_free(buf);
         return NULL;
@@ -292,21 +290,53 @@ char *tsp_sweep_case_json(const tsp_sweep *s, long k, const char *assets, int (*
   ts_free(sc);
   ts_free(buf);
   cJSON *sw = sweep_object(s, k, values);
-  if (!root) {
+  if (!summary) {
     *failed = 1;
-    root = cJSON_CreateObject();
     cJSON_AddStringToObject(sw, "error", msg);
   }
-  cJSON_AddItemToObject(root, "sweep", sw);
-  char *txt = cJSON_Print(root);
-  cJSON_Delete(root);
-  if (!txt)
+  char *stxt = cJSON_Print(sw);
+  cJSON_Delete(sw);
+  if (!stxt) {
+    ts_free(summary);
     return NULL;
-  const size_t n = strlen(txt);
-  char *out = ts_malloc(n + 1);
-  if (out)
-    memcpy(out, txt, n + 1);
-  cJSON_free(txt);
+  }
+  /* the summary's object with "sweep" as its last member, indented one level as cJSON would */
+  size_t head = 0;
+  if (summary) {
+    const char *close = strrchr(summary, '}');   /* the root's: "...\n}\n" -> "..." */
+    head = close ? (size_t)(close - summary) : 0;
+    while (head > 0 && summary[head - 1] == '\n')
+      head--;
+  }
+  size_t lines = 0;
+  for (const char *c = stxt; *c; c++)
+    lines += *c == '\n';
+  const size_t n = strlen(stxt);
+  char *out = ts_malloc(head + n + lines + 32);
+  if (out) {
+    size_t w = 0;
+    if (summary) {
+      memcpy(out, summary, head);
+      w = head;
+      memcpy(out + w, ",\n", 2);
+      w += 2;
+    } else {
+      memcpy(out, "{\n", 2);
+      w = 2;
+    }
+    memcpy(out + w, "\t\"sweep\":\t", 10);
+    w += 10;
+    for (const char *c = stxt; *c; c++) {
+      out[w++] = *c;
+      if (*c == '\n')
+        out[w++] = '\t';
+    }
+    memcpy(out + w, "\n}", 3);
+    w += 3;
+    out[w] = '\0';
+  }
+  cJSON_free(stxt);
+  ts_free(summary);
   return out;
 }
 
