@@ -10,7 +10,7 @@ secs=${1:-20}
 CC=clang scripts/setup.sh build-fuzz -DTAXISIM_FUZZ=ON -DTAXISIM_TESTS=ON >/dev/null
 mkdir -p build-fuzz/crashes
 status=0
-for h in scenario schedule png; do
+for h in scenario schedule png plan; do
   work=$(mktemp -d)
   cp tests/fuzz/corpus/$h/* "$work/"
   log=build-fuzz/fuzz_$h.log

@@ -290,16 +290,35 @@ static int read_sweep(tsc_ini *ini, tsc_plan *p, int has_draws, tsc_error *err)
   return read_metrics(ini, p, err);
 }
 
+static int plan_build(tsc_plan *p, tsc_ini *ini, int rc, tsc_error *err);
+
 int tsc_plan_load(const char *path, tsc_plan *p, tsc_error *err)
 {
-  static const char *const k_sweep[] = { "base", "name", "seed", "runs", "metrics", "description", NULL };
-  static const char *const m_sweep[] = { "metrics", "description", NULL };
-  static const tsc_schema schema[] = { { "sweep", k_sweep, m_sweep }, { "vary", NULL, NULL } };
   memset(p, 0, sizeof *p);
   if (snprintf(p->path, sizeof p->path, "%s", path) >= (int)sizeof p->path)
     return tsc_fail(err, "%s: path too long", path);
   tsc_ini ini;
-  int rc = tsc_ini_load(&ini, p->path, err);
+  const int rc = tsc_ini_load(&ini, p->path, err);
+  return plan_build(p, &ini, rc, err);
+}
+
+int tsc_plan_parse(const char *name, const char *text, size_t len, tsc_plan *p, tsc_error *err)
+{
+  memset(p, 0, sizeof *p);
+  if (snprintf(p->path, sizeof p->path, "%s", name) >= (int)sizeof p->path)
+    return tsc_fail(err, "%s: path too long", name);
+  tsc_ini ini;
+  const int rc = tsc_ini_parse(&ini, p->path, text, len, err);
+  return plan_build(p, &ini, rc, err);
+}
+
+/* Validates a parsed plan into p; frees ini. rc is the parse result. */
+static int plan_build(tsc_plan *p, tsc_ini *ini_p, int rc, tsc_error *err)
+{
+  static const char *const k_sweep[] = { "base", "name", "seed", "runs", "metrics", "description", NULL };
+  static const char *const m_sweep[] = { "metrics", "description", NULL };
+  static const tsc_schema schema[] = { { "sweep", k_sweep, m_sweep }, { "vary", NULL, NULL } };
+  tsc_ini ini = *ini_p;
   if (rc == 0)
     rc = tsc_ini_check_schema(&ini, schema, 2, err);
   int has_draws = 0;

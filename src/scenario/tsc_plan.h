@@ -14,6 +14,7 @@
 #ifndef TSC_PLAN_H
 #define TSC_PLAN_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 #include "tsc_error.h"
@@ -69,6 +70,10 @@ extern const char *const tsc_plan_default_metrics[];
  * Free with tsc_plan_free either way. */
 int tsc_plan_load(const char *path, tsc_plan *p, tsc_error *err);
 void tsc_plan_free(tsc_plan *p);
+
+/* The same for a plan held in memory; `name` stands for the file in messages and its folder is
+ * where `base` is looked for. */
+int tsc_plan_parse(const char *name, const char *text, size_t len, tsc_plan *p, tsc_error *err);
 
 /* Case k's value of each axis as text into values[0 .. naxes-1] (numbers as the shortest text
  * that reads back to the same double). Returns 0, or -1 when k is out of range. */
