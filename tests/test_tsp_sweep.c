@@ -46,10 +46,10 @@ static void case_carries_its_values(void **st)
   open_plan(tt_tmpdir());
   assert_int_equal(sw.plan.ncases, 6);
   int failed = -1;
-  char *a = tsp_sweep_case_json(&sw, 4, NULL, NULL, NULL, &failed);   /* mass 60000, cg 25 */
+  char *a = tsp_sweep_case_json(&sw, 4, NULL, NULL, NULL, NULL, &failed);   /* mass 60000, cg 25 */
   assert_non_null(a);
   assert_int_equal(failed, 0);
-  char *b = tsp_sweep_case_json(&sw, 4, NULL, NULL, NULL, &failed);
+  char *b = tsp_sweep_case_json(&sw, 4, NULL, NULL, NULL, NULL, &failed);
   assert_string_equal(a, b);
   cJSON *j = cJSON_Parse(a);
   assert_near(cJSON_GetObjectItem(cJSON_GetObjectItem(j, "model"), "mass_kg")->valuedouble, 60000, 0);

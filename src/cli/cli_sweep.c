@@ -13,7 +13,7 @@
 typedef struct sweep_values {
   const char *out, *index, *assets, *render, *metric;
   double jobs;
-  int list, force, quiet;
+  int list, force, quiet, csv;
 } sweep_values;
 
 #define V(m) offsetof(sweep_values, m)
@@ -24,6 +24,7 @@ static const cli_option options[] = {
   { "--index", 0, CLI_TEXT, "K|env", V(index), 0, 0, NULL, NULL,
     "run case K only (0-based); env: K from $SLURM_ARRAY_TASK_ID, else\n$JOB_COMPLETION_INDEX (Kubernetes), else $PARALLEL_SEQ - 1 (GNU parallel)" },
   { "--force", 0, CLI_FLAG, NULL, V(force), 0, 0, NULL, NULL, "run cases that have a result already (default: skip them)" },
+  { "--csv", 0, CLI_FLAG, NULL, V(csv), 0, 0, NULL, NULL, "also write each case's samples: DIR/NAME/cases/K/trajectory.csv" },
   { "--assets", 0, CLI_TEXT, "DIR", V(assets), 0, 0, NULL, NULL, "look for aircraft files in DIR/aircraft/ first" },
   { "--render", 0, CLI_TEXT, "K|worst", V(render), 0, 0, NULL, NULL,
     "render case K, or the worst finished case (the largest --metric), as `run`\ndoes: DIR/NAME/render/case_K/ (frames, video); runs no other case" },
@@ -217,7 +218,7 @@ int cli_sweep(int argc, char **argv)
   }
   cli_install_signals();
   tsp_sweep_options o = { .out_dir = v.out, .assets = v.assets, .jobs = (int)v.jobs, .force = v.force,
-                          .interrupted = interrupted };
+                          .csv = v.csv, .interrupted = interrupted };
   char err[1400];
   int rc = CLI_OK;
   long first = 0, last = 0;

@@ -246,8 +246,8 @@ static cJSON *sweep_object(const tsp_sweep *s, long k, char values[][TSC_PLAN_VA
   return sw;
 }
 
-char *tsp_sweep_case_json(const tsp_sweep *s, long k, const char *assets, int (*interrupted)(void *user), void *user,
-                          int *failed)
+char *tsp_sweep_case_json(const tsp_sweep *s, long k, const char *assets, const char *csv,
+                          int (*interrupted)(void *user), void *user, int *failed)
 {
   char values[TSC_PLAN_MAX_AXES][TSC_PLAN_VALUE];
   tsc_override ov[TSC_PLAN_MAX_AXES];
@@ -270,7 +270,8 @@ char *tsp_sweep_case_json(const tsp_sweep *s, long k, const char *assets, int (*
     snprintf(msg, sizeof msg, "%s", e.msg);
   } else {
     ts_stats st;
-    const int r = tsp_simulate(sc, NULL, NULL, &st, interrupted, user, msg, sizeof msg);
+    const tsp_sim_files files = { csv, NULL };
+    const int r = tsp_simulate(sc, csv ? &files : NULL, NULL, &st, interrupted, user, msg, sizeof msg);
     if (r == -2) {
       ts_free(sc);
       ts_free(buf);
@@ -385,8 +386,12 @@ static int run_case(pool *p, long k, int *status, char *err, size_t cap)
     *status = 2;
     return 0;
   }
+  char csv[4400];
+  snprintf(csv, sizeof csv, "%s/trajectory.csv", dir);
+  if (tsp_make_dir(dir, err, cap) != 0)
+    return -1;
   int failed = 0;
-  char *txt = tsp_sweep_case_json(p->s, k, p->o->assets, p->o->interrupted, p->o->user, &failed);
+  char *txt = tsp_sweep_case_json(p->s, k, p->o->assets, p->o->csv ? csv : NULL, p->o->interrupted, p->o->user, &failed);
   if (failed == -2) {
     snprintf(err, cap, "interrupted");
     return -2;
@@ -395,9 +400,7 @@ static int run_case(pool *p, long k, int *status, char *err, size_t cap)
     snprintf(err, cap, "case %ld: out of memory", k);
     return -1;
   }
-  int rc = tsp_make_dir(dir, err, cap);
-  if (rc == 0)
-    rc = write_text(path, txt, err, cap);
+  const int rc = write_text(path, txt, err, cap);
   ts_free(txt);
   *status = failed;
   return rc;

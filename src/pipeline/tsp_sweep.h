@@ -3,6 +3,7 @@
  *
  *   DIR/NAME/sweep.json            the plan's shape: case count, value columns, metrics
  *   DIR/NAME/cases/K/summary.json  case K: the run's summary plus "sweep": {case, values[, error]}
+ *   DIR/NAME/cases/K/trajectory.csv  its samples, when asked (o->csv)
  *   DIR/NAME/results.csv           tsp_sweep_merge: one row per case
  *
  * Every file is written under a temporary name and renamed (tso_file), so a killed case leaves
@@ -24,6 +25,7 @@ typedef struct tsp_sweep_options {
   const char *assets;         /* aircraft search folder, may be NULL */
   int jobs;                   /* threads; 0 or 1: this one */
   int force;                  /* run cases that have a result already */
+  int csv;                    /* also DIR/NAME/cases/K/trajectory.csv */
   int (*interrupted)(void *user);  /* polled during each case; may be NULL */
   void *user;
   /* told of each case, one call at a time: status 0 ran, 1 failed (a row with an error), 2 skipped */
@@ -57,10 +59,11 @@ int tsp_sweep_prepare(tsp_sweep *s, const tsp_sweep_options *o, char *err, size_
 int tsp_sweep_run(tsp_sweep *s, long first, long last, const tsp_sweep_options *o, tsp_sweep_counts *c, char *err,
                   size_t cap);
 
-/* The JSON of case k into a new string (ts_free it): the summary and "sweep", or the error. NULL
- * when out of memory. *failed is set when the case failed; -2 in *failed when interrupted. */
-char *tsp_sweep_case_json(const tsp_sweep *s, long k, const char *assets, int (*interrupted)(void *user), void *user,
-                          int *failed);
+/* The JSON of case k into a new string (ts_free it): the summary and "sweep", or the error; with
+ * csv (a path, may be NULL) also every sample there, as `taxisim simulate` writes it. NULL when
+ * out of memory. *failed is set when the case failed; -2 in *failed when interrupted. */
+char *tsp_sweep_case_json(const tsp_sweep *s, long k, const char *assets, const char *csv,
+                          int (*interrupted)(void *user), void *user, int *failed);
 
 /* Case k's scenario (the base with the case's values), named "case_K", for rendering it as
  * `taxisim run` does. Returns 0, or -1 with the reader's message. */

@@ -186,9 +186,11 @@ metrics = final.y_m, final.psi_deg
 [vary]
 controls.steering = shift 0, 2
 EOT
-"$bin" sweep "$tmp/sh.ini" -o "$tmp/sh" -q && "$bin" sweep merge "$tmp/sh/sh"; check "shift: run and merge" $?
+"$bin" sweep "$tmp/sh.ini" -o "$tmp/sh" -q --csv && "$bin" sweep merge "$tmp/sh/sh"; check "shift: run and merge" $?
 head -1 "$tmp/sh/sh/results.csv" | grep -qx "case,controls.steering_shift_s,final.y_m,final.psi_deg,error"; check "shift: its column" $?
-"$bin" simulate "$base" -o /dev/null --summary "$tmp/base.json"
+"$bin" simulate "$base" -o "$tmp/base.csv" --summary "$tmp/base.json"
+cmp -s "$tmp/base.csv" "$tmp/sh/sh/cases/0/trajectory.csv"; check "--csv: shift 0's samples = the base's, byte for byte" $?
+[ ! -e "$tmp/j2/mc/cases/0/trajectory.csv" ]; check "no --csv: no trajectory.csv" $?
 cmp -s "$tmp/base.json" "$tmp/sh/sh/cases/0/summary.json"; [ $? -ne 0 ]  # the case file has "sweep" besides
 check "shift 0: a case file of its own" $?
 y0=$(sed -n 2p "$tmp/sh/sh/results.csv" | cut -d, -f3); y2=$(sed -n 3p "$tmp/sh/sh/results.csv" | cut -d, -f3)
