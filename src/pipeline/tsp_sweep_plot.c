@@ -171,10 +171,18 @@ static int usable(const tsp_table *t, long r, int mc, double *v)
   return e[0] == '\0' ? number(t->cell[r * t->ncols + mc], v) : 0;
 }
 
-int tsp_sweep_spread(const tsp_table *t, int xc, int mc, double *x, double *lo, double *mid, double *hi, int cap,
-                     int *flag)
+static double percentile(const double *v, long k, double p)
+{
+  const double h = (double)(k - 1) * p;
+  const long i = (long)floor(h);
+  return i + 1 < k ? v[i] + (h - (double)i) * (v[i + 1] - v[i]) : v[k - 1];
+}
+
+int tsp_sweep_spread(const tsp_table *t, int xc, int mc, double *x, double *lo, double *mid, double *hi, double *p05,
+                     double *p95, int cap, int *flag, long *count)
 {
   *flag = 1;
+  *count = 0;
   int nx = 0;
   for (long r = 0; r < t->nrows; r++) {
     double v, xv;
@@ -202,15 +210,23 @@ int tsp_sweep_spread(const tsp_table *t, int xc, int mc, double *x, double *lo, 
         vals[k++] = v;
     }
     qsort(vals, (size_t)k, sizeof *vals, cmp);
+    if (k > *count)
+      *count = k;
     if (*flag) {
       double s = 0;
       for (long j = 0; j < k; j++)
         s += vals[j];
       lo[i] = mid[i] = hi[i] = s / (double)k;
+      if (p05)
+        p05[i] = p95[i] = lo[i];
     } else {
       lo[i] = vals[0];
       hi[i] = vals[k - 1];
       mid[i] = k % 2 ? vals[k / 2] : 0.5 * (vals[k / 2 - 1] + vals[k / 2]);
+      if (p05) {
+        p05[i] = percentile(vals, k, 0.05);
+        p95[i] = percentile(vals, k, 0.95);
+      }
     }
   }
   ts_free(vals);
@@ -239,8 +255,9 @@ static int heatmap(const tsp_table *t, int xc, int yc, int mc, const tsp_sweep_p
 {
   static double xs[MAX_POINTS], ys[MAX_POINTS], a[MAX_POINTS], b[MAX_POINTS], c[MAX_POINTS];
   int fx = 0, fy = 0;
-  const int nx = tsp_sweep_spread(t, xc, mc, xs, a, b, c, MAX_POINTS, &fx);
-  const int ny = tsp_sweep_spread(t, yc, mc, ys, a, b, c, MAX_POINTS, &fy);
+  long most = 0;
+  const int nx = tsp_sweep_spread(t, xc, mc, xs, a, b, c, NULL, NULL, MAX_POINTS, &fx, &most);
+  const int ny = tsp_sweep_spread(t, yc, mc, ys, a, b, c, NULL, NULL, MAX_POINTS, &fy, &most);
   if (nx < 1 || ny < 1) {
     snprintf(err, cap, "nothing to plot: no case without an error has numbers in %s, %s and %s", o->x, o->y, o->metric);
     return -2;
@@ -302,9 +319,10 @@ int tsp_sweep_plot(const tsp_table *t, const tsp_sweep_plot_options *o, char *er
   if (o->y) {
     rc = heatmap(t, col[0], col[1], col[2], o, &sc, err, cap);
   } else {
-    static double x[MAX_POINTS], lo[MAX_POINTS], mid[MAX_POINTS], hi[MAX_POINTS];
+    static double x[MAX_POINTS], lo[MAX_POINTS], mid[MAX_POINTS], hi[MAX_POINTS], q05[MAX_POINTS], q95[MAX_POINTS];
     int flag = 0;
-    const int n = tsp_sweep_spread(t, col[0], col[2], x, lo, mid, hi, MAX_POINTS, &flag);
+    long most = 0;
+    const int n = tsp_sweep_spread(t, col[0], col[2], x, lo, mid, hi, q05, q95, MAX_POINTS, &flag, &most);
     if (n < 1) {
       snprintf(err, cap, n < 0 ? "--metric %s: not a number in every row" :
                "nothing to plot: no case without an error has numbers in %s and %s", o->metric, o->x);
@@ -318,7 +336,11 @@ int tsp_sweep_plot(const tsp_table *t, const tsp_sweep_plot_options *o, char *er
         p.s[p.ns++] = (tsv_series){ x, mid, n, 0x1f77b4ffu, "probability (mean of the flag)" };
       } else {
         p.s[p.ns++] = (tsv_series){ x, hi, n, 0xd62728ffu, "max" };
+        if (most >= 20)
+          p.s[p.ns++] = (tsv_series){ x, q95, n, 0xff9f80ffu, "95th percentile" };
         p.s[p.ns++] = (tsv_series){ x, mid, n, 0x202428ffu, "median" };
+        if (most >= 20)
+          p.s[p.ns++] = (tsv_series){ x, q05, n, 0x8fc4e8ffu, "5th percentile" };
         p.s[p.ns++] = (tsv_series){ x, lo, n, 0x1f77b4ffu, "min" };
       }
       tsv_plot_build(&sc, &p, o->w, o->h);
