@@ -3,6 +3,7 @@
  *
  *   DIR/NAME/sweep.json            the plan's shape: case count, value columns, metrics
  *   DIR/NAME/cases/K/summary.json  case K: the run's summary plus "sweep": {case, values[, error]}
+ *   DIR/NAME/cases/K/trajectory.csv  its samples, when asked (o->csv)
  *   DIR/NAME/results.csv           tsp_sweep_merge: one row per case
  *
  * Every file is written under a temporary name and renamed (tso_file), so a killed case leaves
@@ -17,12 +18,14 @@
 #include <stddef.h>
 
 #include "tsc_plan.h"
+#include "tsc_scenario.h"
 
 typedef struct tsp_sweep_options {
   const char *out_dir;        /* NULL: "out" */
   const char *assets;         /* aircraft search folder, may be NULL */
   int jobs;                   /* threads; 0 or 1: this one */
   int force;                  /* run cases that have a result already */
+  int csv;                    /* also DIR/NAME/cases/K/trajectory.csv */
   int (*interrupted)(void *user);  /* polled during each case; may be NULL */
   void *user;
   /* told of each case, one call at a time: status 0 ran, 1 failed (a row with an error), 2 skipped */
@@ -33,6 +36,7 @@ typedef struct tsp_sweep {
   tsc_plan plan;
   char *base_text;            /* the base scenario's bytes, parsed once per case with overrides */
   size_t base_len;
+  char *base_value[TSC_PLAN_MAX_AXES]; /* the base's value of each shift or scale axis, else NULL */
   char dir[4096];             /* DIR/NAME */
 } tsp_sweep;
 
@@ -55,10 +59,20 @@ int tsp_sweep_prepare(tsp_sweep *s, const tsp_sweep_options *o, char *err, size_
 int tsp_sweep_run(tsp_sweep *s, long first, long last, const tsp_sweep_options *o, tsp_sweep_counts *c, char *err,
                   size_t cap);
 
-/* The JSON of case k into a new string (ts_free it): the summary and "sweep", or the error. NULL
- * when out of memory. *failed is set when the case failed; -2 in *failed when interrupted. */
-char *tsp_sweep_case_json(const tsp_sweep *s, long k, const char *assets, int (*interrupted)(void *user), void *user,
-                          int *failed);
+/* The JSON of case k into a new string (ts_free it): the summary and "sweep", or the error; with
+ * csv (a path, may be NULL) also every sample there, as `taxisim simulate` writes it. NULL when
+ * out of memory. *failed is set when the case failed; -2 in *failed when interrupted. */
+char *tsp_sweep_case_json(const tsp_sweep *s, long k, const char *assets, const char *csv,
+                          int (*interrupted)(void *user), void *user, int *failed);
+
+/* Case k's scenario (the base with the case's values), named "case_K", for rendering it as
+ * `taxisim run` does. Returns 0, or -1 with the reader's message. */
+int tsp_sweep_scenario(const tsp_sweep *s, long k, const char *assets, tsc_scenario *sc, char *err, size_t cap);
+
+/* Among the cases of dir (DIR/NAME) that ran without an error, the one whose metric (a dotted
+ * path into summary.json, a number) is largest; the lowest index on a tie. Returns 0 with *k and
+ * *value, or -1 with the reason (no case has it). */
+int tsp_sweep_worst(const char *dir, const char *metric, long *k, double *value, char *err, size_t cap);
 
 /* DIR/NAME/results.csv from sweep.json and every cases/K/summary.json there:
  *   case,<value columns>,<metrics>,error

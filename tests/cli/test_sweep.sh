@@ -144,7 +144,63 @@ PARALLEL_SEQ=0 "$bin" sweep "$tmp/p.ini" --index env -o "$tmp/i" 2>/dev/null; [ 
 "$bin" sweep "$tmp/p.ini" -j 0 2>/dev/null; [ $? -eq 2 ]; check "-j 0: exit 2" $?
 "$bin" sweep merge 2>/dev/null; [ $? -eq 2 ]; check "merge without a folder: exit 2" $?
 "$bin" sweep merge "$tmp/nothere" 2>/dev/null; [ $? -eq 1 ]; check "merge of no sweep: exit 1" $?
+# figures of the results: spread over one value, heat map over two, bad keys refused
+"$bin" plot --sweep "$r" --x aircraft.mass --metric peaks.abs_yaw_rate_degps -o "$tmp/fig" --width 640 --height 400 >/dev/null \
+  && pngcheck -q "$tmp/fig/peaks.abs_yaw_rate_degps_by_aircraft.mass.png" >/dev/null; check "plot --sweep: line plot" $?
+"$bin" plot --sweep "$r" --x aircraft.mass --y aircraft.cg --metric final.y_m -o "$tmp/fig" >/dev/null \
+  && pngcheck -q "$tmp/fig/final.y_m_by_aircraft.mass_and_aircraft.cg.png" >/dev/null; check "plot --sweep: heat map" $?
+"$bin" plot --sweep "$r" --x aircraft.mas --metric final.y_m -o "$tmp/fig2" 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "no such column" "$tmp/err" && [ ! -e "$tmp/fig2" ]
+check "plot --sweep: unknown column, exit 2" $?
+"$bin" plot --sweep "$r" --metric final.y_m -o "$tmp/fig2" 2>/dev/null; [ $? -eq 2 ]; check "plot --sweep without --x: exit 2" $?
+"$bin" plot "$base" --x a -o "$tmp/fig2" 2>/dev/null; [ $? -eq 2 ] && [ ! -e "$tmp/fig2" ]; check "plot --x without --sweep: exit 2" $?
+
+# --render: the worst case by a metric, rendered as run does (small frames, 2 fps)
+cat >"$tmp/r.ini" <<EOT
+[sweep]
+name = rend
+base = $base
+metrics = final.y_m
+[vary]
+scenario.duration = 20
+render.width = 160
+render.height = 96
+render.fps = 2
+aircraft.mass = 50000, 70000, 60000
+EOT
+"$bin" sweep "$tmp/r.ini" -o "$tmp/rd" -q -j 2 && "$bin" sweep merge "$tmp/rd/rend"; check "render plan: run and merge" $?
+worst=$(awk -F, 'NR > 1 && (w == "" || $7 > best) { best = $7; w = $1 } END { print w }' "$tmp/rd/rend/results.csv")
+"$bin" sweep "$tmp/r.ini" -o "$tmp/rd" --render worst --metric final.y_m 2>"$tmp/err"; check "--render worst: exit 0" $?
+grep -q "the worst case by final.y_m is $worst " "$tmp/err"; check "--render worst: the case with the largest metric ($worst)" $?
+ls "$tmp/rd/rend/render/case_$worst/frames/"*.png >/dev/null 2>&1 && [ -s "$tmp/rd/rend/render/case_$worst/case_$worst.mp4" ]
+check "--render worst: frames and video in DIR/NAME/render/case_K/" $?
+"$bin" sweep "$tmp/r.ini" -o "$tmp/rd" --render 3 2>"$tmp/err"; [ $? -eq 2 ] && grep -q -- "--render 3: not a case" "$tmp/err"; check "--render 3 of 3: exit 2" $?
+"$bin" sweep "$tmp/r.ini" -o "$tmp/rd" --render worst --metric nothere.x 2>/dev/null; [ $? -eq 1 ]; check "--render worst by an absent metric: exit 1" $?
+"$bin" sweep "$tmp/r.ini" --render 1 -j 2 2>/dev/null; [ $? -eq 2 ]; check "--render with -j: exit 2" $?
+
+# a schedule shifted in time: shift 0 is the base scenario itself, 2 s later is another run
+cat >"$tmp/sh.ini" <<EOT
+[sweep]
+name = sh
+base = $base
+metrics = final.y_m, final.psi_deg
+[vary]
+controls.steering = shift 0, 2
+EOT
+"$bin" sweep "$tmp/sh.ini" -o "$tmp/sh" -q --csv && "$bin" sweep merge "$tmp/sh/sh"; check "shift: run and merge" $?
+head -1 "$tmp/sh/sh/results.csv" | grep -qx "case,controls.steering_shift_s,final.y_m,final.psi_deg,error"; check "shift: its column" $?
+"$bin" simulate "$base" -o "$tmp/base.csv" --summary "$tmp/base.json"
+cmp -s "$tmp/base.csv" "$tmp/sh/sh/cases/0/trajectory.csv"; check "--csv: shift 0's samples = the base's, byte for byte" $?
+[ ! -e "$tmp/j2/mc/cases/0/trajectory.csv" ]; check "no --csv: no trajectory.csv" $?
+cmp -s "$tmp/base.json" "$tmp/sh/sh/cases/0/summary.json"; [ $? -ne 0 ]  # the case file has "sweep" besides
+check "shift 0: a case file of its own" $?
+y0=$(sed -n 2p "$tmp/sh/sh/results.csv" | cut -d, -f3); y2=$(sed -n 3p "$tmp/sh/sh/results.csv" | cut -d, -f3)
+grep -q "\"y_m\":[[:space:]]*$y0," "$tmp/base.json"; check "shift 0: the base's final y ($y0 m)" $?
+[ "$y0" != "$y2" ]; check "shift 2: another run ($y2 m)" $?
+printf '[sweep]\nname = s\nbase = %s\n[vary]\ncontrols.brake = scale 0.5\n' "$base" >"$tmp/bad.ini"
+"$bin" sweep "$tmp/bad.ini" 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "bad.ini:5: \[vary\] controls.brake: a scale needs the key in the base scenario" "$tmp/err"
+check "scale of a key the base lacks: exit 2" $?
+
 # the shipped plan: valid, 5 masses x 6 CGs
-"$bin" sweep "$src/sweeps/crosswind_envelope.ini" --list >"$tmp/cw" && head -1 "$tmp/cw" | grep -q "30 cases (30 grid points x 1 runs)"
+"$bin" sweep "$src/sweeps/crosswind_envelope.ini" --list >"$tmp/cw" && head -1 "$tmp/cw" | grep -q "30 cases (30 grid points x 1 run)"
 check "sweeps/crosswind_envelope.ini: 30 cases" $?
 finish
