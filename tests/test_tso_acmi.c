@@ -47,7 +47,7 @@ static void file_follows_the_format_and_round_trips(void **st)
   size_t acmi_len = 0, csv_len = 0;
   FILE *f = open_memstream(&acmi, &acmi_len);
   const long n = 121; /* 12 s at 10 frames/s */
-  assert_true(tso_acmi_write(f, &place, "acmi_test", "Airbus A319-100", &tr, 0.0, 0.1, 0.1, n) >= 0);
+  assert_true(tso_acmi_write(f, &place, "acmi_test", "Airbus A319-100", &tr, 0.0, 0.1, 0.1, n, 0) >= 0);
   fclose(f);
   f = open_memstream(&csv, &csv_len);
   tso_csv_header(f);
@@ -123,11 +123,47 @@ static void file_follows_the_format_and_round_trips(void **st)
   ts_trajectory_free(&tr);
 }
 
+/* a title card before the window: its frames hold the window's first instant, as the video does */
+static void held_frames_hold_the_first_instant(void **st)
+{
+  (void)st;
+  ts_model m;
+  tt_a319(&m, 60000, 25);
+  tt_throttle(&m, 0.15);
+  m.duration = 6;
+  m.sample_rate = 10;
+  m.initial.vx = 10; /* moving: 1 m a frame */
+  ts_trajectory tr = { 0 };
+  assert_int_equal(ts_trajectory_simulate(&m, &tr), 0);
+  const tso_acmi_place place = { 52.3, 4.7, 0.0, 0.0 };
+  char *acmi = NULL;
+  size_t len = 0;
+  FILE *f = open_memstream(&acmi, &len);
+  /* the window starts at 3 s; 5 held frames come before it on the video's clock */
+  assert_true(tso_acmi_write(f, &place, "hold", "A319", &tr, 3.0 - 0.5, 0.1, 0.1, 11, 5) >= 0);
+  fclose(f);
+  char pos[16][64];
+  int k = 0;
+  char *save = NULL;
+  for (char *line = strtok_r(acmi, "\n", &save); line && k < 16; line = strtok_r(NULL, "\n", &save))
+    if (strncmp(line, "101,T=", 6) == 0) {
+      snprintf(pos[k], sizeof pos[k], "%.*s", (int)strcspn(line + 6, ","), line + 6);
+      k++;
+    }
+  assert_int_equal(k, 11);
+  for (int i = 0; i < 5; i++)
+    assert_string_equal(pos[i], pos[5]); /* held at t = 3 s */
+  assert_string_not_equal(pos[6], pos[5]); /* then moving again */
+  free(acmi);
+  ts_trajectory_free(&tr);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(projection),
     cmocka_unit_test(file_follows_the_format_and_round_trips),
+    cmocka_unit_test(held_frames_hold_the_first_instant),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -17,14 +17,14 @@ void tso_acmi_offsets(const tso_acmi_place *p, double x, double y, double *dlat,
 }
 
 int tso_acmi_write(FILE *f, const tso_acmi_place *p, const char *title, const char *aircraft, const ts_trajectory *tr,
-                   double t0, double dt, double stamp_dt, long n)
+                   double t0, double dt, double stamp_dt, long n, long hold)
 {
   int rc = fprintf(f, "FileType=text/acmi/tacview\nFileVersion=2.2\n"
                       "0,ReferenceTime=2017-05-31T00:00:00Z\n0,DataSource=taxisim\n0,Title=%s\n"
                       "0,ReferenceLongitude=%.7f\n0,ReferenceLatitude=%.7f\n",
                    title, p->longitude, p->latitude);
   for (long k = 0; k < n && rc >= 0; k++) {
-    const double t = t0 + (double)k * dt;
+    const double t = t0 + (double)(k < hold ? hold : k) * dt;
     ts_sample s;
     ts_trajectory_at(tr, t, &s);
     double dlat, dlon;

@@ -21,9 +21,10 @@ typedef struct tso_acmi_place {
 void tso_acmi_offsets(const tso_acmi_place *p, double x, double y, double *dlat, double *dlon);
 
 /* Writes the file: header, reference point, then n time frames: frame k stamped k * stamp_dt [s]
- * (the video's clock) with the state at simulated time t0 + k * dt. Returns the fprintf result of
- * the last write (negative on a write error). */
+ * (the video's clock) with the state at simulated time t0 + max(k, hold) * dt: the first `hold`
+ * frames hold the state of frame `hold`, as the video does under a title card before the window.
+ * Returns the fprintf result of the last write (negative on a write error). */
 int tso_acmi_write(FILE *f, const tso_acmi_place *p, const char *title, const char *aircraft, const ts_trajectory *tr,
-                   double t0, double dt, double stamp_dt, long n);
+                   double t0, double dt, double stamp_dt, long n, long hold);
 
 #endif

@@ -199,9 +199,11 @@ static int write_acmi(const tsc_scenario *sc, const tsp_timeline *tl, const ts_t
   tso_file f;
   if (tso_file_open(&f, path, err, cap) != 0)
     return -1;
-  /* one ACMI frame per video frame, stamped with the video's clock (so slow motion stays in step) */
-  if (tso_acmi_write(f.f, &place, sc->name, sc->aircraft.name, tr, tsp_timeline_time(tl, 0), tsp_timeline_speed(tl) / tl->fps,
-                     1.0 / tl->fps, tsp_timeline_frames(tl)) < 0) {
+  /* one ACMI frame per video frame, stamped with the video's clock (so slow motion stays in step);
+   * the title card's frames before the window hold its first instant, as the video does */
+  const long lead = tsp_timeline_lead_frames(tl);
+  if (tso_acmi_write(f.f, &place, sc->name, sc->aircraft.name, tr, tsp_timeline_time(tl, lead) - lead * tsp_timeline_speed(tl) / tl->fps,
+                     tsp_timeline_speed(tl) / tl->fps, 1.0 / tl->fps, tsp_timeline_frames(tl), lead) < 0) {
     const int saved = errno;
     tso_file_abort(&f);
     snprintf(err, cap, "%s: write failed: %s", path, strerror(saved));
