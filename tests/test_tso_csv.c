@@ -18,7 +18,7 @@ static void header_is_exact(void **st)
                       "brake_l_N,brake_r_N,brake_cmd_l_N,brake_cmd_r_N,slip_l_ratio,slip_r_ratio,use_n_ratio,use_l_ratio,"
                       "use_r_ratio,flim_n_N,flim_l_N,flim_r_N,thrust_rev_N,drag_rwy_N,decel_mps2,autobrake_on,"
                       "rudder_deg,beta_deg,airspeed_mps,delta_cmd_deg,ydev_m,wind_head_mps,wind_cross_mps,aero_y_N,"
-                      "aero_n_Nm\n");
+                      "aero_n_Nm,h_m,theta_deg,gamma_deg\n");
 }
 
 static void row_converts_to_degrees_and_never_prints_minus_zero(void **st)
@@ -42,11 +42,11 @@ static void row_converts_to_degrees_and_never_prints_minus_zero(void **st)
   tso_csv_row(f, &s);
   fclose(f);
   assert_string_equal(buf, "1.5,0,0,90,0,0,-1,10,0,0,0,0,0,0,0,0,0,90400,0,0,0,0,0,0,"
-                           "0,81000,0,0,0.13,0,0,0,0,0,0,0,48945,0,3,1,0,0,0,0,0,0,0,0,0\n");
+                           "0,81000,0,0,0.13,0,0,0,0,0,0,0,48945,0,3,1,0,0,0,0,0,0,0,0,0,0,0,0\n");
   int commas = 0;
   for (char *p = buf; *p; p++)
     commas += *p == ',';
-  assert_int_equal(commas, 48);
+  assert_int_equal(commas, 51);
 }
 
 int main(void)

@@ -4,18 +4,30 @@
 
 #define TS_RHO0 1.225 /* [kg/m^3] ISA sea-level density, for the equivalent airspeed */
 
-ts_aero_forces ts_aero_eval(const ts_model *m, double ua, double va)
+static ts_aero_forces eval_c(const ts_model *m, double ua, double va, double cl, double cd)
 {
   const double v = hypot(ua, va);
   const double half_rho_s = 0.5 * m->rho * m->ac.wing_area;
   ts_aero_forces a;
-  a.drag = half_rho_s * m->cd * v * v;
-  a.lift = half_rho_s * m->cl * v * v;
+  a.drag = half_rho_s * cd * v * v;
+  a.lift = half_rho_s * cl * v * v;
   /* -D * (ua, va)/|v| written without the division, so it is smooth through v = 0 */
-  a.fx = -half_rho_s * m->cd * v * ua;
-  a.fy = -half_rho_s * m->cd * v * va;
+  a.fx = -half_rho_s * cd * v * ua;
+  a.fy = -half_rho_s * cd * v * va;
   a.side = a.mz = a.rudder = 0.0;
   return a;
+}
+
+ts_aero_forces ts_aero_eval(const ts_model *m, double ua, double va) { return eval_c(m, ua, va, m->cl, m->cd); }
+
+void ts_aero_coefficients(const ts_model *m, double alpha, double *cl, double *cd)
+{
+  *cl = m->cl;
+  *cd = m->cd;
+  if (alpha == 0.0)
+    return;
+  *cl = m->cl + m->ac.cl_alpha * alpha;
+  *cd = m->cd + m->ac.cd_induced * (*cl * *cl - m->cl * m->cl);
 }
 
 double ts_aero_rudder_limit(const ts_model *m, double eas)
@@ -28,7 +40,14 @@ double ts_aero_rudder_limit(const ts_model *m, double eas)
 
 ts_aero_forces ts_aero_full(const ts_model *m, const ts_air *air, double r, double rudder_cmd)
 {
-  ts_aero_forces a = ts_aero_eval(m, air->ua, air->va);
+  return ts_aero_pitched(m, air, r, rudder_cmd, 0.0);
+}
+
+ts_aero_forces ts_aero_pitched(const ts_model *m, const ts_air *air, double r, double rudder_cmd, double alpha)
+{
+  double cl, cd;
+  ts_aero_coefficients(m, alpha, &cl, &cd);
+  ts_aero_forces a = eval_c(m, air->ua, air->va, cl, cd);
   if (!m->lateral_aero)
     return a;
   const ts_aircraft *ac = &m->ac;

@@ -78,28 +78,60 @@ static double secant(double g0, double g1)
 
 void ts_dynamics_forces(const ts_model *m, const ts_state *s, ts_forces *f)
 {
-  ts_dynamics_forces_nw(m, s, ts_steer_command(m, s->t, hypot(s->vx, s->vy)), f);
+  const ts_extra x = { ts_steer_command(m, s->t, hypot(s->vx, s->vy)), 0.0, 0.0, 0.0 };
+  ts_dynamics_forces_x(m, s, &x, f);
 }
 
-void ts_dynamics_forces_nw(const ts_model *m, const ts_state *s, double delta, ts_forces *f)
+/* Gear forces all zero (in the air). */
+static void no_gear(ts_forces *f, double bx[TS_GEAR_COUNT], double by[TS_GEAR_COUNT])
 {
+  for (int g = 0; g < TS_GEAR_COUNT; g++) {
+    f->fx[g] = f->fy[g] = f->fz[g] = f->brake[g] = f->brake_cmd[g] = 0.0;
+    f->capped[g] = f->locked[g] = f->limited[g] = 0;
+    bx[g] = by[g] = 0.0;
+  }
+}
+
+/* Rotation: the nose wheel is off the ground, the mains carry its load. */
+static void nose_up(double fz[TS_GEAR_COUNT])
+{
+  fz[TS_GEAR_LEFT] += 0.5 * fz[TS_GEAR_NOSE];
+  fz[TS_GEAR_RIGHT] += 0.5 * fz[TS_GEAR_NOSE];
+  fz[TS_GEAR_NOSE] = 0.0;
+}
+
+void ts_dynamics_forces_x(const ts_model *m, const ts_state *s, const ts_extra *x, ts_forces *f)
+{
+  const double delta = x->delta;
   const ts_aircraft *ac = &m->ac;
   const double v = hypot(s->vx, s->vy);
   f->delta = ts_steer_angle(m, s->t, delta);
   f->delta_cmd = m->ctl.steer_law ? ts_steer_command(m, s->t, v) : f->delta;
   f->air = ts_wind_air(m, s);
-  f->aero = ts_aero_full(m, &f->air, s->r, ts_schedule_eval(&m->ctl.rudder, s->t));
+  f->theta = x->theta;
+  f->gamma = x->gamma;
+  f->h = x->h;
+  const double aw = x->theta - x->gamma;                 /* pitch above the flight path */
+  f->aero = ts_aero_pitched(m, &f->air, s->r, ts_schedule_eval(&m->ctl.rudder, s->t), aw);
+  f->rotating = m->ctl.rotate_speed > 0.0 && x->theta < m->ac.pitch_max
+             && (x->theta > 0.0 || f->air.speed >= m->ctl.rotate_speed);
 
   const double va = f->air.speed, q = 0.5 * m->rho * va * va;
   f->thrust_left = ts_thrust_failed(m, 0, s->t, ts_thrust_engine(m, ts_schedule_eval(&m->ctl.throttle_left, s->t), va), q);
   f->thrust_right = ts_thrust_failed(m, 1, s->t, ts_thrust_engine(m, ts_schedule_eval(&m->ctl.throttle_right, s->t), va), q);
   f->thrust_reverse = 2.0 * ts_thrust_reverse(m, ts_schedule_eval(&m->ctl.reverse, s->t), v);
   f->drag_runway = ts_runway_contaminant_drag(m, v);
+  /* RC2: thrust along the body axis, pitched by aw above the path; its normal part unloads the gear */
+  const double ca = aw == 0.0 ? 1.0 : cos(aw), sa = aw == 0.0 ? 0.0 : sin(aw);
+  const double lift_g = f->aero.lift + (f->thrust_left + f->thrust_right) * sa;
+  const double weight = m->mass * m->env.gravity;
+  f->lift_excess = lift_g - weight * (x->gamma == 0.0 ? 1.0 : cos(x->gamma));
+  f->airborne = x->h > 0.0 || (x->theta > 0.0 && f->lift_excess > 0.0);
 
   gear_inputs gi;
   gi.rx = v > 0.0 ? -f->drag_runway * s->vx / v : 0.0;
   gi.ry = v > 0.0 ? -f->drag_runway * s->vy / v : 0.0;
-  gi.fx_fixed = f->thrust_left + f->thrust_right - f->thrust_reverse + f->aero.fx + gi.rx;
+  gi.fx_fixed = (f->thrust_left + f->thrust_right) * ca - f->thrust_reverse + f->aero.fx + gi.rx;
   const ts_runway_condition rwy = m->env.runway;
   const ts_surface nose_sf = ts_runway_surface(rwy, m->env.friction, m->temperature, v, ac->nose_pressure);
   const ts_surface main_sf = ts_runway_surface(rwy, m->env.friction, m->temperature, v, ac->main_pressure);
@@ -138,29 +170,42 @@ void ts_dynamics_forces_nw(const ts_model *m, const ts_state *s, double delta, t
 
   double bx[TS_GEAR_COUNT], by[TS_GEAR_COUNT]; /* gear forces in body axes */
   double gx, gy;
-  if (!m->load_transfer) {
-    ts_gear_loads(m, f->aero.lift, f->fz);
+  if (f->airborne) {
+    no_gear(f, bx, by);
+    gx = gy = 0.0;
+  } else if (!m->load_transfer) {
+    ts_gear_loads(m, lift_g, f->fz);
+    if (x->theta > 0.0)
+      nose_up(f->fz);
     for (int g = 0; g < TS_GEAR_COUNT; g++)
       gi.in[g].fz_lock = f->fz[g];
     gear_forces(m, &gi, f->fz, f, bx, by, &gx, &gy);
   } else {
     /* L4: loads and tyre forces form an algebraic loop; two evaluations give a secant step, the
      * third the forces at the resolved loads */
-    const double thrust = f->thrust_left + f->thrust_right - f->thrust_reverse;
+    const double thrust = (f->thrust_left + f->thrust_right) * ca - f->thrust_reverse;
     double g0x, g0y, g1x, g1y;
-    ts_loads_transfer(m, f->aero.lift, thrust, 0.0, 0.0, f->fz);
+    ts_loads_transfer(m, lift_g, thrust, 0.0, 0.0, f->fz);
+    if (x->theta > 0.0)
+      nose_up(f->fz);
     /* the lock test sees these loads, not those its own forces transfer: no on-off loop (T2) */
     for (int g = 0; g < TS_GEAR_COUNT; g++)
       gi.in[g].fz_lock = f->fz[g];
     gear_forces(m, &gi, f->fz, f, bx, by, &g0x, &g0y);
-    ts_loads_transfer(m, f->aero.lift, thrust, g0x, g0y, f->fz);
+    ts_loads_transfer(m, lift_g, thrust, g0x, g0y, f->fz);
+    if (x->theta > 0.0)
+      nose_up(f->fz);
     gear_forces(m, &gi, f->fz, f, bx, by, &g1x, &g1y);
-    ts_loads_transfer(m, f->aero.lift, thrust, secant(g0x, g1x), secant(g0y, g1y), f->fz);
+    ts_loads_transfer(m, lift_g, thrust, secant(g0x, g1x), secant(g0y, g1y), f->fz);
+    if (x->theta > 0.0)
+      nose_up(f->fz);
     gear_forces(m, &gi, f->fz, f, bx, by, &gx, &gy);
   }
 
-  f->sum_fx = f->thrust_left + f->thrust_right + f->aero.fx
+  f->sum_fx = (f->thrust_left + f->thrust_right) * ca + f->aero.fx
             + bx[TS_GEAR_NOSE] + (bx[TS_GEAR_LEFT] + bx[TS_GEAR_RIGHT]) - f->thrust_reverse + gi.rx;
+  if (x->gamma != 0.0)
+    f->sum_fx -= weight * sin(x->gamma);                 /* RC3: climbing, along the path */
   f->sum_fy = f->aero.fy + by[TS_GEAR_NOSE] + (by[TS_GEAR_LEFT] + by[TS_GEAR_RIGHT]) + gi.ry;
   /* Mz = sum(x_i Fy_i - y_i Fx_i); engines at y = -lyE (left) and +lyE (right), reverse symmetric;
    * the contaminant drag acts along the velocity through the CG (no moment, docs/model.md R6) */
@@ -176,12 +221,17 @@ ts_state_rate ts_dynamics_rate(const ts_model *m, const ts_state *s, const ts_fo
 {
   const double c = cos(s->psi), sn = sin(s->psi);
   ts_state_rate d;
-  d.x = s->vx * c - s->vy * sn;
-  d.y = s->vx * sn + s->vy * c;
+  const double vh = f->gamma == 0.0 ? s->vx : s->vx * cos(f->gamma);   /* horizontal part */
+  d.x = vh * c - s->vy * sn;
+  d.y = vh * sn + s->vy * c;
   d.psi = s->r;
   d.vx = f->sum_fx / m->mass + s->vy * s->r;
   d.vy = f->sum_fy / m->mass - s->vx * s->r;
   d.r = f->sum_mz / m->izz;
   d.delta = m->ctl.steer_law ? ts_steer_slew(m, f->delta_cmd, f->delta) : 0.0;
+  /* RC1: pitch at the rotation rate to pitch_max; RC3-RC4: flight path and height once airborne */
+  d.theta = f->rotating ? m->ctl.pitch_rate : 0.0;
+  d.gamma = f->airborne && s->vx > 1.0 ? f->lift_excess / (m->mass * s->vx) : 0.0;
+  d.h = f->airborne ? s->vx * sin(f->gamma) : 0.0;
   return d;
 }

@@ -12,6 +12,10 @@ typedef struct ts_forces {
   double delta;                              /* [rad] nose-wheel angle achieved at this time */
   double delta_cmd;                          /* [rad] nose-wheel angle commanded (ts_steer.h) */
   ts_air air;                                /* wind and air-relative velocity */
+  double theta, gamma, h;                    /* [rad, rad, m] pitch, flight-path angle, height (RC1-RC4) */
+  double lift_excess;                        /* [N] L + T sin(theta - gamma) - W cos(gamma) */
+  int airborne;                              /* 1 once off the ground: no gear forces */
+  int rotating;                              /* 1 while the pitch rises */
   double alpha[TS_GEAR_COUNT];               /* [rad] slip angles */
   double fx[TS_GEAR_COUNT], fy[TS_GEAR_COUNT], fz[TS_GEAR_COUNT]; /* [N] wheel axes */
   ts_aero_forces aero;
@@ -34,11 +38,18 @@ typedef struct ts_forces {
 typedef struct ts_state_rate {
   double x, y, psi, vx, vy, r;               /* d/dt of the ts_state fields */
   double delta;                              /* d/dt of the slewed nose-wheel angle (0 if it does not slew) */
+  double theta, gamma, h;                    /* d/dt of pitch, flight-path angle, height */
 } ts_state_rate;
 
-/* Forces at state s (s->t is the time for the control schedules) with the nose wheel at `delta`
- * [rad] when it slews (ctl.steer_law = 1; otherwise delta is unused and the schedule holds). */
-void ts_dynamics_forces_nw(const ts_model *m, const ts_state *s, double delta, ts_forces *f);
+/* The integrator's states beside ts_state: the slewed nose-wheel angle (used when ctl.steer_law =
+ * 1; otherwise the schedule holds), the pitch, the flight-path angle and the height (all 0 on the
+ * ground before rotation). */
+typedef struct ts_extra {
+  double delta, theta, gamma, h;             /* [rad, rad, rad, m] */
+} ts_extra;
+
+/* Forces at state s (s->t is the time for the control schedules) and the extra states x. */
+void ts_dynamics_forces_x(const ts_model *m, const ts_state *s, const ts_extra *x, ts_forces *f);
 
 /* The same with the nose wheel where it is commanded (no slew lag). */
 void ts_dynamics_forces(const ts_model *m, const ts_state *s, ts_forces *f);

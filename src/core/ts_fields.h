@@ -88,7 +88,11 @@
   F(VALUE, tiller, NULL, "", TS_RAD2DEG, "deg", NULL, 0, 0u, NULL, "tiller (handwheel) angle, + right")        \
   F(VALUE, pedals, NULL, "", 100.0, "%", NULL, 0, 0u, NULL, "pedal travel, + right")                            \
   F(FLAG, engine_out_left, NULL, "", 1.0, "", NULL, 0, 0u, NULL, "1 once the left engine has failed")           \
-  F(FLAG, engine_out_right, NULL, "", 1.0, "", NULL, 0, 0u, NULL, "1 once the right engine has failed")
+  F(FLAG, engine_out_right, NULL, "", 1.0, "", NULL, 0, 0u, NULL, "1 once the right engine has failed")  \
+  F(VALUE, height, "h", "m", 1.0, "m", "h", 0, 0x89ddffffu, "height_m", "height of the gear above the runway")  \
+  F(VALUE, pitch, "theta", "deg", TS_RAD2DEG, "deg", "theta", 0, 0xffcb6bffu, NULL, "pitch attitude, + nose up") \
+  F(VALUE, gamma, "gamma", "deg", TS_RAD2DEG, "deg", NULL, 0, 0u, NULL, "flight-path angle, + climbing")       \
+  F(FLAG, airborne, NULL, "", 1.0, "", NULL, 0, 0u, NULL, "1 once the aircraft has lifted off")
 
 /* Gear suffixes in ts_gear_id order (nose, left, right). */
 #define TS_GEAR_LETTERS "nlr"

@@ -53,7 +53,7 @@ int ts_model_derive(ts_model *m)
   m->temperature = a.temperature;
   m->sound_speed = a.sound_speed;
   m->cl = m->ac.cl[m->flaps];
-  m->cd = m->ac.cd[m->flaps];
+  m->cd = m->drag_buildup ? m->ac.cd_buildup[m->flaps] : m->ac.cd[m->flaps];
   if (!(m->lxm > 0.0 && m->lxn > 0.0))
     return -1;
   ts_gear_loads(m, 0.0, m->static_load);

@@ -83,6 +83,11 @@ typedef struct ts_aircraft {
   double reverse_speed_min;     /* [m/s] reverse thrust fades to 0 below this ground speed... */
   double reverse_speed_full;    /* [m/s] ...and is full above this one */
   double cl[2], cd[2];          /* ground-attitude lift and drag coefficients per ts_flaps */
+  double cd_buildup[2];         /* ground-attitude drag from the aerodynamic build-up, per ts_flaps */
+  double cl_alpha;              /* [/rad] lift slope in ground effect, per pitch above the flight path */
+  double cd_induced;            /* k of CD = CD_g + k (CL^2 - CL_g^2) when pitched */
+  double pitch_rate;            /* [rad/s] default rotation rate */
+  double pitch_max;             /* [rad] pitch held after rotation */
   /* lateral-directional aerodynamics (docs/model.md, A1-A4), reference S and span b; body y right,
    * N + nose right; rudder dr + = trailing edge right (nose-right moment) */
   double cy_beta, cn_beta;      /* [/rad] side force and yawing moment per sin(sideslip) */
@@ -136,6 +141,8 @@ typedef struct ts_controls {
   int steer_tiller;             /* 1: the command is the tiller and pedal law; 0: `steering` (+ pedals) */
   double engine_failure[2];     /* [s] failure time of the left, right engine; < 0: none */
   int nws_off;                  /* 1: nose-wheel steering off, the nose wheel casters (no side force) */
+  double rotate_speed;          /* [m/s] true airspeed at which rotation starts; 0: no rotation */
+  double pitch_rate;            /* [rad/s] rotation rate */
 } ts_controls;
 
 typedef struct ts_solver {
@@ -179,6 +186,7 @@ typedef struct ts_sample {
 typedef struct ts_model {
   ts_tyre_law tyres;            /* default TS_TYRE_SATURATING */
   int load_transfer;            /* 1 (default): nose/main and left/right load transfer; 0: the paper's split */
+  int drag_buildup;             /* 1: the configuration's build-up drag (cd_buildup); 0: cd (may be calibrated) */
   int lateral_aero;             /* 1: side force and yawing moment from sideslip, yaw rate and rudder;
                                    0 (ts_model_defaults; the paper's model): none */
   ts_aircraft ac;

@@ -17,11 +17,18 @@
 #include "ts_thrust.h"
 #include "ts_tyre.h"
 
-enum { NY = 7 };
+enum { NY = 10 };
 
-static void state_to_y(const ts_state *s, double delta, double y[NY])
+static void state_to_y(const ts_state *s, const ts_extra *x, double y[NY])
 {
-  y[0] = s->x; y[1] = s->y; y[2] = s->psi; y[3] = s->vx; y[4] = s->vy; y[5] = s->r; y[6] = delta;
+  y[0] = s->x; y[1] = s->y; y[2] = s->psi; y[3] = s->vx; y[4] = s->vy; y[5] = s->r;
+  y[6] = x->delta; y[7] = x->theta; y[8] = x->gamma; y[9] = x->h;
+}
+
+static ts_extra y_to_extra(const double y[NY])
+{
+  ts_extra x = { y[6], y[7], y[8], y[9] };
+  return x;
 }
 
 static ts_state y_to_state(double t, const double y[NY])
@@ -35,10 +42,12 @@ static int rhs(double t, const double y[], double dydt[], void *params)
   const ts_model *m = params;
   const ts_state s = y_to_state(t, y);
   ts_forces f;
-  ts_dynamics_forces_nw(m, &s, y[6], &f);
+  const ts_extra x = y_to_extra(y);
+  ts_dynamics_forces_x(m, &s, &x, &f);
   const ts_state_rate d = ts_dynamics_rate(m, &s, &f);
   dydt[0] = d.x; dydt[1] = d.y; dydt[2] = d.psi; dydt[3] = d.vx; dydt[4] = d.vy; dydt[5] = d.r;
-  dydt[6] = d.delta; /* 0 unless the nose wheel slews: then the step control sees no change */
+  /* 0 unless the nose wheel slews, the aircraft rotates or flies: the step control sees no change */
+  dydt[6] = d.delta; dydt[7] = d.theta; dydt[8] = d.gamma; dydt[9] = d.h;
   return GSL_SUCCESS;
 }
 
@@ -112,7 +121,7 @@ int ts_sim_init(ts_sim *sim, const ts_model *m)
   sim->driver = d;
   sim->state = m->initial;
   sim->state.t = 0.0;
-  sim->delta = m->ctl.steer_law ? ts_steer_command(m, 0.0, hypot(m->initial.vx, m->initial.vy)) : 0.0;
+  sim->x.delta = m->ctl.steer_law ? ts_steer_command(m, 0.0, hypot(m->initial.vx, m->initial.vy)) : 0.0;
   sim->count = ts_sim_sample_count(m);
   return 0;
 }
@@ -138,7 +147,7 @@ static int advance(ts_sim *sim, double t_end)
 {
   const ts_model *m = sim->m;
   double y[NY];
-  state_to_y(&sim->state, sim->delta, y);
+  state_to_y(&sim->state, &sim->x, y);
   double t = sim->state.t;
   while (t < t_end) {
     double stop = ts_schedule_next_break(&m->ctl.steering, t, t_end);
@@ -163,7 +172,7 @@ static int advance(ts_sim *sim, double t_end)
     t = stop; /* the driver lands on stop exactly; keep the breakpoint bit-exact */
   }
   sim->state = y_to_state(t_end, y);
-  sim->delta = y[6];
+  sim->x = y_to_extra(y);
   for (int i = 0; i < NY; i++)
     if (!isfinite(y[i]))
       return -1;
@@ -191,7 +200,7 @@ ts_sim_status ts_sim_next(ts_sim *sim, ts_sample *out)
     sim->at_rest = 1;
     sim->state.vx = sim->state.vy = sim->state.r = 0.0;
   }
-  ts_sim_sample_nw(m, &sim->state, sim->delta, sim->at_rest, out);
+  ts_sim_sample_x(m, &sim->state, &sim->x, sim->at_rest, out);
   sim->index++;
   return TS_SIM_SAMPLE;
 }
@@ -213,13 +222,14 @@ static void hold_at_rest(const ts_model *m, ts_forces *f)
 
 void ts_sim_sample_at(const ts_model *m, const ts_state *s, int at_rest, ts_sample *out)
 {
-  ts_sim_sample_nw(m, s, ts_steer_command(m, s->t, hypot(s->vx, s->vy)), at_rest, out);
+  const ts_extra x = { ts_steer_command(m, s->t, hypot(s->vx, s->vy)), 0.0, 0.0, 0.0 };
+  ts_sim_sample_x(m, s, &x, at_rest, out);
 }
 
-void ts_sim_sample_nw(const ts_model *m, const ts_state *s, double delta, int at_rest, ts_sample *out)
+void ts_sim_sample_x(const ts_model *m, const ts_state *s, const ts_extra *x, int at_rest, ts_sample *out)
 {
   ts_forces f;
-  ts_dynamics_forces_nw(m, s, delta, &f);
+  ts_dynamics_forces_x(m, s, x, &f);
   if (at_rest)
     hold_at_rest(m, &f);
   out->s = *s;
@@ -277,6 +287,10 @@ void ts_sim_sample_nw(const ts_model *m, const ts_state *s, double delta, int at
   out->pedals = ts_schedule_eval(&m->ctl.pedals, s->t);
   out->engine_out_left = ts_thrust_engine_out(m, 0, s->t) ? 1.0 : 0.0;
   out->engine_out_right = ts_thrust_engine_out(m, 1, s->t) ? 1.0 : 0.0;
+  out->height = f.h;
+  out->pitch = f.theta;
+  out->gamma = f.gamma;
+  out->airborne = f.airborne ? 1.0 : 0.0;
   /* from the initial track: the line through the start along the initial ground velocity */
   const ts_state *s0 = &m->initial;
   const double chi = s0->psi + (hypot(s0->vx, s0->vy) > 0.0 ? atan2(s0->vy, s0->vx) : 0.0);

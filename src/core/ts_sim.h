@@ -17,6 +17,7 @@
 
 #include <stddef.h>
 
+#include "ts_dynamics.h"
 #include "ts_model.h"
 
 typedef enum ts_sim_status {
@@ -30,7 +31,7 @@ typedef struct ts_sim {
   void *driver;        /* gsl_odeiv2_driver *, opaque to keep GSL out of the public header */
   void *system;        /* gsl_odeiv2_system * */
   ts_state state;
-  double delta;        /* [rad] the slewed nose-wheel angle (ts_model.ctl.steer_law = 1), else 0 */
+  ts_extra x;          /* the slewed nose-wheel angle, pitch, flight-path angle, height */
   size_t index, count; /* next sample index, total samples (duration * rate + 1) */
   int at_rest;
   int gsl_status;
@@ -54,7 +55,7 @@ const char *ts_sim_error(const ts_sim *sim);
 /* The sample (state plus derived quantities) of model m at state s. */
 void ts_sim_sample_at(const ts_model *m, const ts_state *s, int at_rest, ts_sample *out);
 
-/* The same with the slewed nose-wheel angle delta [rad] (used when ctl.steer_law = 1). */
-void ts_sim_sample_nw(const ts_model *m, const ts_state *s, double delta, int at_rest, ts_sample *out);
+/* The same with the integrator's extra states (the slewed nose wheel, pitch, path angle, height). */
+void ts_sim_sample_x(const ts_model *m, const ts_state *s, const ts_extra *x, int at_rest, ts_sample *out);
 
 #endif
