@@ -181,6 +181,89 @@ static void vmcg_rudder_only(void **st)
   assert_true(hi > 100 && hi < 120);
 }
 
+/* --- take-off with rotation: Table II honestly (physics-notes-2 7.4, 9, 10.11) --- */
+typedef struct to_probe {
+  double v15, v30, h30, t_rot, t_lof, v_lof, x_lof, theta_lof;
+  int air_gear_nonzero;
+} to_probe;
+
+static void to_visit(const ts_sample *s, void *user)
+{
+  to_probe *p = user;
+  if (fabs(s->s.t - 15.0) < 1e-9) p->v15 = s->s.vx;
+  if (fabs(s->s.t - 30.0) < 1e-9) { p->v30 = s->s.vx; p->h30 = s->height; }
+  if (p->t_rot < 0 && s->pitch > 0) p->t_rot = s->s.t;
+  if (p->t_lof < 0 && s->airborne) {
+    p->t_lof = s->s.t;
+    p->v_lof = s->s.vx;
+    p->x_lof = s->s.x;
+    p->theta_lof = s->pitch;
+  }
+  if (s->airborne && s->height > 0.0)
+    for (int g = 0; g < TS_GEAR_COUNT; g++)
+      p->air_gear_nonzero |= s->fz[g] != 0.0 || s->fy[g] != 0.0 || s->fx[g] != 0.0;
+}
+
+static to_probe takeoff(const ts_model *m)
+{
+  to_probe p = { 0, 0, 0, -1, -1, 0, 0, 0, 0 };
+  run(m, to_visit, &p);
+  return p;
+}
+
+static void takeoff_with_rotation(void **st)
+{
+  (void)st;
+  load("takeoff_rotation");
+  assert_near(sc.model.cd, 0.073, 1e-12);                /* the build-up, not the calibrated 0.120 */
+  const double tas_per_cas = 1.0114;                    /* at 25 m, ISA+5.9 K (notes-2 7.4) */
+  to_probe p = takeoff(&sc.model);
+  const double cas30 = p.v30 / tas_per_cas;
+  printf("  rotation at %.2f s, lift-off at %.2f s at %.2f m/s TAS, pitch %.2f deg, %.0f m from the start;"
+         " at 30 s %.1f m up\n", p.t_rot, p.t_lof, p.v_lof, p.theta_lof / TT_DEG, p.x_lof, p.h30);
+  printf("  Table II: V(15) = %.3f m/s (%+.2f %%, fitted); V(30) = %.2f m/s TAS, %.2f m/s CAS: %+.2f %% against"
+         " 80.6 CAS (the paper's model +6.2 %%)\n", p.v15, 100 * (p.v15 / 58.7 - 1), p.v30, cas30,
+         100 * (cas30 / 80.6 - 1));
+  /* the one fitted point */
+  assert_rel(p.v15, 58.7, 1e-3);
+  /* the prediction: within 1 % of the flight data; the notes' regression V(30) = 80.31 m/s CAS
+   * (81.23 TAS) within 0.1 % (notes-2 10.11); rotation 23.6 s, lift-off 26.0 s at 78.0 m/s, 7.1 deg */
+  assert_rel(cas30, 80.6, 0.01);
+  assert_rel(p.v30, 81.23, 1e-3);
+  assert_near(p.t_rot, 23.6, 0.05);
+  assert_near(p.t_lof, 26.0, 0.1);
+  assert_rel(p.v_lof, 78.0, 2e-3);
+  assert_near(p.theta_lof / TT_DEG, 7.1, 0.15);
+  assert_true(p.h30 > 12.0 && p.h30 < 24.0);            /* notes: h 12-24 m by 30 s */
+  assert_int_equal(p.air_gear_nonzero, 0);              /* no gear forces in the air */
+  /* without rotation: V(30) = 84.32 m/s TAS (notes-2 10.11) */
+  sc.model.ctl.rotate_speed = 0.0;
+  to_probe q = takeoff(&sc.model);
+  printf("  without rotation: V(30) = %.2f m/s TAS\n", q.v30);
+  assert_rel(q.v30, 84.32, 1e-3);
+  assert_true(q.t_lof < 0);
+}
+
+static void takeoff_from_rest_against_wrap(void **st)
+{
+  (void)st;
+  load("takeoff_rotation");
+  sc.model.initial.vx = 0.0;
+  sc.model.duration = 60.0;
+  to_probe p = takeoff(&sc.model);
+  const double acc = p.v_lof / p.t_lof;
+  printf("  from rest: lift-off at %.1f s, %.0f m, %.1f m/s; mean acceleration %.2f m/s^2\n", p.t_lof, p.x_lof,
+         p.v_lof, acc);
+  /* OpenAP WRAP A319 (notes-2 9): V_LOF 72.5-92.9 m/s, distance 1.06-2.41 km, acceleration 1.38-2.29;
+   * the notes' own model between VR 140 and 145 kt: 1489-1593 m, 76.9-79.1 m/s, 2.13-2.15 m/s^2 */
+  assert_true(p.v_lof > 72.5 && p.v_lof < 92.9);
+  assert_true(p.x_lof > 1060 && p.x_lof < 2410);
+  assert_true(acc > 1.38 && acc < 2.29);
+  assert_true(p.x_lof > 1489 && p.x_lof < 1593);
+  assert_true(p.v_lof > 76.9 && p.v_lof < 79.1);
+  assert_true(acc > 2.12 && acc < 2.16);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -188,6 +271,8 @@ int main(void)
     cmocka_unit_test(crosswind_takeoff),
     cmocka_unit_test(engine_failure_with_and_without_rudder),
     cmocka_unit_test(vmcg_rudder_only),
+    cmocka_unit_test(takeoff_with_rotation),
+    cmocka_unit_test(takeoff_from_rest_against_wrap),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -4,7 +4,7 @@
 #include <string.h>
 
 const char *const ts_event_names[] = { "brakes_on", "autobrake_engaged", "friction_limit", "friction_exceeded",
-                                       "hydroplaning", "stop", "engine_failure", NULL };
+                                       "hydroplaning", "stop", "engine_failure", "rotation", "lift_off", NULL };
 
 void ts_stats_init(ts_stats *st)
 {
@@ -17,7 +17,7 @@ void ts_stats_init(ts_stats *st)
 /* Records (kind, gear) once. */
 static void event(ts_stats *st, const ts_sample *smp, ts_event_kind kind, int gear, double value)
 {
-  const unsigned bit = 1u << (kind * (TS_GEAR_COUNT + 1) + (gear + 1));
+  const unsigned long long bit = 1ull << (kind * (TS_GEAR_COUNT + 1) + (gear + 1));
   if ((st->seen & bit) || st->nevents >= TS_STATS_MAX_EVENTS)
     return;
   st->seen |= bit;
@@ -55,6 +55,10 @@ void ts_stats_add(ts_stats *st, const ts_sample *smp)
     event(st, smp, TS_EVENT_ENGINE_FAILURE, TS_GEAR_LEFT, hypot(smp->s.vx, smp->s.vy));
   if (smp->engine_out_right)
     event(st, smp, TS_EVENT_ENGINE_FAILURE, TS_GEAR_RIGHT, hypot(smp->s.vx, smp->s.vy));
+  if (smp->pitch > 0.0)
+    event(st, smp, TS_EVENT_ROTATION, -1, hypot(smp->s.vx, smp->s.vy));
+  if (smp->airborne)
+    event(st, smp, TS_EVENT_LIFT_OFF, -1, hypot(smp->s.vx, smp->s.vy));
   if (!smp->at_rest)
     st->moved = 1;
   else if (st->moved && st->t_stop < 0.0) {

@@ -16,7 +16,9 @@ typedef enum ts_event_kind {
   TS_EVENT_HYDROPLANING = 4,      /* a gear's tyres pass their hydroplaning speed */
   TS_EVENT_STOP = 5,              /* the aircraft comes to rest after moving */
   TS_EVENT_ENGINE_FAILURE = 6,    /* an engine fails (gear holds TS_GEAR_LEFT or TS_GEAR_RIGHT: its side) */
-  TS_EVENT_KINDS = 7
+  TS_EVENT_ROTATION = 7,          /* the pitch starts to rise at rotate_speed */
+  TS_EVENT_LIFT_OFF = 8,          /* the gear leaves the ground */
+  TS_EVENT_KINDS = 9
 } ts_event_kind;
 
 /* Names of the kinds, indexed by ts_event_kind, for the summary. */
@@ -27,7 +29,8 @@ typedef struct ts_event {
   ts_event_kind kind;
   int gear;                       /* ts_gear_id, or -1 */
   double value;                   /* friction use (limit, exceeded), ground speed [m/s] (hydroplaning,
-                                     engine failure), distance along the path [m] (stop), 0 otherwise */
+                                     engine failure, rotation, lift-off), distance along the path [m]
+                                     (stop), 0 otherwise */
   double distance;                /* [m] along the path at the event */
   double airspeed;                /* [m/s] true airspeed at the event */
 } ts_event;
@@ -47,7 +50,7 @@ typedef struct ts_stats {
   int nevents;
   ts_event events[TS_STATS_MAX_EVENTS];
   int moved;                        /* some sample was not at rest */
-  unsigned seen;                    /* events already recorded, one bit per (kind, gear) */
+  unsigned long long seen;          /* events already recorded, one bit per (kind, gear) */
   ts_sample last;
 } ts_stats;
 

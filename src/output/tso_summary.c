@@ -90,8 +90,9 @@ static cJSON *events_json(const ts_stats *st)
     cJSON *o = cJSON_CreateObject();
     cJSON_AddNumberToObject(o, "t_s", e->t);
     cJSON_AddStringToObject(o, "kind", ts_event_names[e->kind]);
-    if (e->kind == TS_EVENT_ENGINE_FAILURE) {
-      cJSON_AddStringToObject(o, "engine", gear_names[e->gear]);
+    if (e->kind == TS_EVENT_ENGINE_FAILURE || e->kind == TS_EVENT_ROTATION || e->kind == TS_EVENT_LIFT_OFF) {
+      if (e->kind == TS_EVENT_ENGINE_FAILURE)
+        cJSON_AddStringToObject(o, "engine", gear_names[e->gear]);
       cJSON_AddNumberToObject(o, "ground_speed_mps", e->value);
       cJSON_AddNumberToObject(o, "airspeed_mps", e->airspeed);
       cJSON_AddNumberToObject(o, "distance_m", e->distance);

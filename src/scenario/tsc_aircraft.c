@@ -57,7 +57,7 @@ int tsc_aircraft_load(const char *path, ts_aircraft *ac, tsc_aircraft_info *info
   static const char *const k_geometry[] = { "span", "length", "wing_area", "mac", "wheelbase", "mlg_aft_lemac",
                                             "half_track", "engine_arm", "cg_height", "thrust_line_height", NULL };
   static const char *const k_limits[] = { "mass_min", "mass_max", "cg_min", "cg_max", "steering_max", "rudder_max",
-                                          "rudder_full_speed", NULL };
+                                          "rudder_full_speed", "pitch_rate", "pitch_max", NULL };
   static const char *const k_inertia[] = { "gyration_ratio", NULL };
   static const char *const k_gear[] = { "nose_tyres", "main_tyres", "nose_tyre_width", "main_tyre_width",
                                         "main_rolling_radius", NULL };
@@ -72,7 +72,8 @@ int tsc_aircraft_load(const char *path, ts_aircraft *ac, tsc_aircraft_info *info
                                            "reverse_speed_min", "reverse_speed_full", "spool_down", "windmill_cd",
                                            "fan_area", NULL };
   static const char *const k_aero[] = { "cl_clean", "cd_clean", "cl_conf1f", "cd_conf1f", "cy_beta", "cn_beta",
-                                        "cy_r", "cn_r", "cy_rudder", "cn_rudder", NULL };
+                                        "cy_r", "cn_r", "cy_rudder", "cn_rudder", "cd_conf1f_buildup", "cl_alpha",
+                                        "cd_induced", NULL };
   static const char *const k_steering[] = { "tiller_map", "tiller_full_speed", "tiller_zero_speed", "pedal_max",
                                             "pedal_full_speed", "pedal_zero_speed", "slew_rate", "servo_time", NULL };
   static const tsc_schema schema[] = { { "aircraft", k_aircraft, NULL }, { "geometry", k_geometry, NULL },
@@ -156,6 +157,11 @@ int tsc_aircraft_load(const char *path, ts_aircraft *ac, tsc_aircraft_info *info
     { "aero", "cn_r", &ac->cn_r, { -10, 0, 0, "", "yaw damping (negative)" }, 1 },
     { "aero", "cy_rudder", &ac->cy_rudder, { -10, 0, 0, "/rad", "rudder side force (trailing edge right pushes left)" }, 1 },
     { "aero", "cn_rudder", &ac->cn_rudder, { 0, 2, 0, "/rad", "rudder yawing moment (trailing edge right: nose right)" }, 1 },
+    { "aero", "cd_conf1f_buildup", &ac->cd_buildup[TS_FLAPS_CONF1F], { 0, 10, 0, "", "coefficient" }, 1 },
+    { "aero", "cl_alpha", &ac->cl_alpha, { 0, 20, 0, "/rad", "lift slope" }, 1 },
+    { "aero", "cd_induced", &ac->cd_induced, { 0, 1, 0, "", "induced drag factor" }, 1 },
+    { "limits", "pitch_rate", &ac->pitch_rate, { 0, 10, 1, "deg/s", "rotation rate" }, DEG },
+    { "limits", "pitch_max", &ac->pitch_max, { 0, 30, 1, "deg", "take-off pitch" }, DEG },
     { "limits", "rudder_max", &ac->rudder_max, { 0, 45, 1, "deg", "rudder travel" }, DEG },
     { "limits", "rudder_full_speed", &ac->rudder_full_speed, { 0, 400, 1, "kt", "airspeed" }, TS_KT },
     { "engines", "spool_down", &ac->spool_down, { 0, 10, 0, "s", "spool-down time constant" }, 1 },
@@ -204,6 +210,7 @@ int tsc_aircraft_load(const char *path, ts_aircraft *ac, tsc_aircraft_info *info
                       "must be above pedal_full_speed (%g kt)", ac->pedal_full_speed / TS_KT);
   if (rc == 0)
     rc = read_tiller_map(&ini, ac, err);
+  ac->cd_buildup[TS_FLAPS_CLEAN] = ac->cd[TS_FLAPS_CLEAN];   /* the clean value is the build-up's */
   ac->nose_tyres = (int)nose_tyres;
   ac->main_tyres = (int)main_tyres;
   ac->lapse = (ts_lapse_law)lapse;

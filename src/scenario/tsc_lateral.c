@@ -89,6 +89,22 @@ int tsc_lateral_read(tsc_ini *ini, tsc_scenario *sc, tsc_error *err)
   if (tsc_ini_choice(ini, "aircraft", "lateral_aero", 0, onoff, "lateral aerodynamics setting", &lat, err) < 0)
     return -1;
   m->lateral_aero = lat;
+  static const char *const drags[] = { "calibrated", "buildup", NULL };
+  int drag = 0;
+  if (tsc_ini_choice(ini, "aircraft", "drag", 0, drags, "drag coefficient source", &drag, err) < 0)
+    return -1;
+  m->drag_buildup = drag;
+  double vr = 0.0, rate = m->ac.pitch_rate / DEG;
+  if (tsc_ini_number(ini, "controls", "rotate_speed", 0, (tsc_range){ 0, 120, 1, "m/s", "true airspeed to rotate at" },
+                     &vr, err) < 0
+      || tsc_ini_number(ini, "controls", "pitch_rate", 0, (tsc_range){ 0, 10, 1, "deg/s", "rotation rate" }, &rate,
+                        err) < 0)
+    return -1;
+  tsc_entry *pr = tsc_ini_find(ini, "controls", "pitch_rate");
+  if (pr && vr <= 0.0)
+    return tsc_ini_fail(ini, pr, err, "needs rotate_speed");
+  m->ctl.rotate_speed = vr;
+  m->ctl.pitch_rate = rate * DEG;
   if (read_controls(ini, m, err) != 0)
     return -1;
   double from = 0.0;

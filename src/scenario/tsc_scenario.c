@@ -311,12 +311,12 @@ static int build(tsc_ini *ini_p, int rc, const char *path, const char *assets_di
 {
   static const char *const k_scenario[] = { "name", "description", "duration", "sample_rate", NULL };
   static const char *const k_aircraft[] = { "type", "mass", "cg", "flaps", "izz", "tyres", "load_transfer",
-                                            "lateral_aero", NULL };
+                                            "lateral_aero", "drag", NULL };
   static const char *const k_initial[] = { "vx", "vy", "yaw_rate", "x", "y", "heading", NULL };
   static const char *const k_controls[] = { "thrust", "thrust_left", "thrust_right", "steering", "brake", "brake_left",
                                             "brake_right", "autobrake", "autobrake_from", "reverse",
                                             "rudder", "tiller", "pedals", "engine_failure_left", "engine_failure_right",
-                                            "nws", NULL };
+                                            "nws", "rotate_speed", "pitch_rate", NULL };
   static const char *const k_environment[] = { "elevation", "isa_deviation", "rolling_resistance", "runway_condition",
                                                "friction", "contaminant_depth", "wind_speed", "wind_from", "gust",
                                                NULL };
