@@ -387,6 +387,15 @@ static void physics3_keys(void **st)
     fail_msg("%s", err.msg);
   assert_int_equal(sc.model.ctl.nws_off, 1);
   assert_int_equal(sc.model.ctl.steer_law, 0);
+  p = variant("flaps", "flaps = 1+F\ndrag = buildup");
+  if (tsc_scenario_load(p, NULL, &sc, &err) != 0)
+    fail_msg("%s", err.msg);
+  assert_near(sc.model.cd, 0.073, 1e-15);
+  p = variant("steering", "rotate_speed = 74\npitch_rate = 2.5");
+  if (tsc_scenario_load(p, NULL, &sc, &err) != 0)
+    fail_msg("%s", err.msg);
+  assert_near(sc.model.ctl.rotate_speed, 74, 0);
+  assert_near(sc.model.ctl.pitch_rate, 2.5 * TT_DEG, 1e-15);
 }
 
 static void physics3_bad_values(void **st)
@@ -409,6 +418,10 @@ static void physics3_bad_values(void **st)
   EXPECT(variant("rolling_resistance", "wind_speed = 5\ngust = 0:0, 2:-3"), "bad.ini:21: [environment] gust = 0:0, 2:-3:",
          "point 2: -3 m/s is outside the gust range (0 to 30 m/s)");
   EXPECT(variant("flaps", "lateral_aero = yes"), "bad.ini:9: [aircraft] lateral_aero = yes:", "allowed: off | on");
+  EXPECT(variant("flaps", "drag = fitted"), "bad.ini:9: [aircraft] drag = fitted:", "allowed: calibrated | buildup");
+  EXPECT(variant("steering", "rotate_speed = 0"), "bad.ini:16: [controls] rotate_speed = 0:", "more than 0 and at most 120 m/s");
+  EXPECT(variant("steering", "pitch_rate = 2"), "bad.ini:16: [controls] pitch_rate = 2: needs rotate_speed");
+  EXPECT(variant("steering", "rotate_speed = 70\npitch_rate = 12"), "bad.ini:17: [controls] pitch_rate = 12:", "at most 10 deg/s");
 }
 
 int main(void)
