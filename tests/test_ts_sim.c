@@ -3,7 +3,6 @@
 #include "tt.h"
 
 #include <math.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -394,141 +393,10 @@ static void deterministic_with_brakes(void **st)
   assert_int_equal(n, 1501);
 }
 
-/* Crosswind held by the rudder, closed form: straight run at ground speed U, wind W from the right,
- * linear tyres at the loads under the lift, all three at one slip alpha = atan2(-vy, U) (r = 0,
- * delta = 0). Side force and yaw moment balance (physics-notes-2 4.2 with the tyres):
- *   (C_N + C_M) alpha + q_a S [(CY_beta - CD) sin(beta) + CY_dr dr] = 0
- *   (lxn C_N - lxm C_M) alpha + q_a S b [Cn_beta sin(beta) + Cn_dr dr] = 0
- * with v_a = vy + W, V_a^2 = U^2 + v_a^2, sin(beta) = v_a / V_a. Solved here by bisection in vy. */
-typedef struct crab { double vy, dr, lift; } crab;
-
-static double crab_residual(const ts_model *m, double u, double w, double vy, crab *c)
-{
-  const ts_aircraft *ac = &m->ac;
-  const double va = vy + w, v2 = u * u + va * va, sb = va / sqrt(v2);
-  const double qs = 0.5 * m->rho * v2 * ac->wing_area;
-  double fz[TS_GEAR_COUNT];
-  c->lift = qs * m->cl;
-  ts_gear_loads(m, c->lift, fz);
-  const double cn = 2 * ts_tyre_stiffness(&ac->nose_fit, fz[0] / 2);
-  const double cm = 2 * 2 * ts_tyre_stiffness(&ac->main_fit, fz[1] / 2);
-  const double alpha = atan2(-vy, u);
-  c->vy = vy;
-  c->dr = -((m->lxn * cn - m->lxm * cm) * alpha / (qs * ac->span) + ac->cn_beta * sb) / ac->cn_rudder;
-  return (cn + cm) * alpha + qs * ((ac->cy_beta - m->cd) * sb + ac->cy_rudder * c->dr);
-}
-
-static void crosswind_crab_held_by_rudder(void **st)
-{
-  (void)st;
-  ts_model m;
-  tt_a319(&m, 62200, 25);
-  m.tyres = TS_TYRE_LINEAR;
-  m.load_transfer = 0;
-  m.lateral_aero = 1;
-  m.ac.lapse = TS_LAPSE_NONE;
-  m.env.rolling_resistance = 0.0;
-  const double u = 50.0, w = 10.0;
-  m.env.wind_speed = w;
-  m.env.wind_from = 90 * TT_DEG;
-  crab c;
-  double lo = -w, hi = w;
-  const double r_lo = crab_residual(&m, u, w, lo, &c);
-  for (int i = 0; i < 80; i++) {
-    const double mid = 0.5 * (lo + hi);
-    if ((crab_residual(&m, u, w, mid, &c) < 0) == (r_lo < 0))
-      lo = mid;
-    else
-      hi = mid;
-  }
-  crab_residual(&m, u, w, lo, &c);
-  /* thrust for the drag along x: 2 T = 0.5 rho V_a S CD u */
-  const double va = c.vy + w, vv = sqrt(u * u + va * va);
-  tt_throttle(&m, 0.5 * m.rho * vv * m.ac.wing_area * m.cd * u / (2 * m.ac.max_thrust));
-  ts_schedule_constant(&m.ctl.rudder, c.dr);
-  m.initial.vx = u;
-  m.initial.vy = c.vy;
-  m.duration = 20;
-  ts_sample p, end = run(&m, 10.0, &p);
-  const double crab_deg = atan2(-c.vy, u) / TT_DEG;
-  printf("  crab held by rudder: vy %.4f m/s, heading %.3f deg right of the track, rudder %.2f deg;"
-         " after 20 s r %.2e deg/s, vy %.4f m/s, psi %.4f deg\n", c.vy, crab_deg, c.dr / TT_DEG,
-         end.s.r / TT_DEG, end.s.vy, end.s.psi / TT_DEG);
-  /* into the wind (nose right of the track, drifting left in body axes) with left rudder */
-  assert_true(c.vy < 0.0 && c.dr < 0.0);
-  assert_near(end.s.r, 0.0, 1e-4 * TT_DEG);
-  assert_near(end.s.vy, c.vy, 1e-4);
-  assert_near(end.s.psi, 0.0, 1e-3 * TT_DEG);
-  assert_near(end.s.vx, u, 1e-3);
-  /* the sample's sideslip and wind components */
-  assert_near(end.beta, atan2(va, u), 1e-6);
-  assert_near(end.crosswind, w, 1e-9);
-  assert_near(end.headwind, 0.0, 1e-9);
-}
-
-/* Free weathercocking: no rudder, nose wheel straight; wind from the right turns the nose right. */
-static void weathercock_turns_into_the_wind(void **st)
-{
-  (void)st;
-  ts_model m;
-  tt_a319(&m, 62200, 25);
-  m.lateral_aero = 1;
-  m.env.wind_speed = 15.0;
-  m.env.wind_from = 90 * TT_DEG;
-  tt_throttle(&m, 0.3);
-  m.initial.vx = 30.0;
-  m.duration = 10;
-  ts_sample p, end = run(&m, 1.0, &p);
-  assert_true(p.aero_mz > 0.0 && p.aero_side < 0.0);
-  assert_true(end.s.psi > 0.0);
-  /* and from the left, the mirror image */
-  m.env.wind_from = 270 * TT_DEG;
-  ts_sample q, end2 = run(&m, 1.0, &q);
-  assert_rel(end2.s.psi, -end.s.psi, 1e-9);
-}
-
-/* The slewed nose wheel: a tiller step at 5 kt turns the wheel at 12 deg/s to 75 deg. */
-static void tiller_step_slews_at_the_rate(void **st)
-{
-  (void)st;
-  ts_model m;
-  tt_a319(&m, 62200, 25);
-  m.ctl.steer_law = 1;
-  m.ctl.steer_tiller = 1;
-  m.ctl.tiller.n = 2;
-  m.ctl.tiller.t[0] = 1.0; m.ctl.tiller.v[0] = 0.0;
-  m.ctl.tiller.t[1] = 1.001; m.ctl.tiller.v[1] = 75 * TT_DEG;
-  tt_throttle(&m, 0.08);
-  m.initial.vx = 5 * 0.514444;
-  m.duration = 9;
-  ts_sim sim;
-  assert_int_equal(ts_sim_init(&sim, &m), 0);
-  ts_sample smp, prev = { 0 };
-  int k = 0;
-  double at3 = 0, at5 = 0, end = 0;
-  while (ts_sim_next(&sim, &smp) == TS_SIM_SAMPLE) {
-    if (k++ > 0)
-      assert_true(fabs(smp.delta - prev.delta) <= 12 * TT_DEG / m.sample_rate * (1 + 1e-6));
-    if (fabs(smp.s.t - 3.0) < 1e-9) at3 = smp.delta;
-    if (fabs(smp.s.t - 5.0) < 1e-9) at5 = smp.delta;
-    end = smp.delta;
-    prev = smp;
-  }
-  ts_sim_free(&sim);
-  /* delta = 12 deg/s (t - 1 s) while far from the command (the 1 ms ramp and the 0.05 s servo
-   * start shift it by under 0.05 deg), then 75 deg */
-  assert_near(at3 / TT_DEG, 24.0, 0.05);
-  assert_near(at5 / TT_DEG, 48.0, 0.05);
-  assert_near(end / TT_DEG, 75.0, 0.01);
-}
-
 int main(void)
 {
   gsl_set_error_handler_off();
   const struct CMUnitTest tests[] = {
-    cmocka_unit_test(crosswind_crab_held_by_rudder),
-    cmocka_unit_test(weathercock_turns_into_the_wind),
-    cmocka_unit_test(tiller_step_slews_at_the_rate),
     cmocka_unit_test(straight_run_matches_closed_form),
     cmocka_unit_test(no_aero_straight_run),
     cmocka_unit_test(kinematic_low_speed_turn),

@@ -3,6 +3,7 @@
 
 #include <math.h>
 
+#include "ts_sim.h"
 #include "ts_steer.h"
 
 static const double kt = 0.514444;
@@ -70,6 +71,41 @@ static void slew_rate_limit(void **st)
   assert_near(ts_steer_slew(&m, 0.3 * TT_DEG, 0.0) / TT_DEG, 0.3 / 0.05, 1e-9);
 }
 
+/* The slewed nose wheel: a tiller step at 5 kt turns the wheel at 12 deg/s to 75 deg. */
+static void tiller_step_slews_at_the_rate(void **st)
+{
+  (void)st;
+  ts_model m;
+  tt_a319(&m, 62200, 25);
+  m.ctl.steer_law = 1;
+  m.ctl.steer_tiller = 1;
+  m.ctl.tiller.n = 2;
+  m.ctl.tiller.t[0] = 1.0; m.ctl.tiller.v[0] = 0.0;
+  m.ctl.tiller.t[1] = 1.001; m.ctl.tiller.v[1] = 75 * TT_DEG;
+  tt_throttle(&m, 0.08);
+  m.initial.vx = 5 * 0.514444;
+  m.duration = 9;
+  ts_sim sim;
+  assert_int_equal(ts_sim_init(&sim, &m), 0);
+  ts_sample smp, prev = { 0 };
+  int k = 0;
+  double at3 = 0, at5 = 0, end = 0;
+  while (ts_sim_next(&sim, &smp) == TS_SIM_SAMPLE) {
+    if (k++ > 0)
+      assert_true(fabs(smp.delta - prev.delta) <= 12 * TT_DEG / m.sample_rate * (1 + 1e-6));
+    if (fabs(smp.s.t - 3.0) < 1e-9) at3 = smp.delta;
+    if (fabs(smp.s.t - 5.0) < 1e-9) at5 = smp.delta;
+    end = smp.delta;
+    prev = smp;
+  }
+  ts_sim_free(&sim);
+  /* delta = 12 deg/s (t - 1 s) while far from the command (the 1 ms ramp and the 0.05 s servo
+   * start shift it by under 0.05 deg), then 75 deg */
+  assert_near(at3 / TT_DEG, 24.0, 0.05);
+  assert_near(at5 / TT_DEG, 48.0, 0.05);
+  assert_near(end / TT_DEG, 75.0, 0.01);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -77,6 +113,7 @@ int main(void)
     cmocka_unit_test(tiller_map_is_odd_and_follows_the_table),
     cmocka_unit_test(command_sums_and_clips),
     cmocka_unit_test(slew_rate_limit),
+    cmocka_unit_test(tiller_step_slews_at_the_rate),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
