@@ -87,8 +87,8 @@ static double brake_hold(const ts_model *m, double t)
  * keeps) moving. */
 static int thrust_breaks_away(const ts_model *m, double t)
 {
-  const double thrust = ts_thrust_engine(m, ts_schedule_eval(&m->ctl.throttle_left, t), 0.0)
-                      + ts_thrust_engine(m, ts_schedule_eval(&m->ctl.throttle_right, t), 0.0)
+  const double thrust = ts_thrust_failed(m, 0, t, ts_thrust_engine(m, ts_schedule_eval(&m->ctl.throttle_left, t), 0.0), 0.0)
+                      + ts_thrust_failed(m, 1, t, ts_thrust_engine(m, ts_schedule_eval(&m->ctl.throttle_right, t), 0.0), 0.0)
                       - 2.0 * ts_thrust_reverse(m, ts_schedule_eval(&m->ctl.reverse, t), 0.0);
   return fabs(thrust) > m->env.rolling_resistance * m->mass * m->env.gravity + brake_hold(m, t);
 }
