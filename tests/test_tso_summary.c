@@ -106,9 +106,47 @@ static void summary_reports_the_stop_and_events(void **st)
   free(txt);
 }
 
+static void summary_reports_engine_failure_and_lateral_peaks(void **st)
+{
+  (void)st;
+  static ts_model m;
+  tt_scenario_model("scenarios/engine_failure_takeoff.ini", &m);
+  ts_sim sim;
+  ts_sim_init(&sim, &m);
+  ts_stats stats;
+  ts_stats_init(&stats);
+  ts_sample smp;
+  double dev = 0, beta = 0, v_fail = 0;
+  while (ts_sim_next(&sim, &smp) == TS_SIM_SAMPLE) {
+    ts_stats_add(&stats, &smp);
+    dev = fmax(dev, fabs(smp.lateral_dev));
+    beta = fmax(beta, fabs(smp.beta));
+    if (fabs(smp.s.t - 1.0) < 1e-9)
+      v_fail = hypot(smp.s.vx, smp.s.vy);
+  }
+  ts_sim_free(&sim);
+  const tso_summary_meta meta = { "engine_failure_takeoff", "", "a319", "Airbus A319-100", "CFM56-5B5/P" };
+  char *txt = tso_summary_json(&meta, &m, &stats);
+  cJSON *j = cJSON_Parse(txt);
+  assert_non_null(j);
+  assert_near(num(j, "peaks.abs_lateral_deviation_m"), dev, 1e-9);
+  assert_near(num(j, "peaks.abs_sideslip_deg"), beta * 180 / TS_PI, 1e-9);
+  cJSON *ev = cJSON_GetArrayItem(cJSON_GetObjectItem(j, "events"), 0);
+  assert_string_equal(cJSON_GetObjectItem(ev, "kind")->valuestring, "engine_failure");
+  assert_string_equal(cJSON_GetObjectItem(ev, "engine")->valuestring, "left");
+  assert_near(num(ev, "t_s"), 1.0, 0);
+  assert_near(num(ev, "ground_speed_mps"), v_fail, 1e-9);
+  assert_true(num(ev, "distance_m") > 56.59);            /* 1 s from 56.59 m/s, accelerating */
+  assert_true(cJSON_IsTrue(cJSON_GetObjectItem(cJSON_GetObjectItem(j, "model"), "lateral_aero")));
+  assert_true(cJSON_IsFalse(cJSON_GetObjectItem(cJSON_GetObjectItem(j, "model"), "nose_wheel_steering")));
+  cJSON_Delete(j);
+  free(txt);
+}
+
 int main(void)
 {
-  const struct CMUnitTest tests[] = { cmocka_unit_test(summary_reports_peaks_and_resolved_model),
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(summary_reports_engine_failure_and_lateral_peaks), cmocka_unit_test(summary_reports_peaks_and_resolved_model),
                                       cmocka_unit_test(summary_reports_the_stop_and_events) };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -38,6 +38,14 @@ static cJSON *model_json(const ts_model *m)
   cJSON_AddItemToObject(o, "static_load_N", gear_triplet(m->static_load, 1.0));
   cJSON_AddStringToObject(o, "tyre_law", m->tyres == TS_TYRE_SATURATING ? "saturating" : "linear");
   cJSON_AddBoolToObject(o, "load_transfer", m->load_transfer);
+  cJSON_AddBoolToObject(o, "lateral_aero", m->lateral_aero);
+  cJSON_AddStringToObject(o, "drag", m->drag_buildup ? "buildup" : "calibrated");
+  cJSON_AddNumberToObject(o, "cd", m->cd);
+  cJSON_AddNumberToObject(o, "wind_speed_mps", m->env.wind_speed);
+  cJSON_AddNumberToObject(o, "wind_from_deg", m->env.wind_from * 180.0 / TS_PI);   /* the sim's frame */
+  cJSON_AddBoolToObject(o, "nose_wheel_steering", !m->ctl.nws_off);
+  if (m->ctl.rotate_speed > 0.0)
+    cJSON_AddNumberToObject(o, "rotate_speed_mps", m->ctl.rotate_speed);
   cJSON_AddItemToObject(o, "cornering_stiffness_Nprad", gear_triplet(m->cornering_stiffness, 1.0));
   cJSON_AddNumberToObject(o, "max_thrust_per_engine_N", ac->max_thrust);
   cJSON_AddStringToObject(o, "thrust_lapse", ac->lapse == TS_LAPSE_BARTEL_YOUNG ? "bartel_young" : "none");
