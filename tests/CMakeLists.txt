@@ -85,3 +85,9 @@ if(TAXISIM_SANITIZE)
   set_tests_properties(${all_tests} PROPERTIES ENVIRONMENT
     "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan.supp:print_suppressions=0;ASAN_OPTIONS=detect_leaks=1:abort_on_error=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endif()
+
+# The VMCG table generator (scripts/vmcg_table.sh) on three failure speeds: the VMCG it reports lies
+# in the notes' 100-120 kt band (physics-notes-2 10.10), as test_physics3_cases finds in memory
+add_test(NAME vmcg_table COMMAND sh ${PROJECT_SOURCE_DIR}/scripts/vmcg_table.sh $<TARGET_FILE:taxisim>
+         ${PROJECT_SOURCE_DIR}/scenarios/engine_failure_takeoff.ini 100 110 120)
+set_tests_properties(vmcg_table PROPERTIES PASS_REGULAR_EXPRESSION "VMCG \\(lowest V_EF listed within 9\\.14 m\\): 1[12]0 kt")
