@@ -24,7 +24,7 @@ foreach(m ts_atmosphere ts_thrust ts_tyre ts_runway ts_brake ts_loads ts_gear ts
           ts_trajectory ts_fields ts_utf8)
   taxisim_unit_test(${m} ts_core)
 endforeach()
-foreach(m tsc_value tsc_ini tsc_assets tsc_aircraft tsc_scenario tsc_outline tsc_render)
+foreach(m tsc_value tsc_ini tsc_assets tsc_aircraft tsc_scenario tsc_lateral tsc_outline tsc_render)
   taxisim_unit_test(${m} tsc_scenario)
 endforeach()
 foreach(m tsv_scene tsv_camera tsv_ground tsv_aircraft tsv_hud tsv_charts tsv_plot tsv_frame)
