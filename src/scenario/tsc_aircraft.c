@@ -40,9 +40,12 @@ static int read_tiller_map(tsc_ini *ini, ts_aircraft *ac, tsc_error *err)
   if (tsc_parse_schedule(e->value, &ac->tiller_map, why, sizeof why) != 0)
     return tsc_ini_fail(ini, e, err, "%s (here: handwheel angle in deg : wheel angle in deg)", why);
   const double lim = ac->steer_max / DEG;
+  double prev = 0.0;   /* [deg] the previous point's wheel angle (the stored ones are in radians) */
   for (int i = 0; i < ac->tiller_map.n; i++) {
     const double h = ac->tiller_map.t[i], w = ac->tiller_map.v[i];
-    if (h > 180 || w < 0 || w > lim + 1e-9 || (i > 0 && w < ac->tiller_map.v[i - 1]))
+    const int decreasing = w < prev;
+    prev = w;
+    if (h > 180 || w < 0 || w > lim + 1e-9 || decreasing)
       return tsc_ini_fail(ini, e, err, "point %d: the handwheel angle is 0 to 180 deg and the wheel angle 0 to "
                           "steering_max (%g deg), not decreasing", i + 1, lim);
     ac->tiller_map.t[i] = h * DEG;
