@@ -52,7 +52,8 @@ double ts_sim_sample_time(const ts_model *m, size_t k);
 /* Human-readable reason for TS_SIM_ERROR. */
 const char *ts_sim_error(const ts_sim *sim);
 
-/* The sample (state plus derived quantities) of model m at state s. */
+/* The sample (state plus derived quantities) of model m at state s, with the nose wheel where it
+ * is commanded and the aircraft unrotated on the ground (the extra states at zero). */
 void ts_sim_sample_at(const ts_model *m, const ts_state *s, int at_rest, ts_sample *out);
 
 /* The same with the integrator's extra states (the slewed nose wheel, pitch, path angle, height). */
