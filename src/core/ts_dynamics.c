@@ -127,6 +127,8 @@ void ts_dynamics_forces_x(const ts_model *m, const ts_state *s, const ts_extra *
   const double weight = m->mass * m->env.gravity;
   f->lift_excess = lift_g - weight * (x->gamma == 0.0 ? 1.0 : cos(x->gamma));
   f->airborne = x->h > 0.0 || (x->theta > 0.0 && f->lift_excess > 0.0);
+  if (f->airborne)
+    f->drag_runway = 0.0;                                /* no spray off the runway in the air */
 
   gear_inputs gi;
   gi.rx = v > 0.0 ? -f->drag_runway * s->vx / v : 0.0;
