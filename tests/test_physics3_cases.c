@@ -179,6 +179,20 @@ static void vmcg_rudder_only(void **st)
   printf("  VMCG (9.14 m, full rudder 1 s after the failure): %.1f kt TAS = CAS at sea level\n", hi);
   /* notes-2 10.10: the simulated VMCG lies in 100-120 kt CAS */
   assert_true(hi > 100 && hi < 120);
+  /* with the A320's 25 deg of rudder instead of 30: higher, as the static balance's x1.095 says */
+  const double vmcg30 = hi;
+  sc.model.ctl.rudder.v[sc.model.ctl.rudder.n - 1] = 25 * TT_DEG;
+  lo = 90, hi = 140;
+  for (int i = 0; i < 20; i++) {
+    const double mid = 0.5 * (lo + hi);
+    ef_probe p = engine_failure_at(&sc.model, mid);
+    if (p.recovered && p.dev_min >= -9.144)
+      hi = mid;
+    else
+      lo = mid;
+  }
+  printf("  VMCG with 25 deg of rudder: %.1f kt (x%.3f)\n", hi, hi / vmcg30);
+  assert_true(hi > vmcg30 * 1.05 && hi < vmcg30 * 1.15);
 }
 
 /* --- take-off with rotation: Table II honestly (physics-notes-2 7.4, 9, 10.11) --- */

@@ -219,6 +219,18 @@ static void engine_out_yaw_and_rudder(void **st)
   }
   printf("  static VMCG (rudder 30 deg, moments only): %.1f kt\n", lo / kt);
   assert_near(lo / kt, 110.0, 1.5);
+  /* with the A320's 25 deg the notes' speeds rise by x1.095 (notes-2 5.2): about 120.5 kt */
+  const double v30 = lo;
+  lo = 80 * kt, hi = 160 * kt;
+  for (int i = 0; i < 60; i++) {
+    const double mid = 0.5 * (lo + hi);
+    if (engine_out_moment(&m, mid, 25.0) < 0.0)
+      lo = mid;
+    else
+      hi = mid;
+  }
+  printf("  static VMCG (rudder 25 deg): %.1f kt, x%.3f\n", lo / kt, lo / v30);
+  assert_near(lo / v30, 1.095, 0.01);
   /* the right engine failed: the mirror image */
   m.ctl.engine_failure[0] = -1.0;
   m.ctl.engine_failure[1] = 0.0;
