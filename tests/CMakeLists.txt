@@ -24,7 +24,7 @@ foreach(m ts_atmosphere ts_thrust ts_tyre ts_runway ts_brake ts_loads ts_gear ts
           ts_trajectory ts_fields ts_utf8 ts_rng)
   taxisim_unit_test(${m} ts_core)
 endforeach()
-foreach(m tsc_value tsc_ini tsc_assets tsc_aircraft tsc_scenario tsc_outline tsc_render tsc_plan)
+foreach(m tsc_value tsc_ini tsc_assets tsc_aircraft tsc_scenario tsc_lateral tsc_outline tsc_render tsc_plan)
   taxisim_unit_test(${m} tsc_scenario)
 endforeach()
 foreach(m tsv_scene tsv_camera tsv_ground tsv_aircraft tsv_hud tsv_charts tsv_plot tsv_heatmap tsv_frame tsv_layout)
@@ -88,3 +88,9 @@ if(TAXISIM_SANITIZE)
   set_tests_properties(${all_tests} PROPERTIES ENVIRONMENT
     "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizers/lsan.supp:print_suppressions=0;ASAN_OPTIONS=detect_leaks=1:abort_on_error=0;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
 endif()
+
+# The VMCG table generator (scripts/vmcg_table.sh) on three failure speeds: the VMCG it reports lies
+# in the notes' 100-120 kt band (physics-notes-2 10.10), as test_physics3_cases finds in memory
+add_test(NAME vmcg_table COMMAND sh ${PROJECT_SOURCE_DIR}/scripts/vmcg_table.sh $<TARGET_FILE:taxisim>
+         ${PROJECT_SOURCE_DIR}/scenarios/engine_failure_takeoff.ini 100 110 120)
+set_tests_properties(vmcg_table PROPERTIES PASS_REGULAR_EXPRESSION "VMCG \\(lowest V_EF listed within 9\\.14 m\\): 1[12]0 kt")
