@@ -158,12 +158,37 @@ static void held_frames_hold_the_first_instant(void **st)
   ts_trajectory_free(&tr);
 }
 
+/* after lift-off Tacview gets the climb: the height above the runway and the pitch attitude */
+static void height_and_pitch_in_the_air(void **st)
+{
+  (void)st;
+  ts_trajectory tr = { 0 };
+  ts_sample a = { 0 }, b = { 0 };
+  b.s.t = 1.0;
+  b.height = 10.0;
+  b.pitch = 5.0 * TT_DEG;
+  assert_int_equal(ts_trajectory_push(&tr, &a), 0);
+  assert_int_equal(ts_trajectory_push(&tr, &b), 0);
+  const tso_acmi_place place = { 52.3, 4.7, 0.0, 25.0 };
+  char *acmi = NULL;
+  size_t len = 0;
+  FILE *f = open_memstream(&acmi, &len);
+  assert_true(tso_acmi_write(f, &place, "air", "A319", &tr, 0.0, 1.0, 1.0, 2, 0) >= 0);
+  fclose(f);
+  /* roll 0, pitch 5 deg, yaw 0; 25 m of ground elevation plus 10 m */
+  assert_non_null(strstr(acmi, "|25.00|0|0.000|0.000,Name="));
+  assert_non_null(strstr(acmi, "|35.00|0|5.000|0.000\n"));
+  free(acmi);
+  ts_trajectory_free(&tr);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(projection),
     cmocka_unit_test(file_follows_the_format_and_round_trips),
     cmocka_unit_test(held_frames_hold_the_first_instant),
+    cmocka_unit_test(height_and_pitch_in_the_air),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -34,10 +34,10 @@ int tso_acmi_write(FILE *f, const tso_acmi_place *p, const char *title, const ch
       yaw += 360.0;
     rc = fprintf(f, "#%.4f\n", (double)k * stamp_dt);
     if (rc >= 0 && k == 0)
-      rc = fprintf(f, "101,T=%.9f|%.9f|%.2f|0|0|%.3f,Name=%s,Type=Air+FixedWing,Color=Blue,CallSign=%s\n", dlon, dlat,
-                   p->altitude, yaw, aircraft, title);
-    else if (rc >= 0)
-      rc = fprintf(f, "101,T=%.9f|%.9f|%.2f|0|0|%.3f\n", dlon, dlat, p->altitude, yaw);
+      rc = fprintf(f, "101,T=%.9f|%.9f|%.2f|0|%.3f|%.3f,Name=%s,Type=Air+FixedWing,Color=Blue,CallSign=%s\n", dlon, dlat,
+                   p->altitude + s.height, s.pitch * DEG, yaw, aircraft, title);
+    else if (rc >= 0) /* T = lon|lat|alt|roll|pitch|yaw: after lift-off the climb's height and pitch */
+      rc = fprintf(f, "101,T=%.9f|%.9f|%.2f|0|%.3f|%.3f\n", dlon, dlat, p->altitude + s.height, s.pitch * DEG, yaw);
   }
   return rc;
 }
