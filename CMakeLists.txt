@@ -72,7 +72,10 @@ add_library(ts_core STATIC
   src/core/ts_fields.c
   src/core/ts_camera.c
   src/core/ts_alloc.c
-  src/core/ts_utf8.c)
+  src/core/ts_utf8.c
+  src/core/ts_pavement.c
+  src/core/ts_pilot.c
+  src/core/ts_excursion.c)
 target_include_directories(ts_core PUBLIC src/core)
 target_link_libraries(ts_core PUBLIC PkgConfig::GSL m)
 taxisim_target_defaults(ts_core)
@@ -86,9 +89,11 @@ add_library(tsc_scenario STATIC
   src/scenario/tsc_aircraft.c
   src/scenario/tsc_outline.c
   src/scenario/tsc_render.c
-  src/scenario/tsc_scenario.c)
+  src/scenario/tsc_scenario.c
+  src/scenario/tsc_airport.c
+  src/scenario/tsc_pilot.c)
 target_include_directories(tsc_scenario PUBLIC src/scenario)
-target_link_libraries(tsc_scenario PUBLIC ts_core PkgConfig::INIH)
+target_link_libraries(tsc_scenario PUBLIC ts_core PkgConfig::INIH PkgConfig::CJSON)
 target_compile_definitions(tsc_scenario PRIVATE
   TAXISIM_INSTALL_ASSETS="${CMAKE_INSTALL_FULL_DATADIR}/taxisim"
   TAXISIM_SOURCE_ASSETS="${CMAKE_CURRENT_SOURCE_DIR}/assets")

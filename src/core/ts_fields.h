@@ -70,7 +70,17 @@
   F(FLAG, autobrake, "autobrake", "on", 1.0, "", NULL, 0, 0u, NULL, "1 while the autobrake is engaged")          \
   F(GEAR, mu_x, NULL, "", 1.0, "", NULL, 0, (0u, 0u, 0u), NULL, "peak braking friction coefficient")            \
   F(GEAR, mu_y, NULL, "", 1.0, "", NULL, 0, (0u, 0u, 0u), NULL, "peak lateral friction coefficient")            \
-  F(GEAR, planing, NULL, "", 1.0, "", NULL, 0, (0u, 0u, 0u), NULL, "hydroplaning weight: 0 none, 1 fully planing")
+  F(GEAR, planing, NULL, "", 1.0, "", NULL, 0, (0u, 0u, 0u), NULL, "hydroplaning weight: 0 none, 1 fully planing") \
+  F(GEAR, margin, "margin", "m", 1.0, "m", "margin", 0, (0xff4fd8ffu, 0xb8f05affu, 0x7ae2a0ffu), NULL,             \
+    "pavement margin of the gear's outer tyre edges: + on the pavement, - off it (NaN without [airport])")     \
+  F(VALUE, clear_wl, "clear_wl", "m", 1.0, "m", NULL, 0, 0u, NULL, "left wing tip to the nearest obstacle")   \
+  F(VALUE, clear_wr, "clear_wr", "m", 1.0, "m", NULL, 0, 0u, NULL, "right wing tip to the nearest obstacle")  \
+  F(VALUE, clear_nose, "clear_nose", "m", 1.0, "m", NULL, 0, 0u, NULL, "nose tip to the nearest obstacle")    \
+  F(VALUE, clear_tail, "clear_tail", "m", 1.0, "m", NULL, 0, 0u, NULL, "tail cone to the nearest obstacle")   \
+  F(VALUE, xtrack_nose, "xtrack_nose", "m", 1.0, "m", "xtrack_nose", 0, 0xff4fd8ffu, NULL,                     \
+    "nose gear's distance from the pilot's path, + right of it (NaN without [pilot])")                        \
+  F(VALUE, xtrack_main, "xtrack_main", "m", 1.0, "m", "xtrack_main", 0, 0x7ae2a0ffu, NULL,                     \
+    "main-gear midpoint's distance from the pilot's path, + right of it (NaN without [pilot])")
 
 /* Gear suffixes in ts_gear_id order (nose, left, right). */
 #define TS_GEAR_LETTERS "nlr"

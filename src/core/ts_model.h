@@ -85,6 +85,12 @@ typedef struct ts_aircraft {
   double cl[2], cd[2];          /* ground-attitude lift and drag coefficients per ts_flaps */
   double mass_min, mass_max;    /* [kg] accepted operating masses */
   double cg_min, cg_max;        /* accepted CG range, fraction of MAC */
+  /* outline points for pavement margins and clearances (aircraft file [points], 0 when absent) */
+  double nose_wheel_span;       /* [m] across the outer edges of the nose tyres */
+  double main_wheel_span;       /* [m] across the outer edges of one main gear's tyres */
+  double nose_ahead_nlg;        /* [m] nose tip ahead of the nose gear */
+  double tail_aft_mlg;          /* [m] tail cone aft of the main-gear axle */
+  double wingtip_aft_mlg;       /* [m] wing tips aft of the main-gear axle (at +/- span/2) */
 } ts_aircraft;
 
 typedef struct ts_environment {
@@ -160,6 +166,8 @@ typedef struct ts_model {
   ts_state initial;
   double duration;              /* [s] */
   double sample_rate;           /* [Hz] output samples */
+  const struct ts_pavement *pavement; /* [airport] geometry (ts_pavement.h), NULL: none, no margins */
+  const struct ts_pilot *pilot; /* [pilot] (ts_pilot.h), NULL: the [controls] schedules drive */
 
   /* derived by ts_model_derive() */
   double lxn, lxm;              /* [m] nose gear ahead of, main gear behind the CG */

@@ -10,8 +10,10 @@
 #include "ts_alloc.h"
 #include "ts_brake.h"
 #include "ts_dynamics.h"
+#include "ts_excursion.h"
 #include "ts_gear.h"
 #include "ts_loads.h"
+#include "ts_pilot.h"
 #include "ts_runway.h"
 #include "ts_thrust.h"
 #include "ts_tyre.h"
@@ -89,9 +91,35 @@ static int comes_to_rest(const ts_model *m, const ts_state *s)
       && !thrust_breaks_away(m, s->t);
 }
 
+/* The pilot's look at state s: its commands become the copy's constant control schedules. */
+static void pilot_look(ts_sim *sim, const ts_state *s)
+{
+  ts_model *pm = sim->piloted;
+  ts_pilot_memory mem = { sim->pilot_mem[0], sim->pilot_mem[1] };
+  const double dt = s->t > 0.0 ? 1.0 / pm->pilot->rate : 0.0;
+  ts_pilot_cmd cmd;
+  ts_pilot_look(pm, pm->pilot, s, dt, &mem, &cmd);
+  sim->pilot_mem[0] = mem.progress;
+  sim->pilot_mem[1] = mem.delta;
+  ts_schedule_constant(&pm->ctl.steering, cmd.delta);
+  ts_schedule_constant(&pm->ctl.throttle_left, cmd.throttle);
+  ts_schedule_constant(&pm->ctl.throttle_right, cmd.throttle);
+  ts_schedule_constant(&pm->ctl.brake_left, cmd.brake);
+  ts_schedule_constant(&pm->ctl.brake_right, cmd.brake);
+  sim->pilot_next = s->t + 1.0 / pm->pilot->rate;
+}
+
 int ts_sim_init(ts_sim *sim, const ts_model *m)
 {
   memset(sim, 0, sizeof *sim);
+  if (m->pilot) {
+    ts_model *pm = ts_malloc(sizeof *pm);
+    if (!pm)
+      return -1;
+    *pm = *m;
+    sim->piloted = pm;
+    m = pm;
+  }
   sim->m = m;
   gsl_odeiv2_system *sys = ts_malloc(sizeof *sys);
   if (!sys)
@@ -104,6 +132,8 @@ int ts_sim_init(ts_sim *sim, const ts_model *m)
                                                        m->solver.abs_tol, m->solver.rel_tol);
   if (!d) {
     ts_free(sys);
+    ts_free(sim->piloted);
+    sim->piloted = NULL;
     return -1;
   }
   sim->system = sys;
@@ -111,6 +141,8 @@ int ts_sim_init(ts_sim *sim, const ts_model *m)
   sim->state = m->initial;
   sim->state.t = 0.0;
   sim->count = ts_sim_sample_count(m);
+  if (sim->piloted)
+    pilot_look(sim, &sim->state);
   return 0;
 }
 
@@ -119,6 +151,8 @@ void ts_sim_free(ts_sim *sim)
   if (sim->driver)
     gsl_odeiv2_driver_free(sim->driver);
   ts_free(sim->system);
+  ts_free(sim->piloted);
+  sim->piloted = NULL;
   sim->driver = NULL;
   sim->system = NULL;
 }
@@ -138,7 +172,13 @@ static int advance(ts_sim *sim, double t_end)
   state_to_y(&sim->state, y);
   double t = sim->state.t;
   while (t < t_end) {
+    if (sim->piloted && t >= sim->pilot_next - 1e-9) {
+      const ts_state now = y_to_state(t, y);
+      pilot_look(sim, &now);
+    }
     double stop = ts_schedule_next_break(&m->ctl.steering, t, t_end);
+    if (sim->piloted)
+      stop = fmin(stop, sim->pilot_next);
     stop = fmin(stop, ts_schedule_next_break(&m->ctl.throttle_left, t, t_end));
     stop = fmin(stop, ts_schedule_next_break(&m->ctl.throttle_right, t, t_end));
     stop = fmin(stop, ts_schedule_next_break(&m->ctl.brake_left, t, t_end));
@@ -167,6 +207,10 @@ ts_sim_status ts_sim_next(ts_sim *sim, ts_sample *out)
   const double t = ts_sim_sample_time(m, sim->index);
 
   if (sim->index > 0) {
+    if (sim->at_rest && sim->piloted) {
+      sim->state.t = t;
+      pilot_look(sim, &sim->state);
+    }
     if (sim->at_rest && thrust_breaks_away(m, sim->state.t)) {
       sim->at_rest = 0;
       gsl_odeiv2_driver_reset(sim->driver);
@@ -250,4 +294,5 @@ void ts_sim_sample_at(const ts_model *m, const ts_state *s, int at_rest, ts_samp
   out->decel = at_rest ? 0.0 : v > 1e-9 ? -(s->vx * d.vx + s->vy * d.vy) / v : -d.vx;
   out->autobrake = f.autobrake ? 1.0 : 0.0;
   out->at_rest = at_rest;
+  ts_excursion_sample(m, s, out);
 }

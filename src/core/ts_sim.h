@@ -4,10 +4,12 @@
  * Integration is split at every control-schedule breakpoint so that kinks in delta(t) and
  * throttle(t) never fall inside a step; the samples therefore do not depend on the output rate
  * beyond the solver tolerance. A run that comes to a stop latches at rest (velocities exactly 0)
- * until the thrust exceeds the rolling breakaway force.
+ * until the thrust exceeds the rolling breakaway force. With a [pilot] (m->pilot), the sim works on a copy
+ * of the model whose steering, thrust and brake schedules the pilot sets, constant between its looks
+ * (integration is split at each look).
  *
  *   ts_sim sim;
- *   if (ts_sim_init(&sim, &model) != 0) ...;   // allocates the GSL driver, the only allocation
+ *   if (ts_sim_init(&sim, &model) != 0) ...;   // allocates the GSL driver (and a piloted model copy), the only allocations
  *   ts_sample smp;
  *   while (ts_sim_next(&sim, &smp) == TS_SIM_SAMPLE) consume(&smp);
  *   ts_sim_free(&sim);
@@ -33,6 +35,9 @@ typedef struct ts_sim {
   size_t index, count; /* next sample index, total samples (duration * rate + 1) */
   int at_rest;
   int gsl_status;
+  void *piloted;       /* ts_model *, a copy whose controls a [pilot] sets at each look (ts_pilot.h) */
+  double pilot_next;   /* [s] time of the pilot's next look */
+  double pilot_mem[2]; /* ts_pilot_memory: progress [m], last nose-wheel command [rad] */
 } ts_sim;
 
 /* Returns 0, or -1 when the GSL driver cannot be allocated. */

@@ -30,6 +30,7 @@ void ts_stats_add(ts_stats *st, const ts_sample *smp)
   if (st->samples > 0)
     st->distance += hypot(smp->s.x - st->last.s.x, smp->s.y - st->last.s.y);
   st->samples++;
+  ts_excursion_add(&st->pavement, smp);
   for (int f = 0; f < TS_FIELD_COUNT; f++)
     if (ts_fields[f].peak)
       st->peak[f] = fmax(st->peak[f], fabs(TS_FIELD_VALUE(smp, f)));

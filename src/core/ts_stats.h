@@ -6,6 +6,7 @@
 
 #include <stddef.h>
 
+#include "ts_excursion.h"
 #include "ts_model.h"
 
 typedef enum ts_event_kind {
@@ -46,6 +47,7 @@ typedef struct ts_stats {
   int moved;                        /* some sample was not at rest */
   unsigned seen;                    /* events already recorded, one bit per (kind, gear) */
   ts_sample last;
+  ts_excursion pavement;            /* margins, clearances, cross-track (ts_excursion_init sets it up) */
 } ts_stats;
 
 void ts_stats_init(ts_stats *st);

@@ -103,6 +103,42 @@ static cJSON *events_json(const ts_stats *st)
   return a;
 }
 
+/* pavement, clearance_min_m and path: null when the scenario has no [airport] / [pilot] */
+static void add_excursions(cJSON *root, const ts_excursion *ex)
+{
+  if (ex->has_pavement) {
+    cJSON *pv = cJSON_AddObjectToObject(root, "pavement");
+    cJSON_AddItemToObject(pv, "min_margin_m", gear_triplet(ex->min_margin, 1.0));
+    cJSON_AddItemToObject(pv, "min_margin_t_s", gear_triplet(ex->min_margin_t, 1.0));
+    cJSON *a = cJSON_AddArrayToObject(pv, "excursions");
+    for (int i = 0; i < ex->nevents; i++) {
+      cJSON *o = cJSON_CreateObject();
+      cJSON_AddStringToObject(o, "gear", gear_names[ex->events[i].gear]);
+      cJSON_AddNumberToObject(o, "t_s", ex->events[i].t);
+      cJSON_AddNumberToObject(o, "x_m", ex->events[i].x);
+      cJSON_AddNumberToObject(o, "y_m", ex->events[i].y);
+      cJSON_AddItemToArray(a, o);
+    }
+  } else {
+    cJSON_AddNullToObject(root, "pavement");
+  }
+  if (ex->has_obstacles) {
+    cJSON *c = cJSON_AddObjectToObject(root, "clearance_min_m");
+    for (int k = 0; k < TS_CLEAR_COUNT; k++)
+      cJSON_AddNumberToObject(c, ts_clear_names[k], ex->min_clearance[k]);
+  } else {
+    cJSON_AddNullToObject(root, "clearance_min_m");
+  }
+  if (ex->has_path) {
+    cJSON *p = cJSON_AddObjectToObject(root, "path");
+    cJSON *x = cJSON_AddObjectToObject(p, "max_cross_track_m");
+    cJSON_AddNumberToObject(x, "nose_gear", ex->max_cross_track_nose);
+    cJSON_AddNumberToObject(x, "main_gear", ex->max_cross_track_main);
+  } else {
+    cJSON_AddNullToObject(root, "path");
+  }
+}
+
 int tso_summary_warning(const ts_stats *st, char *buf, size_t cap)
 {
   if (!ts_stats_exceeded(st) || cap == 0)
@@ -161,6 +197,7 @@ char *tso_summary_json(const tso_summary_meta *meta, const ts_model *m, const ts
     cJSON_AddNullToObject(root, "stop");
   }
   cJSON_AddItemToObject(root, "events", events_json(st));
+  add_excursions(root, &st->pavement);
   cJSON *warn = cJSON_AddArrayToObject(root, "warnings");
   char line[512];
   if (tso_summary_warning(st, line, sizeof line))

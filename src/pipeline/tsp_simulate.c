@@ -37,6 +37,7 @@ int tsp_simulate(const tsc_scenario *sc, const tsp_sim_files *files, ts_trajecto
   }
   ts_stats st;
   ts_stats_init(&st);
+  ts_excursion_init(&st.pavement, &sc->model);
   int io = have_csv ? tso_csv_header(csv.f) : 0, io_errno = io < 0 ? errno : 0;
   /* a reader that leaves early (`| head`) is no failure: stop writing, finish the summary */
   int reader_gone = io < 0 && csv.through && io_errno == EPIPE;

@@ -46,11 +46,13 @@ int tsc_aircraft_load(const char *path, ts_aircraft *ac, tsc_aircraft_info *info
   static const char *const k_engines[] = { "designation", "max_thrust", "bypass_ratio", "lapse", "reverse_fraction",
                                            "reverse_speed_min", "reverse_speed_full", NULL };
   static const char *const k_aero[] = { "cl_clean", "cd_clean", "cl_conf1f", "cd_conf1f", NULL };
+  static const char *const k_points[] = { "nose_wheel_span", "main_wheel_span", "nose_ahead_nlg", "tail_aft_mlg",
+                                          "wingtip_aft_mlg", NULL };
   static const tsc_schema schema[] = { { "aircraft", k_aircraft, NULL }, { "geometry", k_geometry, NULL },
                                        { "limits", k_limits, NULL }, { "inertia", k_inertia, NULL },
                                        { "gear", k_gear, NULL }, { "tyres", k_tyres, NULL },
                                        { "brakes", k_brakes, NULL }, { "engines", k_engines, NULL },
-                                       { "aero", k_aero, NULL } };
+                                       { "aero", k_aero, NULL }, { "points", k_points, NULL } };
   static const char *const lapses[] = { "none", "bartel_young", NULL };
   memset(ac, 0, sizeof *ac);
   memset(info, 0, sizeof *info);
@@ -139,6 +141,17 @@ int tsc_aircraft_load(const char *path, ts_aircraft *ac, tsc_aircraft_info *info
     else
       *keys[i].dst = v * keys[i].scale;
   }
+  /* [points]: optional, 0 (the gear's or the CG's line) when absent */
+  const num_key points[] = {
+    { "points", "nose_wheel_span", &ac->nose_wheel_span, { 0, 10, 0, "m", "wheel span" }, 1 },
+    { "points", "main_wheel_span", &ac->main_wheel_span, { 0, 10, 0, "m", "wheel span" }, 1 },
+    { "points", "nose_ahead_nlg", &ac->nose_ahead_nlg, { 0, 50, 0, "m", "length" }, 1 },
+    { "points", "tail_aft_mlg", &ac->tail_aft_mlg, { 0, 100, 0, "m", "length" }, 1 },
+    { "points", "wingtip_aft_mlg", &ac->wingtip_aft_mlg, { -50, 50, 0, "m", "length" }, 1 },
+  };
+  for (size_t i = 0; rc == 0 && i < sizeof points / sizeof points[0]; i++)
+    if (tsc_ini_number(&ini, points[i].section, points[i].key, 0, points[i].range, points[i].dst, err) < 0)
+      rc = -1;
   int lapse = 0;
   if (rc == 0 && tsc_ini_choice(&ini, "engines", "lapse", 1, lapses, "thrust lapse law", &lapse, err) < 0)
     rc = -1;

@@ -7,9 +7,11 @@
 #include "ts_runway.h"
 #include "ts_sim.h"
 #include "ts_utf8.h"
+#include "tsc_airport.h"
 #include "tsc_assets.h"
 #include "tsc_ini.h"
 #include "tsc_outline.h"
+#include "tsc_pilot.h"
 #include "tsc_value.h"
 
 #define DEG (TS_PI / 180.0)
@@ -78,6 +80,32 @@ static int read_location(tsc_ini *ini, tsc_scenario *sc, tsc_error *err)
   sc->location_heading = heading * DEG;
   sc->has_location = 1;
   return 0;
+}
+
+/* [airport] file (GeoJSON, beside the scenario) placed by [location]; then [pilot] */
+static int read_airport(tsc_ini *ini, const char *path, tsc_scenario *sc, tsc_error *err)
+{
+  if (tsc_ini_section_line(ini, "airport")) {
+    tsc_entry *e = tsc_ini_find(ini, "airport", "file");
+    if (!e)
+      return tsc_ini_fail_missing(ini, "airport", "file", "a GeoJSON file, relative to the scenario file", err);
+    if (!sc->has_location)
+      return tsc_ini_fail(ini, e, err, "needs a [location] (latitude, longitude, heading) to place the file");
+    const char *slash = strrchr(path, '/');
+    const int dir = e->value[0] == '/' || !slash ? 0 : (int)(slash - path + 1);
+    if (snprintf(sc->airport_path, sizeof sc->airport_path, "%.*s%s", dir, path, e->value)
+        >= (int)sizeof sc->airport_path)
+      return tsc_ini_fail(ini, e, err, "path too long");
+    const tsc_origin o = { sc->latitude, sc->longitude, sc->location_heading };
+    tsc_error why;
+    if (tsc_airport_load(sc->airport_path, &o, &sc->pavement, &why) != 0)
+      return tsc_ini_fail(ini, e, err, "%s", why.msg);
+    sc->model.pavement = &sc->pavement;
+  }
+  const int rc = tsc_pilot_read(ini, sc->model.pavement, &sc->pilot, err);
+  if (rc > 0)
+    sc->model.pilot = &sc->pilot;
+  return rc < 0 ? -1 : 0;
 }
 
 static int read_name(tsc_ini *ini, tsc_scenario *sc, tsc_error *err)
@@ -229,6 +257,8 @@ static int read_brakes(tsc_ini *ini, ts_model *m, tsc_error *err)
 
 static int read_controls(tsc_ini *ini, ts_model *m, tsc_error *err)
 {
+  if (tsc_ini_section_line(ini, "pilot"))
+    return tsc_pilot_check_controls(ini, err) != 0 ? -1 : read_brakes(ini, m, err);
   tsc_entry *both = tsc_ini_find(ini, "controls", "thrust");
   tsc_entry *left = tsc_ini_find(ini, "controls", "thrust_left");
   tsc_entry *right = tsc_ini_find(ini, "controls", "thrust_right");
@@ -317,13 +347,15 @@ static int build(tsc_ini *ini_p, int rc, const char *path, const char *assets_di
                                                "friction", "contaminant_depth", NULL };
 
   static const char *const k_location[] = { "latitude", "longitude", "heading", NULL };
+  static const char *const k_airport[] = { "file", NULL };
   static const char *const m_scenario[] = { "description", NULL };
   static const char *const m_controls[] = { "thrust", "thrust_left", "thrust_right", "steering", "brake",
                                             "brake_left", "brake_right", "reverse", NULL };
   static const tsc_schema schema[] = { { "scenario", k_scenario, m_scenario }, { "aircraft", k_aircraft, NULL },
                                        { "initial", k_initial, NULL }, { "controls", k_controls, m_controls },
                                        { "environment", k_environment, NULL }, { "render", tsc_render_keys, NULL },
-                                       { "location", k_location, NULL }, { "captions", NULL, NULL } };
+                                       { "location", k_location, NULL }, { "captions", NULL, NULL },
+                                       { "airport", k_airport, NULL }, { "pilot", tsc_pilot_keys, tsc_pilot_multiline } };
   memset(sc, 0, sizeof *sc);
   ts_model *m = &sc->model;
   ts_model_defaults(m);
@@ -357,6 +389,8 @@ static int build(tsc_ini *ini_p, int rc, const char *path, const char *assets_di
     rc = read_render(&ini, sc, err);
   if (rc == 0)
     rc = read_location(&ini, sc, err);
+  if (rc == 0)
+    rc = read_airport(&ini, path, sc, err);
   if (rc == 0)
     rc = read_captions(&ini, sc, err);
   if (rc == 0 && ts_model_derive(m) != 0)

@@ -8,6 +8,8 @@
 
 #include "ts_model.h"
 #include "ts_outline.h"
+#include "ts_pavement.h"
+#include "ts_pilot.h"
 #include "tsc_aircraft.h"
 #include "tsc_error.h"
 #include "tsc_render.h"
@@ -35,6 +37,9 @@ typedef struct tsc_scenario {
   int has_location;           /* [location] given: where the sim's origin is on the Earth */
   double latitude, longitude; /* [deg] of the sim's origin (X = Y = 0) */
   double location_heading;    /* [rad] true bearing of the sim's X axis (a runway's direction) */
+  char airport_path[1024];    /* [airport] file, resolved against the scenario's folder; "" when none */
+  ts_pavement pavement;       /* its geometry; model.pavement points here (re-point it in a copy) */
+  ts_pilot pilot;             /* [pilot]; model.pilot points here when there is one */
 } tsc_scenario;
 
 /* Loads path; assets_dir (may be NULL) comes first in the aircraft search path. Returns 0, or -1

@@ -35,7 +35,7 @@ expect_status "option without value" 2 "$bin" simulate "$src/scenarios/lane_chan
 
 # stdout: the exact header and duration x rate + 1 rows
 expect_status "simulate to stdout" 0 "$bin" simulate "$src/scenarios/lane_change_heavy_fwd.ini"
-head -n 1 "$tmp/out" | grep -qx 't_s,x_m,y_m,psi_deg,vx_mps,vy_mps,r_degps,delta_deg,alpha_n_deg,alpha_l_deg,alpha_r_deg,fx_n_N,fx_l_N,fx_r_N,fy_n_N,fy_l_N,fy_r_N,fz_n_N,fz_l_N,fz_r_N,drag_N,lift_N,thrust_l_N,thrust_r_N,brake_l_N,brake_r_N,brake_cmd_l_N,brake_cmd_r_N,slip_l_ratio,slip_r_ratio,use_n_ratio,use_l_ratio,use_r_ratio,flim_n_N,flim_l_N,flim_r_N,thrust_rev_N,drag_rwy_N,decel_mps2,autobrake_on'
+head -n 1 "$tmp/out" | grep -qx 't_s,x_m,y_m,psi_deg,vx_mps,vy_mps,r_degps,delta_deg,alpha_n_deg,alpha_l_deg,alpha_r_deg,fx_n_N,fx_l_N,fx_r_N,fy_n_N,fy_l_N,fy_r_N,fz_n_N,fz_l_N,fz_r_N,drag_N,lift_N,thrust_l_N,thrust_r_N,brake_l_N,brake_r_N,brake_cmd_l_N,brake_cmd_r_N,slip_l_ratio,slip_r_ratio,use_n_ratio,use_l_ratio,use_r_ratio,flim_n_N,flim_l_N,flim_r_N,thrust_rev_N,drag_rwy_N,decel_mps2,autobrake_on,margin_n_m,margin_l_m,margin_r_m,clear_wl_m,clear_wr_m,clear_nose_m,clear_tail_m,xtrack_nose_m,xtrack_main_m'
 check "csv header" $?
 [ "$(wc -l <"$tmp/out")" -eq 1502 ]; check "csv rows (30 s x 50 Hz + 1, + header)" $?
 cp "$tmp/out" "$tmp/first.csv"

@@ -1,0 +1,2 @@
+#include "tt.h"
+int main(void) { return 0; }
