@@ -98,10 +98,12 @@ void ts_pilot_look(const ts_model *m, const ts_pilot *p, const ts_state *s, doub
   ts_body_point(s, over ? -m->lxm : m->lxn, 0.0, &rx, &ry);
   const double end = p->s[p->n - 1];
   /* P1: progress moves forward along the path only, looked for a little behind and ahead */
-  const double sp = ts_pilot_project(p, rx, ry, mem->progress - 2.0, mem->progress + 30.0, NULL);
-  mem->progress = fmax(mem->progress, sp);
+  const double lo = dt > 0.0 ? mem->progress - 2.0 : -1e9, hi = dt > 0.0 ? mem->progress + 30.0 : 1e9;
+  const double sp = ts_pilot_project(p, rx, ry, lo, hi, NULL);   /* the first look searches the whole path */
+  mem->progress = dt > 0.0 ? fmax(mem->progress, sp) : fmax(0.0, sp);
   const double v = hypot(s->vx, s->vy);
-  const double ld = fmax(p->lookahead_min, p->lookahead_time * v);
+  /* the pilot looks Ld ahead of the cockpit (nose gear) in both techniques: from the main gear, l + Ld */
+  const double ld = fmax(p->lookahead_min, p->lookahead_time * v) + (over ? l : 0.0);
   ts_pilot_point(p, mem->progress + ld, &out->goal_x, &out->goal_y);
   double dist;
   const double eta = bearing_off(s, rx, ry, out->goal_x, out->goal_y, &dist);
@@ -118,7 +120,10 @@ void ts_pilot_look(const ts_model *m, const ts_pilot *p, const ts_state *s, doub
 
   /* P4: speed hold, a_cmd = k (V_t - V) limited; thrust for a_cmd plus rolling resistance, brakes
    * for the rest; at the end of the path the target is 0 and the brakes hold */
-  const double vt = mem->progress >= end ? 0.0 : fmax(0.0, ts_schedule_eval(&p->speed, mem->progress));
+  /* P5: the path's end is a stop bar: no faster than a stop at accel_max / 2 from there allows */
+  const double left = end - mem->progress;
+  double vt = left <= 0.0 ? 0.0 : fmax(0.0, ts_schedule_eval(&p->speed, mem->progress));
+  vt = fmin(vt, sqrt(fmax(0.0, p->accel_max * left)));
   out->target_speed = vt;
   double a = p->speed_gain * (vt - v);
   a = a < -p->accel_max ? -p->accel_max : a > p->accel_max ? p->accel_max : a;
