@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "tsc_airport.h"
+#include "tsc_scenario.h"
 
 static ts_pavement pv, pv2;
 
@@ -133,6 +134,65 @@ static void the_shipped_example_loads(void **st)
   assert_true(ts_pavement_find_line(&pv, TS_AREA_TAXIWAY, "C") >= 0);
 }
 
+
+static tsc_scenario sc;
+
+#define SCEN_HEAD "[scenario]\nname = ap\nduration = 5\nsample_rate = 10\n[aircraft]\ntype = a319\nmass = 60000\ncg = 30\n" \
+                  "[initial]\nvx = 5\nx = 1000\n"
+#define LOC "[location]\nlatitude = 45\nlongitude = 10\nheading = 90\n"
+
+static void expect_scenario_error(const char *text, const char *needle)
+{
+  tsc_error err;
+  memset(&err, 0, sizeof err);
+  const char *path = tt_write("ap.ini", text);
+  if (tsc_scenario_load(path, NULL, &sc, &err) == 0)
+    fail_msg("accepted: %s", text);
+  if (!strstr(err.msg, needle))
+    fail_msg("message \"%s\" lacks \"%s\"", err.msg, needle);
+}
+
+/* [airport] file is found beside the scenario; model.pavement and model.pilot point into the scenario */
+static void a_scenario_places_its_airport_and_pilot(void **st)
+{
+  (void)st;
+  char json[1024];
+  tt_write("rw.geojson", runway_geojson(0, json, sizeof json));
+  const char *path = tt_write("ap.ini", SCEN_HEAD "[pilot]\npath = 0:0, 1000:0\nspeed = 0:5, 500:3\n" LOC
+                                        "[airport]\nfile = rw.geojson\n");
+  tsc_error err;
+  if (tsc_scenario_load(path, NULL, &sc, &err) != 0)
+    fail_msg("%s", err.msg);
+  assert_ptr_equal(sc.model.pavement, &sc.pavement);
+  assert_ptr_equal(sc.model.pilot, &sc.pilot);
+  assert_non_null(strstr(sc.airport_path, "/rw.geojson"));
+  assert_near(ts_pavement_margin(sc.model.pavement, 500, 0), 22.5, 0.05);
+  /* the aircraft file's [points] (notes-2 8.1) */
+  assert_near(sc.model.ac.main_wheel_span, 1.36, 1e-12);
+  assert_near(sc.model.ac.nose_wheel_span, 1.0, 1e-12);
+}
+
+static void scenario_errors(void **st)
+{
+  (void)st;
+  char json[1024];
+  tt_write("rw.geojson", runway_geojson(0, json, sizeof json));
+  expect_scenario_error(SCEN_HEAD "[controls]\nthrust = 5\n[airport]\nfile = rw.geojson\n",
+                        "ap.ini:15: [airport] file = rw.geojson: needs a [location]");
+  expect_scenario_error(SCEN_HEAD "[controls]\nthrust = 5\n" LOC "[airport]\nfile = nothere.geojson\n",
+                        "nothere.geojson: cannot open the airport file");
+  tt_write("bad.geojson", FC(TAXI("", "{\"type\":\"LineString\",\"coordinates\":[[10,45],[10.001,45]]}")));
+  expect_scenario_error(SCEN_HEAD "[controls]\nthrust = 5\n" LOC "[airport]\nfile = bad.geojson\n",
+                        "[airport] file = bad.geojson: ");
+  expect_scenario_error(SCEN_HEAD "[controls]\nthrust = 5\n" LOC "[airport]\nfile = bad.geojson\n",
+                        "bad.geojson: feature 1 (aeroway=taxiway): a centreline");
+  expect_scenario_error(SCEN_HEAD "[controls]\nthrust = 5\n" LOC "[airport]\n", "[airport] file");
+  expect_scenario_error(SCEN_HEAD "[controls]\nthrust = 5\n" LOC "[airport]\nfile = rw.geojson\nwidth = 3\n", "width");
+  expect_scenario_error(SCEN_HEAD "[controls]\nthrust = 5\n[pilot]\npath = 0:0, 9:0\nspeed = 5\n",
+                        "ap.ini:13: [controls] thrust = 5: the [pilot] (line 14) sets");
+  expect_scenario_error(SCEN_HEAD "[pilot]\npath = taxiway:A\nspeed = 5\n", "needs an [airport]");
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -140,6 +200,8 @@ int main(void)
     cmocka_unit_test(polygon_and_centreline_forms_give_the_same_margins),
     cmocka_unit_test(bad_files_name_the_feature),
     cmocka_unit_test(the_shipped_example_loads),
+    cmocka_unit_test(a_scenario_places_its_airport_and_pilot),
+    cmocka_unit_test(scenario_errors),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
