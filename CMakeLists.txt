@@ -75,7 +75,8 @@ add_library(ts_core STATIC
   src/core/ts_utf8.c
   src/core/ts_pavement.c
   src/core/ts_pilot.c
-  src/core/ts_excursion.c)
+  src/core/ts_excursion.c
+  src/core/ts_turning.c)
 target_include_directories(ts_core PUBLIC src/core)
 target_link_libraries(ts_core PUBLIC PkgConfig::GSL m)
 taxisim_target_defaults(ts_core)

@@ -20,7 +20,7 @@ function(taxisim_unit_test module layer)
 endfunction()
 
 foreach(m ts_atmosphere ts_thrust ts_tyre ts_runway ts_brake ts_loads ts_gear ts_schedule ts_dynamics ts_sim ts_stats
-          ts_trajectory ts_fields ts_utf8 ts_pavement ts_excursion ts_pilot)
+          ts_trajectory ts_fields ts_utf8 ts_pavement ts_excursion ts_pilot ts_turning)
   taxisim_unit_test(${m} ts_core)
 endforeach()
 foreach(m tsc_value tsc_ini tsc_assets tsc_aircraft tsc_scenario tsc_outline tsc_render tsc_airport tsc_pilot)
