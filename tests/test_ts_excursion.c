@@ -138,6 +138,48 @@ static void cross_track_is_signed_right_of_the_path(void **st)
   assert_near(smp.xtrack_main, -m.lxm * sin(10 * TT_DEG), 1e-9);
 }
 
+
+/* A shipped scenario run to its end through the summary's fold (the model points into the scenario
+ * tt_scenario_model keeps until its next call) */
+static void run_shipped(const char *rel, ts_excursion *ex)
+{
+  ts_model m;
+  tt_scenario_model(rel, &m);
+  ts_sim sim;
+  assert_int_equal(ts_sim_init(&sim, &m), 0);
+  ts_excursion_init(ex, &m);
+  ts_sample smp;
+  ts_sim_status st;
+  while ((st = ts_sim_next(&sim, &smp)) == TS_SIM_SAMPLE)
+    ts_excursion_add(ex, &smp);
+  assert_int_equal(st, TS_SIM_DONE);
+  ts_sim_free(&sim);
+}
+
+/* The procedures shipped as scenarios do what their files say: the 180 deg turn at 6 kt keeps every
+ * tyre on the 45 m runway (pass criterion of notes-2 8.3), the same inputs at 19 kt leave it, the
+ * nose gear first; oversteering in the 90 deg fillet turn keeps the main gear nearer the centre line */
+static void shipped_procedures(void **st)
+{
+  (void)st;
+  ts_excursion ex;
+  run_shipped("scenarios/turn_180_runway45.ini", &ex);
+  assert_int_equal(ex.nevents, 0);
+  for (int g = 0; g < TS_GEAR_COUNT; g++)
+    assert_true(ex.min_margin[g] > 2.9);   /* the outer main gear starts 3 m from the edge */
+  run_shipped("scenarios/turn_180_runway45_fast.ini", &ex);
+  assert_true(ex.nevents >= 2);
+  assert_int_equal(ex.events[0].gear, TS_GEAR_NOSE);
+  run_shipped("scenarios/taxiway_90_fillet.ini", &ex);
+  const double cockpit = ex.max_cross_track_main;
+  assert_int_equal(ex.nevents, 0);
+  run_shipped("scenarios/taxiway_90_fillet_oversteer.ini", &ex);
+  assert_int_equal(ex.nevents, 0);
+  assert_true(ex.max_cross_track_main < 0.6 * cockpit);
+  run_shipped("scenarios/rapid_exit_wet.ini", &ex);
+  assert_int_equal(ex.nevents, 0);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -145,6 +187,7 @@ int main(void)
     cmocka_unit_test(clearances_to_a_wall),
     cmocka_unit_test(drive_off_the_edge),
     cmocka_unit_test(cross_track_is_signed_right_of_the_path),
+    cmocka_unit_test(shipped_procedures),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }
