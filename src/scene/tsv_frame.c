@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "tsv_hud.h"
+#include "tsv_pavement.h"
 #include "ts_utf8.h"
 
 static const tsv_rgba compare_colors[TSV_CHART_CASES] = { 0x3d8bffffu, 0xff8c1affu, 0x3ddc84ffu,
@@ -26,6 +27,7 @@ void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, cons
   f->outline = o;
   f->traj = tr;
   tsv_runway_place(&f->runway, &tr->s[0].s, v->runway_heading, v->threshold_behind, v->runway_length);
+  tsv_pavement_runway(&f->runway, m ? m->pavement : NULL);   /* an [airport]'s runway, when it has one */
 
   /* overview: the whole path, runway direction pointing right, 15 % margin, at least 60 m */
   double lo_f = 1e300, hi_f = -1e300, lo_r = 1e300, hi_r = -1e300;
@@ -99,6 +101,7 @@ static void build_ground(tsv_frames *f, tsv_scene *sc)
   sc->ground.n = 0;
   sc->ground.failed = 0;
   sc->ground.unit_per_px = f->mpp;
+  tsv_pavement_build(&sc->ground, f->model ? f->model->pavement : NULL);   /* an [airport]'s, under the runway */
   tsv_ground_build(&sc->ground, &f->runway, f->view.apron, f->grid, n0, n1, e0, e1);
   sc->ground_version++;
 }
