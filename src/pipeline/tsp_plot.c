@@ -10,6 +10,7 @@
 #include "tsr_renderer.h"
 #include "tsv_charts.h"
 #include "tsv_frame.h"
+#include "tsv_swept.h"
 
 /* A figure: a channel of the field table against time, or the X-Y trajectory (channel NULL). */
 typedef struct figure {
@@ -29,7 +30,7 @@ static const figure figures[] = {
   { "alpha_r", "Slip angle, right main gear", "alpha R [deg]", "alpha_r" },
 };
 
-const char *tsp_plot_names(void) { return "vx, vy, r, psi, xy, delta, alpha_n, alpha_l, alpha_r .png"; }
+const char *tsp_plot_names(void) { return "vx, vy, r, psi, xy, delta, alpha_n, alpha_l, alpha_r (and swept with an [airport]) .png"; }
 
 int tsp_plot_figures(const tsc_scenario *sc, int n, const char *dir, int w, int h, tsr_backend backend, char *err,
                      size_t cap)
@@ -85,6 +86,16 @@ int tsp_plot_figures(const tsc_scenario *sc, int n, const char *dir, int w, int 
     tsv_plot_build(&scene, &p, w, h);
     char path[4400];
     snprintf(path, sizeof path, "%s/%s.png", dir, fg->file);
+    if (tsr_renderer_draw(r, &scene, rgba, err, cap) != 0 || tso_png_write(path, rgba, w, h, 9, NULL, 0, err, cap) != 0)
+      rc = -1;
+  }
+  if (rc == 0 && sc[0].model.pavement) { /* an [airport]: the swept-path plan of every run */
+    tsv_swept_run runs[TSV_PLOT_SERIES];
+    for (int i = 0; i < n; i++)
+      runs[i] = (tsv_swept_run){ &sc[i].model, &sc[i].outline, &tr[i], tsv_compare_color(i), sc[i].name };
+    tsv_swept_build(&scene, runs, n, w, h, 1.0);
+    char path[4400];
+    snprintf(path, sizeof path, "%s/swept.png", dir);
     if (tsr_renderer_draw(r, &scene, rgba, err, cap) != 0 || tso_png_write(path, rgba, w, h, 9, NULL, 0, err, cap) != 0)
       rc = -1;
   }

@@ -9,8 +9,8 @@
 #include "tsv_plot.h"
 
 /* Simulates the n scenarios (1 .. TSV_PLOT_SERIES) and writes DIR/vx.png, vy.png, r.png, psi.png,
- * xy.png, delta.png, alpha_n.png, alpha_l.png, alpha_r.png at w x h pixels. Returns 0, or -1 with
- * the reason in err. */
+ * xy.png, delta.png, alpha_n.png, alpha_l.png, alpha_r.png at w x h pixels, and swept.png (the
+ * swept-path plan, tsv_swept.h) when the first has an [airport]. Returns 0, or -1 with the reason in err. */
 int tsp_plot_figures(const tsc_scenario *sc, int n, const char *dir, int w, int h, tsr_backend backend, char *err,
                      size_t cap);
 
