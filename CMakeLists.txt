@@ -111,7 +111,8 @@ add_library(tsv_scene STATIC
   src/scene/tsv_plot.c
   src/scene/tsv_frame.c
   src/scene/tsv_pavement.c
-  src/scene/tsv_swept.c)
+  src/scene/tsv_swept.c
+  src/scene/tsv_excursion.c)
 target_include_directories(tsv_scene PUBLIC src/scene)
 target_link_libraries(tsv_scene PUBLIC ts_core)
 taxisim_target_defaults(tsv_scene)

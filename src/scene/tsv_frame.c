@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "tsv_hud.h"
+#include "tsv_excursion.h"
 #include "tsv_pavement.h"
 #include "ts_utf8.h"
 
@@ -193,6 +194,7 @@ int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
   tsv_trail_draw(&sc->world, f->model, f->traj, &s);
   tsv_aircraft_draw(&sc->world, f->model, f->outline, &s);
   tsv_gear_vectors_draw(sc, &sc->world, f->model, &s, &f->scales, 0.9 * fs);
+  tsv_excursion_draw(sc, f->model, f->traj, &s, fs);   /* a gear off an [airport]'s pavement */
 
   tsv_hud_info info = { f->view.title, f->model, &s, f->scales, f->grid, f->view.speed, f->view.aviation_units };
   tsv_hud_draw(sc, &info);
