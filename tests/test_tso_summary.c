@@ -106,9 +106,58 @@ static void summary_reports_the_stop_and_events(void **st)
   free(txt);
 }
 
+
+/* An [airport] run: pavement {min_margin_m, excursions}, clearance_min_m and path from the fold;
+ * null where the scenario has no airport or no pilot */
+static void summary_reports_margins_and_excursions(void **st)
+{
+  (void)st;
+  static ts_model m;
+  tt_scenario_model("scenarios/turn_180_runway45_fast.ini", &m);
+  ts_sim sim;
+  ts_sim_init(&sim, &m);
+  ts_stats stats;
+  ts_stats_init(&stats);
+  ts_excursion_init(&stats.pavement, &m);
+  ts_sample smp;
+  while (ts_sim_next(&sim, &smp) == TS_SIM_SAMPLE)
+    ts_stats_add(&stats, &smp);
+  ts_sim_free(&sim);
+  const tso_summary_meta meta = { "t", "", "a319", "Airbus A319-100", "CFM56-5B5/P" };
+  char *txt = tso_summary_json(&meta, &m, &stats);
+  cJSON *j = cJSON_Parse(txt);
+  assert_non_null(j);
+  const ts_excursion *ex = &stats.pavement;
+  assert_near(num(j, "pavement.min_margin_m.nose"), ex->min_margin[0], 1e-9);
+  assert_near(num(j, "pavement.min_margin_m.right"), ex->min_margin[2], 1e-9);
+  const cJSON *a = cJSON_GetObjectItem(cJSON_GetObjectItem(j, "pavement"), "excursions");
+  assert_true(ex->nevents >= 1);
+  assert_int_equal(cJSON_GetArraySize(a), ex->nevents);
+  const cJSON *e0 = cJSON_GetArrayItem(a, 0);
+  assert_string_equal(cJSON_GetObjectItem(e0, "gear")->valuestring, "nose");
+  assert_near(cJSON_GetObjectItem(e0, "t_s")->valuedouble, ex->events[0].t, 0);
+  assert_near(cJSON_GetObjectItem(e0, "x_m")->valuedouble, ex->events[0].x, 1e-9);   /* cJSON prints 15 digits */
+  assert_near(num(j, "clearance_min_m.wingtip_left"), ex->min_clearance[0], 1e-9);
+  assert_near(num(j, "clearance_min_m.tail"), ex->min_clearance[3], 1e-9);
+  assert_true(cJSON_IsNull(cJSON_GetObjectItem(j, "path")));
+  cJSON_Delete(j);
+  free(txt);
+  /* without [airport]: null */
+  ts_stats_init(&stats);
+  tt_scenario_model("scenarios/lane_change_light_fwd.ini", &m);
+  ts_excursion_init(&stats.pavement, &m);
+  txt = tso_summary_json(&meta, &m, &stats);
+  j = cJSON_Parse(txt);
+  assert_true(cJSON_IsNull(cJSON_GetObjectItem(j, "pavement")));
+  assert_true(cJSON_IsNull(cJSON_GetObjectItem(j, "clearance_min_m")));
+  cJSON_Delete(j);
+  free(txt);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = { cmocka_unit_test(summary_reports_peaks_and_resolved_model),
-                                      cmocka_unit_test(summary_reports_the_stop_and_events) };
+                                      cmocka_unit_test(summary_reports_the_stop_and_events),
+                                      cmocka_unit_test(summary_reports_margins_and_excursions) };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -62,7 +62,7 @@ static void builds_and_places_the_runway(void **st)
   assert_near(rw.n0, 0, 1e-12);
   assert_near(rw.length, 2000, 1e-9);
   assert_near(rw.bearing, 0, 1e-12);
-  assert_int_equal(rw.number, 36);
+  assert_int_equal(rw.number, 9);   /* from the ref "09", not from the bearing in sim axes (36) */
   tsv_scene sc;
   tsv_scene_init(&sc);
   sc.ground.unit_per_px = 0.1;

@@ -25,7 +25,8 @@ const cli_command cli_plot_command = {
   "plot", "SCENARIO...", 1, TSV_PLOT_SERIES,
   "Simulates each scenario (up to 6) and writes figures like the paper's, one line per case:\n"
   "  DIR/vx.png (Fig. 2), vy.png (Fig. 3), r.png (Fig. 4), psi.png (Fig. 5), xy.png (Fig. 6),\n"
-  "  delta.png, alpha_n.png, alpha_l.png, alpha_r.png (slip angle per gear)\n"
+  "  delta.png, alpha_n.png, alpha_l.png, alpha_r.png (slip angle per gear),\n"
+  "  and swept.png (the swept-path plan on the pavement) when the first has an [airport]\n"
   "with axis titles and units, ticks, grid and a legend.",
   options, (int)(sizeof options / sizeof options[0]),
   "Exit status: 0 ok, 1 runtime failure, 2 bad usage or input."

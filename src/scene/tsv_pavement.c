@@ -26,6 +26,10 @@ int tsv_pavement_runway(tsv_runway *rw, const ts_pavement *pv)
     const double dx = pv->px[b] - pv->px[a], dy = pv->py[b] - pv->py[a];
     ts_state s = { 0, pv->px[a], pv->py[a], 0, 0, 0, 0 };
     tsv_runway_place(rw, &s, atan2(dy, dx), 0.0, hypot(dx, dy));
+    /* the designation from the ref ("09/27" -> 09): the sim X axis need not point north */
+    const int num = atoi(c->ref);
+    if (num >= 1 && num <= 36)
+      rw->number = num;
     return 1;
   }
   rw->n0 = rw->e0 = 1e9;   /* the airport has no such runway: draw none */
