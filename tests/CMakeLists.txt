@@ -57,6 +57,7 @@ set_tests_properties(video PROPERTIES RUN_SERIAL TRUE)
 
 add_test(NAME cards COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cards.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 add_test(NAME plot COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_plot.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
+add_test(NAME airport COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_airport.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 add_test(NAME compare COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_compare.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 add_test(NAME diff COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_diff.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 
