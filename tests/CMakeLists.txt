@@ -21,13 +21,15 @@ endfunction()
 
 foreach(m ts_atmosphere ts_thrust ts_tyre ts_runway ts_brake ts_loads ts_gear ts_schedule ts_dynamics ts_sim ts_stats
           ts_wind ts_aero ts_steer
-          ts_trajectory ts_fields ts_utf8 ts_rng)
+          ts_trajectory ts_fields ts_utf8 ts_rng ts_pavement ts_excursion ts_pilot ts_turning)
   taxisim_unit_test(${m} ts_core)
 endforeach()
-foreach(m tsc_value tsc_ini tsc_assets tsc_aircraft tsc_scenario tsc_lateral tsc_outline tsc_render tsc_plan)
+foreach(m tsc_value tsc_ini tsc_assets tsc_aircraft tsc_scenario tsc_lateral tsc_outline tsc_render tsc_plan tsc_airport
+          tsc_pilot)
   taxisim_unit_test(${m} tsc_scenario)
 endforeach()
-foreach(m tsv_scene tsv_camera tsv_ground tsv_aircraft tsv_hud tsv_charts tsv_plot tsv_heatmap tsv_frame tsv_layout)
+foreach(m tsv_scene tsv_camera tsv_ground tsv_aircraft tsv_hud tsv_charts tsv_plot tsv_heatmap tsv_frame tsv_layout
+          tsv_pavement tsv_swept tsv_excursion)
   taxisim_unit_test(${m} tsv_scene)
 endforeach()
 foreach(m tsr_context tsr_font tsr_renderer)
@@ -60,6 +62,7 @@ set_tests_properties(video PROPERTIES RUN_SERIAL TRUE)
 
 add_test(NAME cards COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cards.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 add_test(NAME plot COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_plot.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
+add_test(NAME airport COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_airport.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 add_test(NAME compare COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_compare.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 add_test(NAME layout_goldens COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_layout_goldens.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})
 add_test(NAME diff COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_diff.sh $<TARGET_FILE:taxisim> ${PROJECT_SOURCE_DIR})

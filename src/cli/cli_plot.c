@@ -31,7 +31,8 @@ const cli_command cli_plot_command = {
   "plot", "SCENARIO...", 0, TSV_PLOT_SERIES,
   "Simulates each scenario (up to 6) and writes figures like the paper's, one line per case:\n"
   "  DIR/vx.png (Fig. 2), vy.png (Fig. 3), r.png (Fig. 4), psi.png (Fig. 5), xy.png (Fig. 6),\n"
-  "  delta.png, alpha_n.png, alpha_l.png, alpha_r.png (slip angle per gear)\n"
+  "  delta.png, alpha_n.png, alpha_l.png, alpha_r.png (slip angle per gear),\n"
+  "  and swept.png (the swept-path plan on the pavement) when the first has an [airport]\n"
   "with axis titles and units, ticks, grid and a legend.\n"
   "With --sweep CSV --x KEY --metric NAME (no scenarios): one figure of a sweep, METRIC_by_X.png:\n"
   "the median over x with the runs' spread (min to max; 10th to 90th percentile with 10 runs a\n"

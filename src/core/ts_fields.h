@@ -92,7 +92,17 @@
   F(VALUE, height, "h", "m", 1.0, "m", "h", 0, 0x89ddffffu, "height_m", "height of the gear above the runway")  \
   F(VALUE, pitch, "theta", "deg", TS_RAD2DEG, "deg", "theta", 0, 0xffcb6bffu, NULL, "pitch attitude, + nose up") \
   F(VALUE, gamma, "gamma", "deg", TS_RAD2DEG, "deg", NULL, 0, 0u, NULL, "flight-path angle, + climbing")       \
-  F(FLAG, airborne, NULL, "", 1.0, "", NULL, 0, 0u, NULL, "1 once the aircraft has lifted off")
+  F(FLAG, airborne, NULL, "", 1.0, "", NULL, 0, 0u, NULL, "1 once the aircraft has lifted off")  \
+  F(GEAR, margin, "margin", "m", 1.0, "m", "margin", 0, (0xff4fd8ffu, 0xb8f05affu, 0x7ae2a0ffu), NULL,             \
+    "pavement margin of the gear's outer tyre edges: + on the pavement, - off it (NaN without [airport])")     \
+  F(VALUE, clear_wl, "clear_wl", "m", 1.0, "m", NULL, 0, 0u, NULL, "left wing tip to the nearest obstacle")   \
+  F(VALUE, clear_wr, "clear_wr", "m", 1.0, "m", NULL, 0, 0u, NULL, "right wing tip to the nearest obstacle")  \
+  F(VALUE, clear_nose, "clear_nose", "m", 1.0, "m", NULL, 0, 0u, NULL, "nose tip to the nearest obstacle")    \
+  F(VALUE, clear_tail, "clear_tail", "m", 1.0, "m", NULL, 0, 0u, NULL, "tail cone to the nearest obstacle")   \
+  F(VALUE, xtrack_nose, "xtrack_nose", "m", 1.0, "m", "xtrack_nose", 0, 0xff4fd8ffu, NULL,                     \
+    "nose gear's distance from the pilot's path, + right of it (NaN without [pilot])")                        \
+  F(VALUE, xtrack_main, "xtrack_main", "m", 1.0, "m", "xtrack_main", 0, 0x7ae2a0ffu, NULL,                     \
+    "main-gear midpoint's distance from the pilot's path, + right of it (NaN without [pilot])")
 
 /* Gear suffixes in ts_gear_id order (nose, left, right). */
 #define TS_GEAR_LETTERS "nlr"

@@ -5,6 +5,8 @@
 #include <string.h>
 
 #include "tsv_hud.h"
+#include "tsv_excursion.h"
+#include "tsv_pavement.h"
 #include "ts_utf8.h"
 
 static const tsv_rgba compare_colors[TSV_CHART_CASES] = { 0x3d8bffffu, 0xff8c1affu, 0x3ddc84ffu,
@@ -73,6 +75,7 @@ void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, cons
   f->outline = o;
   f->traj = tr;
   tsv_runway_place(&f->runway, &tr->s[0].s, v->runway_heading, v->threshold_behind, v->runway_length);
+  tsv_pavement_runway(&f->runway, m ? m->pavement : NULL);   /* an [airport]'s runway, when it has one */
   if (v->ncompare > 0)
     v->camera = TS_CAMERA_OVERVIEW; /* one camera frames them all */
   for (size_t i = 0; i < tr->n && !f->brakes; i++)
@@ -158,6 +161,7 @@ static void build_ground(tsv_frames *f, tsv_scene *sc)
   sc->ground.n = 0;
   sc->ground.failed = 0;
   sc->ground.unit_per_px = f->mpp;
+  tsv_pavement_build(&sc->ground, f->model ? f->model->pavement : NULL);   /* an [airport]'s, under the runway */
   tsv_ground_build(&sc->ground, &f->runway, f->view.apron, f->grid, n0, n1, e0, e1);
   sc->ground_version++;
 }
@@ -342,5 +346,6 @@ int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
   tsv_trail_draw(&sc->world, f->model, f->traj, &s);
   tsv_aircraft_draw(&sc->world, f->model, f->outline, &s);
   tsv_gear_vectors_draw(sc, &sc->world, f->model, &s, &f->scales, 0.9 * fs);
+  tsv_excursion_draw(sc, f->model, f->traj, &s, fs);   /* a gear off an [airport]'s pavement */
   return tsv_scene_failed(sc) ? -1 : 0;
 }

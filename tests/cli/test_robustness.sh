@@ -51,15 +51,18 @@ check "16 encoder threads, umask 022: no file group/other-writable" $?
 
 # ---- -j: a failed fork leaves no slot to signal; an interrupt signals live children only --------
 if [ "$(id -u)" -eq 0 ] && command -v strace >/dev/null && command -v setpriv >/dev/null; then
-  chmod 755 "$tmp"   # nobody must reach the scenarios
+  chmod 755 "$tmp"   # that user must reach the scenarios
   mkdir "$tmp/nproc" && chmod 777 "$tmp/nproc"
   for n in a b c; do sed "s/^name = .*/name = nproc_$n/" "$lc" >"$tmp/nproc/$n.ini"; done
   chmod 644 "$tmp/nproc"/*.ini
   # the one child that starts blocks on its CSV, a FIFO nobody reads yet: it is alive at the interrupt
   mkdir -p "$tmp/nproc/out/nproc_a" && mkfifo "$tmp/nproc/out/nproc_a/trajectory.csv" && chmod -R 777 "$tmp/nproc/out"
-  # as nobody, at most 2 processes: taxisim and one child; the other two forks fail
+  # as a user of our own, at most 2 processes: taxisim and one child; the other two forks fail. The
+  # limit counts every process of that user, so not `nobody`: another run of this test (a parallel
+  # ctest, a second checkout) would take its slots
+  uid=$((40000 + $$ % 20000))
   setsid timeout 60 strace -f -qq -e trace=kill,clone,fork,vfork -o "$tmp/strace" \
-    setpriv --reuid=65534 --regid=65534 --clear-groups prlimit --nproc=2 \
+    setpriv --reuid=$uid --regid=$uid --clear-groups prlimit --nproc=2 \
     "$bin" run "$tmp/nproc/a.ini" "$tmp/nproc/b.ini" "$tmp/nproc/c.ini" -j 3 --no-video --no-frames -o "$tmp/nproc/out" \
     >"$tmp/out" 2>"$tmp/err" &
   job=$!
