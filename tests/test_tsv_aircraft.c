@@ -139,6 +139,73 @@ static void friction_use_colours(void **st)
   assert_int_equal(tsv_use_color(-1.0), 0x3ddc84ffu);
 }
 
+
+/* the extent (east, relative to the CG) of the fills drawn in colour c; 0 when there are none */
+static int fill_extent(const tsv_layer *l, tsv_rgba c, double cg_east, double *e0, double *e1)
+{
+  int k = 0;
+  *e0 = 1e9;
+  *e1 = -1e9;
+  for (size_t i = 0; i < l->n; i++) {
+    const tsv_vertex *v = &l->v[i];
+    const tsv_rgba vc = (tsv_rgba)v->rgba[0] << 24 | (tsv_rgba)v->rgba[1] << 16 | (tsv_rgba)v->rgba[2] << 8 | v->rgba[3];
+    if (v->hw >= TSV_FILL && vc == c) {
+      *e0 = fmin(*e0, v->x - cg_east);
+      *e1 = fmax(*e1, v->x - cg_east);
+      k++;
+    }
+  }
+  return k;
+}
+
+/* a failed engine is drawn red, on its own side: the A319's nacelles are 2.2 m wide about the
+ * engine arm lyE = 5.75 m (the outline file), so heading north the left one spans east -6.85 to
+ * -4.65 m of the centre line and the right one +4.65 to +6.85; nothing is red before a failure */
+static void failed_engine_is_marked_on_its_side(void **st)
+{
+  (void)st;
+  ts_outline o;
+  tt_outline(&o);
+  known_state();
+  s.s.psi = 0.0;
+  double e0, e1;
+  for (int side = -1; side <= 1; side++) {
+    s.engine_out_left = side < 0;
+    s.engine_out_right = side > 0;
+    for (int tinted = 0; tinted < 2; tinted++) {
+      tsv_layer l = { 0 };
+      l.unit_per_px = 0.05;
+      if (tinted)
+        tsv_aircraft_draw_tinted(&l, &m, &o, &s, 0x3d8bffa0u);
+      else
+        tsv_aircraft_draw(&l, &m, &o, &s);
+      const int k = fill_extent(&l, TSV_COLOR_FAILED, s.s.y, &e0, &e1);
+      if (side == 0) {
+        assert_int_equal(k, 0);
+      } else {
+        assert_true(k > 0);
+        assert_near(side < 0 ? -e1 : e0, 4.65, 1e-4);
+        assert_near(side < 0 ? -e0 : e1, 6.85, 1e-4);
+      }
+      free(l.v);
+    }
+  }
+  /* the engine test itself: only engine parts, by the side of the centre line they lie on */
+  s.engine_out_left = 1;
+  s.engine_out_right = 0;
+  int engines = 0;
+  for (int p = 0; p < o.nparts; p++) {
+    const int f = tsv_engine_failed(&s, &o.part[p]);
+    if (o.part[p].shade != TS_SHADE_ENGINE)
+      assert_int_equal(f, 0);
+    else {
+      engines++;
+      assert_int_equal(f, o.part[p].y[0] < 0);
+    }
+  }
+  assert_int_equal(engines, 2);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -147,6 +214,7 @@ int main(void)
     cmocka_unit_test(silhouette_is_to_scale),
     cmocka_unit_test(trail_ends_at_the_aircraft),
     cmocka_unit_test(friction_use_colours),
+    cmocka_unit_test(failed_engine_is_marked_on_its_side),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

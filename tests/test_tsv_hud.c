@@ -1,5 +1,6 @@
 #include "tt.h"
 
+#include <math.h>
 #include <string.h>
 
 #include "tsv_hud.h"
@@ -101,8 +102,110 @@ static void caption_fits_the_frame(void **st)
   tsv_scene_free(&sc);
 }
 
+
+static int has_box(const tsv_scene *sc, const char *what, tsv_box *out)
+{
+  for (int i = 0; i < sc->layout.n; i++)
+    if (strcmp(sc->layout.box[i].what, what) == 0) {
+      if (out)
+        *out = sc->layout.box[i];
+      return 1;
+    }
+  return 0;
+}
+
+/* Physics III in the HUD: the wind from its components (a wind from 090 blows towards 270 at any
+ * heading), its panel under the north arrow only when the model has wind, the rudder, tiller and
+ * pedals in display units, the nose-wheel command while the slew limit holds the wheel back, and
+ * a failed engine's thrust marked */
+static void hud_shows_wind_rudder_and_steering(void **st)
+{
+  (void)st;
+  ts_model m;
+  tt_a319(&m, 62200, 25);
+  const double W = 25 * 0.514444444444; /* 25 kt */
+  ts_sample s = { 0 };
+  for (int k = 0; k < 4; k++) {
+    const double psi = (-40.0 + 30.0 * k) * TT_DEG, from = 90 * TT_DEG;
+    s.s.psi = psi;
+    s.headwind = W * cos(from - psi);
+    s.crosswind = W * sin(from - psi);
+    double speed, towards;
+    assert_int_equal(tsv_hud_wind(&s, &speed, &towards), 1);
+    assert_near(speed, W, 1e-12);
+    assert_near(towards, 270 * TT_DEG, 1e-12);
+  }
+  /* a headwind on a heading of 120 deg: from 120, towards 300 */
+  s = (ts_sample){ 0 };
+  s.s.psi = 120 * TT_DEG;
+  s.headwind = 5.0;
+  double speed, towards;
+  assert_int_equal(tsv_hud_wind(&s, &speed, &towards), 1);
+  assert_near(towards, 300 * TT_DEG, 1e-12);
+  s.headwind = 0.0;
+  assert_int_equal(tsv_hud_wind(&s, &speed, &towards), 0);
+
+  tsv_scene sc;
+  tsv_scene_init(&sc);
+  sc.cam = (tsv_camera){ 0, 0, 0, 0.1, 1280, 720 };
+  s = (ts_sample){ 0 };
+  s.s = (ts_state){ 20.0, 0, 0, 0, 46.0, -0.3, 0 };
+  s.crosswind = W;
+  s.thrust_left = s.thrust_right = 76200;
+  s.throttle_left = s.throttle_right = 0.906;
+  tsv_hud_info in = { "xw", &m, &s, { 0.2, 5e3 }, 10.0, 1.0, 1, 0, 0, 0, 0 };
+  /* calm model: no wind panel, no rudder line, no steering inputs */
+  assert_int_equal(tsv_hud_has_wind(&m), 0);
+  assert_int_equal(tsv_hud_has_rudder(&m), 0);
+  tsv_hud_draw(&sc, &in);
+  assert_false(has_box(&sc, "wind", NULL));
+  assert_false(has_text(&sc, "rudder"));
+  assert_false(has_text(&sc, "pedals"));
+  assert_false(has_text(&sc, "cmd"));
+  /* 25 kt from the right, left pedal: its rudder and the pedal-steering command */
+  m.env.wind_speed = W;
+  ts_schedule_constant(&m.ctl.pedals, -0.49);
+  s.rudder = -14.7 * TT_DEG;
+  s.pedals = -0.49;
+  s.delta = -1.3 * TT_DEG;
+  s.delta_cmd = -2.9 * TT_DEG;
+  tsv_scene_clear_frame(&sc);
+  tsv_hud_draw(&sc, &in);
+  tsv_box wind, north;
+  assert_true(has_box(&sc, "wind", &wind));
+  assert_true(has_box(&sc, "north", &north));
+  assert_true(wind.y1 <= north.y0);                    /* under the north arrow */
+  assert_true(wind.x1 <= 1280 && wind.x0 >= 0.5 * 1280); /* on the right */
+  for (int i = 0; i < sc.layout.n; i++)
+    if (strcmp(sc.layout.box[i].what, "wind") != 0)
+      assert_false(tsv_box_overlap(&wind, &sc.layout.box[i], 0.0));
+  const char *want[] = { "wind", "25 kt", "rudder    -14.7 deg", "tiller      0.0 deg  pedals  -49 %",
+                         "delta      -1.3 deg  cmd  -2.9" };
+  for (size_t i = 0; i < sizeof want / sizeof want[0]; i++)
+    if (!has_text(&sc, want[i]))
+      fail_msg("no HUD text '%s'", want[i]);
+  /* SI: 12.86 m/s shows as 13 m/s; a command the wheel has reached is not repeated */
+  in.aviation_units = 0;
+  s.delta_cmd = s.delta + 0.01 * TT_DEG;
+  tsv_scene_clear_frame(&sc);
+  tsv_hud_draw(&sc, &in);
+  assert_true(has_text(&sc, "13 m/s"));
+  assert_false(has_text(&sc, "cmd"));
+  /* the left engine failed: its thrust marked, the other's setting still shown; castering wheel */
+  s.engine_out_left = 1;
+  s.thrust_left = 700;
+  m.ctl.nws_off = 1;
+  tsv_scene_clear_frame(&sc);
+  tsv_hud_draw(&sc, &in);
+  assert_true(has_text(&sc, "thrust L   0.7 kN failed"));
+  assert_true(has_text(&sc, "thrust R  76.2 kN 90.6 %"));
+  assert_true(has_text(&sc, "castering"));
+  tsv_scene_free(&sc);
+}
+
 int main(void)
 {
-  const struct CMUnitTest tests[] = { cmocka_unit_test(hud_shows_values_with_units), cmocka_unit_test(caption_fits_the_frame) };
+  const struct CMUnitTest tests[] = { cmocka_unit_test(hud_shows_values_with_units), cmocka_unit_test(caption_fits_the_frame),
+                                      cmocka_unit_test(hud_shows_wind_rudder_and_steering) };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

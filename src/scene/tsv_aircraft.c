@@ -54,7 +54,34 @@ void tsv_aircraft_draw_tinted(tsv_layer *l, const ts_model *m, const ts_outline 
   draw_aircraft(l, m, o, s, tint);
 }
 
-/* tint 0: the natural colours; otherwise every part in the tint */
+int tsv_engine_failed(const ts_sample *s, const ts_outline_part *p)
+{
+  if (p->shade != TS_SHADE_ENGINE || p->n <= 0)
+    return 0;
+  double y = 0.0;
+  for (int i = 0; i < p->n; i++)
+    y += p->y[i];
+  return (y < 0.0 ? s->engine_out_left : s->engine_out_right) > 0.5;
+}
+
+/* a failed engine: red, crossed corner to corner over its extent */
+static void failed_engine(tsv_layer *l, const ts_outline_part *part, double x_cg, const ts_sample *s)
+{
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+  for (int i = 0; i < part->n; i++) {
+    x0 = fmin(x0, part->x[i]); x1 = fmax(x1, part->x[i]);
+    y0 = fmin(y0, part->y[i]); y1 = fmax(y1, part->y[i]);
+  }
+  double n[4], e[4];
+  tsv_body_to_earth(s, x_cg - x0, y0, &n[0], &e[0]);
+  tsv_body_to_earth(s, x_cg - x1, y1, &n[1], &e[1]);
+  tsv_body_to_earth(s, x_cg - x0, y1, &n[2], &e[2]);
+  tsv_body_to_earth(s, x_cg - x1, y0, &n[3], &e[3]);
+  tsv_stroke(l, e[0], n[0], e[1], n[1], 2.0, TSV_COLOR_FAILED_MARK);
+  tsv_stroke(l, e[2], n[2], e[3], n[3], 2.0, TSV_COLOR_FAILED_MARK);
+}
+
+/* tint 0: the natural colours; otherwise every part in the tint; a failed engine red in both */
 static void draw_aircraft(tsv_layer *l, const ts_model *m, const ts_outline *o, const ts_sample *s, tsv_rgba tint)
 {
   /* outline coordinates are aft of the nose tip; the CG sits cg * MAC aft of the LEMAC */
@@ -64,10 +91,14 @@ static void draw_aircraft(tsv_layer *l, const ts_model *m, const ts_outline *o, 
     double n[TS_OUTLINE_MAX_POINTS], e[TS_OUTLINE_MAX_POINTS];
     for (int i = 0; i < part->n; i++)
       tsv_body_to_earth(s, x_cg - part->x[i], part->y[i], &n[i], &e[i]);
-    const tsv_rgba fill = tint ? tint : shade_color[part->shade], rim = tint ? (tint | 0xffu) : RIM;
+    const int failed = tsv_engine_failed(s, part);
+    const tsv_rgba fill = failed ? TSV_COLOR_FAILED : tint ? tint : shade_color[part->shade];
+    const tsv_rgba rim = failed ? TSV_COLOR_FAILED_MARK : tint ? (tint | 0xffu) : RIM;
     tsv_convex(l, e, n, part->n, fill);
     tsv_polyline(l, e, n, part->n, 1.0, rim);
     tsv_stroke(l, e[part->n - 1], n[part->n - 1], e[0], n[0], 1.0, rim);
+    if (failed)
+      failed_engine(l, part, x_cg, s);
   }
   /* tyres: nose 30x8.8R15 (0.76 x 0.22 m), main 46x17R20 (1.17 x 0.43 m), twin, 0.6 / 0.93 m apart */
   for (int g = 0; g < TS_GEAR_COUNT; g++) {

@@ -32,7 +32,12 @@ void tsv_gear_geometry(const ts_model *m, const ts_sample *s, ts_gear_id g, cons
 /* Body point (x forward of the CG, y right) to earth (north, east) at sample s. */
 void tsv_body_to_earth(const ts_sample *s, double xb, double yb, double *north, double *east);
 
-/* Silhouette and gears into l. */
+/* 1 when part p is an engine (shade engine) on a side whose engine has failed at sample s (the
+ * sample's engine_out_left for a part left of the centre line, engine_out_right right of it). */
+int tsv_engine_failed(const ts_sample *s, const ts_outline_part *p);
+
+/* Silhouette and gears into l; a failed engine (tsv_engine_failed) filled TSV_COLOR_FAILED and
+ * crossed, in the natural and the tinted drawing alike. */
 void tsv_aircraft_draw(tsv_layer *l, const ts_model *m, const ts_outline *o, const ts_sample *s);
 
 /* The same in one colour (RGB of tint, alpha a), for several aircraft at once. */
@@ -67,5 +72,7 @@ void tsv_trail_draw_color(tsv_layer *l, const ts_trajectory *tr, const ts_sample
 #define TSV_COLOR_TRACK 0x9fe6ffb0u
 #define TSV_COLOR_BRAKE 0xff5a4affu
 #define TSV_COLOR_STOP 0xff3b30ffu
+#define TSV_COLOR_FAILED 0xff3b30ffu       /* a failed engine's nacelle */
+#define TSV_COLOR_FAILED_MARK 0x5a0a06ffu  /* its rim and cross */
 
 #endif

@@ -6,6 +6,7 @@
 
 #include "ts_atmosphere.h"
 #include "ts_runway.h"
+#include "ts_schedule.h"
 #include "tsv_camera.h"
 #include "ts_utf8.h"
 
@@ -13,6 +14,7 @@
 #define PANEL 0x0d1117c0u
 #define TEXT 0xf0f3f6ffu
 #define DIM 0xaab4bfffu
+#define WIND 0x82aaffffu
 
 double tsv_hud_text_px(int h)
 {
@@ -57,7 +59,7 @@ static void telemetry(tsv_scene *sc, const tsv_hud_info *in, double fs)
   static const char *const ab[] = { "off", "LO", "MED", "MAX" };
   const ts_sample *s = in->sample;
   const ts_model *m = in->model;
-  char lines[18][64];
+  char lines[20][64];
   int n = 0;
   snprintf(lines[n++], 64, "t       %7.2f s", s->s.t);
   if (in->aviation_units) {
@@ -69,9 +71,26 @@ static void telemetry(tsv_scene *sc, const tsv_hud_info *in, double fs)
   }
   snprintf(lines[n++], 64, "r       %7.2f deg/s", shown(s->s.r * DEG, 0.01));
   snprintf(lines[n++], 64, "heading %7.1f deg", fmod(fmod(s->s.psi * DEG, 360.0) + 360.0, 360.0));
-  snprintf(lines[n++], 64, "delta   %7.1f deg", shown(s->delta * DEG, 0.1));
-  snprintf(lines[n++], 64, "thrust L %5.1f kN %4.1f %%", s->thrust_left / 1e3, 100.0 * s->throttle_left);
-  snprintf(lines[n++], 64, "thrust R %5.1f kN %4.1f %%", s->thrust_right / 1e3, 100.0 * s->throttle_right);
+  /* the nose-wheel angle achieved, and the command beside it while the slew limit holds it back */
+  if (m->ctl.nws_off)
+    snprintf(lines[n++], 64, "delta   %7.1f deg  castering", shown(s->delta * DEG, 0.1));
+  else if (fabs(s->delta_cmd - s->delta) * DEG >= 0.05)
+    snprintf(lines[n++], 64, "delta   %7.1f deg  cmd %5.1f", shown(s->delta * DEG, 0.1), shown(s->delta_cmd * DEG, 0.1));
+  else
+    snprintf(lines[n++], 64, "delta   %7.1f deg", shown(s->delta * DEG, 0.1));
+  if (tsv_hud_has_rudder(m))
+    snprintf(lines[n++], 64, "rudder  %7.1f deg", shown(s->rudder * DEG, 0.1));
+  if (ts_schedule_max_abs(&m->ctl.tiller) > 0 || ts_schedule_max_abs(&m->ctl.pedals) > 0)
+    snprintf(lines[n++], 64, "tiller  %7.1f deg  pedals %4.0f %%", shown(s->tiller * DEG, 0.1),
+             shown(100.0 * s->pedals, 1.0));
+  if (s->engine_out_left > 0.5)
+    snprintf(lines[n++], 64, "thrust L %5.1f kN failed", s->thrust_left / 1e3);
+  else
+    snprintf(lines[n++], 64, "thrust L %5.1f kN %4.1f %%", s->thrust_left / 1e3, 100.0 * s->throttle_left);
+  if (s->engine_out_right > 0.5)
+    snprintf(lines[n++], 64, "thrust R %5.1f kN failed", s->thrust_right / 1e3);
+  else
+    snprintf(lines[n++], 64, "thrust R %5.1f kN %4.1f %%", s->thrust_right / 1e3, 100.0 * s->throttle_right);
   if (in->brakes) {
     snprintf(lines[n++], 64, "brake L %6.1f kN slip %4.2f", s->brake[TS_GEAR_LEFT] / 1e3, s->slip[TS_GEAR_LEFT]);
     snprintf(lines[n++], 64, "brake R %6.1f kN slip %4.2f", s->brake[TS_GEAR_RIGHT] / 1e3, s->slip[TS_GEAR_RIGHT]);
@@ -197,6 +216,55 @@ static void north_arrow(tsv_scene *sc, double fs)
   tsv_text_add(sc, TSV_SCREEN, cx + 0.62 * r * sa, cy + 0.62 * r * ca - 0.36 * ns, ns, TSV_CENTER, TEXT, "N");
 }
 
+int tsv_hud_has_rudder(const ts_model *m)
+{
+  return ts_schedule_max_abs(&m->ctl.rudder) > 0 || ts_schedule_max_abs(&m->ctl.pedals) > 0 ||
+         ts_schedule_max_abs(&m->ctl.tiller) > 0 || tsv_hud_has_wind(m) || m->ctl.engine_failure[0] >= 0 ||
+         m->ctl.engine_failure[1] >= 0;
+}
+
+int tsv_hud_has_wind(const ts_model *m)
+{
+  return m->env.wind_speed > 0 || ts_schedule_max_abs(&m->env.gust) > 0;
+}
+
+int tsv_hud_wind(const ts_sample *s, double *speed, double *towards)
+{
+  /* headwind = W cos(from - psi), crosswind = W sin(from - psi); the air moves towards from + pi */
+  *speed = hypot(s->headwind, s->crosswind);
+  *towards = *speed > 0 ? s->s.psi + atan2(-s->crosswind, -s->headwind) : 0.0;
+  if (*towards < 0)
+    *towards += 2 * TS_PI;
+  return *speed >= 0.05;
+}
+
+/* under the north arrow: the wind's arrow (downwind, in the camera's frame) and its speed */
+static void wind_panel(tsv_scene *sc, const tsv_hud_info *in, double fs)
+{
+  if (!tsv_hud_has_wind(in->model))
+    return;
+  const tsv_camera *c = &sc->cam;
+  double speed, towards;
+  const int blows = tsv_hud_wind(in->sample, &speed, &towards);
+  char txt[32];
+  const double shown_v = in->aviation_units ? speed / TSV_KT : speed;
+  snprintf(txt, sizeof txt, shown_v < 9.95 && !in->aviation_units ? "%.1f %s" : "%.0f %s", shown_v,
+           in->aviation_units ? "kt" : "m/s");
+  const double ts = 0.8 * fs, r = 1.6 * fs, R = r + 0.3 * fs, lh = 1.15 * ts, pad = 0.6 * fs;
+  const double w = fmax(2 * R, fmax(tsv_text_width_of(txt, ts), tsv_text_width_of("wind", ts)) + 0.8 * fs);
+  const double x1 = c->w - pad, x0 = x1 - w, top = c->h - pad - 2 * R - 0.4 * fs, h = 2 * r + 2 * lh + 0.8 * fs;
+  if (!panel(sc, "wind", x0, top - h, x1, top))
+    return;
+  const double cx = 0.5 * (x0 + x1), cy = top - 0.3 * fs - lh - r;
+  tsv_text_add(sc, TSV_SCREEN, cx, top - 0.3 * fs - 0.85 * ts, ts, TSV_CENTER, DIM, "wind");
+  if (blows) {
+    const double a = towards - c->up, sa = sin(a), ca = cos(a); /* screen bearing downwind */
+    tsv_arrow(&sc->screen, cx - 0.8 * r * sa, cy - 0.8 * r * ca, cx + 0.8 * r * sa, cy + 0.8 * r * ca, 2.5, 0.7 * fs,
+              WIND);
+  }
+  tsv_text_add(sc, TSV_SCREEN, cx, top - h + 0.4 * fs + 0.2 * ts, ts, TSV_CENTER, TEXT, "%s", txt);
+}
+
 void tsv_hud_compass(tsv_scene *sc, double grid, int aviation_units)
 {
   const double fs = tsv_hud_text_px(sc->cam.h);
@@ -209,6 +277,7 @@ void tsv_hud_draw(tsv_scene *sc, const tsv_hud_info *in)
   const double fs = tsv_hud_text_px(sc->cam.h);
   telemetry(sc, in, fs);
   north_arrow(sc, fs);
+  wind_panel(sc, in, fs);
   scale_bar(sc, in->grid, in->aviation_units, fs);
   legend(sc, in, fs);
 }

@@ -25,8 +25,26 @@ typedef struct tsv_hud_info {
 /* Text em size [px] for a frame of height h. */
 double tsv_hud_text_px(int h);
 
-/* Telemetry (top left), legend (bottom left), scale bar (bottom right), north arrow (top right). */
+/* Telemetry (top left), legend (bottom left), scale bar (bottom right), north arrow (top right)
+ * and, when the model has wind, the wind panel under it. The telemetry shows the rudder [deg]
+ * when tsv_hud_has_rudder, the tiller [deg] and pedals [%] when the run schedules either, the
+ * nose-wheel command beside the angle achieved while they differ by 0.05 deg or more ("castering"
+ * with the nose-wheel steering off), and an
+ * engine's thrust as "failed" once it has. */
 void tsv_hud_draw(tsv_scene *sc, const tsv_hud_info *info);
+
+/* 1 when the model has a steady wind or gusts: the wind panel is shown (on every frame, so that
+ * the layout does not change during the run). */
+int tsv_hud_has_wind(const ts_model *m);
+
+/* 1 when the run has a Physics III input (rudder, pedals, tiller, wind, an engine failure): the
+ * rudder line is shown. */
+int tsv_hud_has_rudder(const ts_model *m);
+
+/* The wind of sample s from its headwind and crosswind components: speed [m/s] and the bearing
+ * it blows towards [rad, clockwise from north, 0..2 pi] (the wind from 090 blows towards 270).
+ * Returns 0 when calm (below 0.05 m/s): the panel shows the speed and no arrow. */
+int tsv_hud_wind(const ts_sample *s, double *speed, double *towards);
 
 /* The scale bar and the north arrow alone (compare mode). */
 void tsv_hud_compass(tsv_scene *sc, double grid, int aviation_units);
