@@ -1,6 +1,6 @@
 /* The frame layout: panels reserve rectangles, labels avoid them and each other, the cameras frame
  * the aircraft in the free area. Checked on real runs (the heavy lane change, with its slip
- * labels; the dry RTO, with brakes and a stop) at 640x360, 1280x720 and 1920x1080, for the follow,
+ * labels; the dry RTO, with brakes and a stop; the crosswind take-off, with its wind panel) at 640x360, 1280x720 and 1920x1080, for the follow,
  * overview and compare views with charts, captions and cards: no panel overlaps a panel, no label
  * a panel, a card or another label, every label and panel is inside the frame, and the aircraft's
  * box overlaps no panel. */
@@ -12,10 +12,11 @@
 
 #include "ts_sim.h"
 #include "tsv_frame.h"
+#include "tsv_hud.h"
 
-static ts_model lc, rto;
+static ts_model lc, rto, xw;
 static ts_outline o;
-static ts_trajectory tr_lc, tr_rto;
+static ts_trajectory tr_lc, tr_rto, tr_xw;
 
 static void simulate(const ts_model *m, ts_trajectory *tr)
 {
@@ -37,6 +38,8 @@ static int setup(void **st)
   tt_outline(&o);
   simulate(&lc, &tr_lc);
   simulate(&rto, &tr_rto);
+  tt_scenario_model("scenarios/crosswind_takeoff_25kt.ini", &xw);
+  simulate(&xw, &tr_xw);
   return 0;
 }
 
@@ -45,6 +48,7 @@ static int teardown(void **st)
   (void)st;
   ts_trajectory_free(&tr_lc);
   ts_trajectory_free(&tr_rto);
+  ts_trajectory_free(&tr_xw);
   return 0;
 }
 
@@ -175,6 +179,8 @@ static void run_views(const ts_model *m, const ts_trajectory *tr, const double *
         if (k < 3)
           assert_int_equal(count(&sc, "telemetry") + count(&sc, "legend"), 2);
         assert_int_equal(count(&sc, "north") + count(&sc, "scale"), 2);
+        /* the wind panel under the north arrow in the single-case views of a run with wind */
+        assert_int_equal(count(&sc, "wind"), k < 3 && tsv_hud_has_wind(m));
         if (times[i] < 1.0)
           assert_int_equal(count(&sc, "card"), 1);
         if (k < 3 && m == &lc && !count(&sc, "card") && count(&sc, "slip label") != 3) /* none dropped but under a card */
@@ -196,6 +202,15 @@ static void rto_frames_have_no_overlaps(void **st)
   (void)st;
   const double times[] = { 0.5, 20.0, 33.0, 36.0, 45.0, 59.8 };
   run_views(&rto, &tr_rto, times, (int)(sizeof times / sizeof times[0]), 1);
+}
+
+/* the crosswind take-off: the wind panel with the charts below it, the rudder and pedal lines */
+static void crosswind_frames_have_no_overlaps(void **st)
+{
+  (void)st;
+  assert_true(tsv_hud_has_wind(&xw));
+  const double times[] = { 0.5, 10.0, 20.0, 29.8 };
+  run_views(&xw, &tr_xw, times, (int)(sizeof times / sizeof times[0]), 0);
 }
 
 /* the overview keeps the whole path in the free area: no path point under a panel */
@@ -227,6 +242,7 @@ int main(void)
     cmocka_unit_test(panels_refuse_overlaps_and_labels_take_a_free_place),
     cmocka_unit_test(lane_change_frames_have_no_overlaps),
     cmocka_unit_test(rto_frames_have_no_overlaps),
+    cmocka_unit_test(crosswind_frames_have_no_overlaps),
     cmocka_unit_test(overview_keeps_the_path_in_the_free_area),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
