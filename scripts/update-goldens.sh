@@ -11,5 +11,6 @@ TAXISIM_UPDATE_GOLDENS=1 build-test/tests/test_render_golden
 TAXISIM_UPDATE_GOLDENS=1 sh tests/cli/test_cards.sh build-test/taxisim "$(pwd)"
 TAXISIM_UPDATE_GOLDENS=1 sh tests/cli/test_compare.sh build-test/taxisim "$(pwd)"
 TAXISIM_UPDATE_GOLDENS=1 sh tests/cli/test_layout_goldens.sh build-test/taxisim "$(pwd)"
+TAXISIM_UPDATE_GOLDENS=1 sh tests/cli/test_physics3_goldens.sh build-test/taxisim "$(pwd)"
 TAXISIM_UPDATE_GOLDENS=1 sh tests/cli/test_plot.sh build-test/taxisim "$(pwd)"
 git status --short tests/golden/ || true
