@@ -171,6 +171,7 @@ static void summary_reports_margins_and_excursions(void **st)
   assert_int_equal(cJSON_GetArraySize(a), ex->nevents);
   const cJSON *e0 = cJSON_GetArrayItem(a, 0);
   assert_string_equal(cJSON_GetObjectItem(e0, "gear")->valuestring, "nose");
+  assert_true(cJSON_IsTrue(cJSON_GetObjectItem(cJSON_GetObjectItem(j, "pavement"), "left_pavement")));
   assert_near(cJSON_GetObjectItem(e0, "t_s")->valuedouble, ex->events[0].t, 0);
   assert_near(cJSON_GetObjectItem(e0, "x_m")->valuedouble, ex->events[0].x, 1e-9);   /* cJSON prints 15 digits */
   assert_near(num(j, "clearance_min_m.wingtip_left"), ex->min_clearance[0], 1e-9);

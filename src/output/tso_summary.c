@@ -124,6 +124,8 @@ static void add_excursions(cJSON *root, const ts_excursion *ex)
     cJSON *pv = cJSON_AddObjectToObject(root, "pavement");
     cJSON_AddItemToObject(pv, "min_margin_m", gear_triplet(ex->min_margin, 1.0));
     cJSON_AddItemToObject(pv, "min_margin_t_s", gear_triplet(ex->min_margin_t, 1.0));
+    /* a flag for sweeps: the probability of an excursion is the mean of this column */
+    cJSON_AddBoolToObject(pv, "left_pavement", ex->nevents > 0);
     cJSON *a = cJSON_AddArrayToObject(pv, "excursions");
     for (int i = 0; i < ex->nevents; i++) {
       cJSON *o = cJSON_CreateObject();

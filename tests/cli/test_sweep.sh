@@ -201,6 +201,13 @@ printf '[sweep]\nname = s\nbase = %s\n[vary]\ncontrols.brake = scale 0.5\n' "$ba
 check "scale of a key the base lacks: exit 2" $?
 
 # the shipped plan: valid, 5 masses x 6 CGs
-"$bin" sweep "$src/sweeps/crosswind_envelope.ini" --list >"$tmp/cw" && head -1 "$tmp/cw" | grep -q "30 cases (30 grid points x 1 run)"
-check "sweeps/crosswind_envelope.ini: 30 cases" $?
+"$bin" sweep "$src/sweeps/lane_change_mass_cg.ini" --list >"$tmp/cw" && head -1 "$tmp/cw" | grep -q "30 cases (30 grid points x 1 run)"
+check "sweeps/lane_change_mass_cg.ini: 30 cases" $?
+# the other shipped plans: valid, with the counts their files say
+"$bin" sweep "$src/sweeps/crosswind_envelope.ini" --list >"$tmp/cw" && head -1 "$tmp/cw" | grep -q "32 cases (32 grid points x 1 run)"
+check "sweeps/crosswind_envelope.ini: 8 winds x 4 runway conditions" $?
+"$bin" sweep "$src/sweeps/turn_180_window.ini" --list >"$tmp/cw" && head -1 "$tmp/cw" | grep -q "108 cases (108 grid points x 1 run)"
+check "sweeps/turn_180_window.ini: 12 speeds x 9 timings" $?
+"$bin" sweep "$src/sweeps/turn_180_dispersion.ini" --list >"$tmp/cw" && head -1 "$tmp/cw" | grep -q "1000 cases (1 grid points x 1000 runs)"
+check "sweeps/turn_180_dispersion.ini: 1000 draws" $?
 finish
