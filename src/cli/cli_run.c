@@ -18,12 +18,13 @@ typedef struct run_values {
   const char *out, *assets;
   const char *set[TSC_R_COUNT];  /* [render] settings given on the command line, as text */
   double start, end, speed, png_level, msaa, threads, crf, jobs, title_card, end_card;
-  int units, codec, backend, preset;
+  int units, codec, backend, preset, layout;
   int no_video, no_frames, acmi, compare, quiet, verbose;
 } run_values;
 
 #define V(m) offsetof(run_values, m)
 static const char *const units[] = { "si", "aviation", NULL };
+static const char *const layouts[] = { "overlay", "grid", NULL };
 static const char *const codecs[] = { "h264", "vp9", NULL };
 static const char *const presets[] = { "ultrafast", "superfast", "veryfast", "faster", "fast", "medium",
                                        "slow", "slower", "veryslow", NULL };
@@ -53,6 +54,7 @@ static const cli_option options[] = {
   { "--preset", 0, CLI_CHOICE, "NAME", V(preset), 0, 0, presets, "preset", "x264 preset, ultrafast ... veryslow (default veryfast; h264 only)" },
   { "--jobs", 'j', CLI_WHOLE, "N", V(jobs), 1, 16, NULL, "the number of parallel scenarios", "render N scenarios in parallel (default 1)" },
   { "--compare", 0, CLI_FLAG, NULL, V(compare), 0, 0, NULL, NULL, "all the scenarios in one video, DIR/compare/compare.mp4, each aircraft\nin its colour (2 to 6 scenarios; the first one's [render] settings)" },
+  { "--layout", 0, CLI_CHOICE, "NAME", V(layout), 0, 0, layouts, "layout", "with --compare: overlay (every case in one view, default) or grid (each case\nin its own tile, one clock and one scale; for cases that overlap)" },
   { "--acmi", 0, CLI_FLAG, NULL, V(acmi), 0, 0, NULL, NULL, "also write DIR/NAME/NAME.acmi for Tacview, at the frame times\n(needs the scenario's [location]: latitude, longitude, heading)" },
   { "--assets", 0, CLI_TEXT, "DIR", V(assets), 0, 0, NULL, NULL, "look for aircraft files in DIR/aircraft/ first" },
   { "--quiet", 'q', CLI_FLAG, NULL, V(quiet), 0, 0, NULL, NULL, "no progress line" },
@@ -89,6 +91,8 @@ static int check_combinations(const run_values *v, int nscenarios)
     fprintf(stderr, "taxisim run: --compare takes 2 to %d scenarios (%d given)\n", TSP_MAX_CASES, nscenarios);
     return -1;
   }
+  if (!v->compare && v->layout >= 0)
+    return usage_error("--layout %s arranges the cases of --compare; add --compare%s", layouts[v->layout], "");
   if (v->compare && v->acmi)
     return usage_error("--acmi writes one file per scenario: run it without --compare%s%s", "", "");
   if (v->compare && v->set[TSC_R_CAMERA])
@@ -288,7 +292,7 @@ static int report_failure(const char *name, int r, const char *err)
 int cli_run(int argc, char **argv)
 {
   run_values v = { .start = NAN, .end = NAN, .speed = NAN, .png_level = NAN, .msaa = NAN, .threads = NAN,
-                   .crf = NAN, .jobs = NAN, .title_card = NAN, .end_card = NAN, .units = -1, .codec = -1,
+                   .crf = NAN, .jobs = NAN, .title_card = NAN, .end_card = NAN, .units = -1, .layout = -1, .codec = -1,
                    .backend = -1, .preset = -1 };
   const char *paths[MAX_SCENARIOS];
   int n = 0;
@@ -318,6 +322,7 @@ int cli_run(int argc, char **argv)
   if (!isnan(v.speed))
     o.speed = v.speed;
   o.look.aviation_units = v.units == 1;
+  o.look.compare_grid = v.layout == 1;
   if (!isnan(v.title_card))
     o.look.title_card_s = v.title_card;
   else if (o.start > 0)

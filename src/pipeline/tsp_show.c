@@ -112,6 +112,7 @@ void tsp_view_of(tsp_view *pv, const tsp_show *show)
     v->compare_model = pv->model;
     v->compare_outline = pv->outline;
     v->compare_name = pv->name;
+    v->compare_grid = look->compare_grid;
     if (title_s > 0) {
       int n = 0;
       snprintf(pv->title[n++], TSV_TEXT_BYTES, "compare: %d cases", show->ncases);

@@ -26,6 +26,7 @@ typedef struct tsp_look {
   int aviation_units;         /* 0: SI (m/s, m), 1: kt and ft; the data stay SI */
   double title_card_s;        /* [s of video] the set-up card at the start; 0 = none (run: 2) */
   double end_card_s;          /* [s of video] the summary card at the end; 0 = none */
+  int compare_grid;           /* compare mode: 0 the cases overlaid in one view, 1 each in its own tile */
 } tsp_look;
 
 typedef struct tsp_show {

@@ -257,17 +257,18 @@ void tsr_renderer_destroy(tsr_renderer *r)
 const char *tsr_renderer_info(const tsr_renderer *r) { return r->info; }
 int tsr_renderer_samples(const tsr_renderer *r) { return r->samples; }
 
-/* Glyph quads of one text item, in pixels, into the text layer of its font. */
-static void layout_text(tsr_renderer *r, const tsv_scene *sc, const tsv_text *t)
+/* Glyph quads of one text item, in pixels, into the text layer of its font; world texts through
+ * the camera cam. */
+static void layout_text(tsr_renderer *r, const tsv_camera *cam, const tsv_text *t)
 {
   const int fi = t->big ? 1 : 0;
   const tsr_font *f = &r->font[fi];
   tsv_layer *l = &r->text[fi];
   double x, y, size_px, rot = 0.0;
   if (t->space == TSV_WORLD) {
-    tsv_camera_to_px(&sc->cam, t->y, t->x, &x, &y);
-    size_px = t->size / sc->cam.mpp;
-    rot = t->angle - sc->cam.up; /* text-up bearing on the screen */
+    tsv_camera_to_px(cam, t->y, t->x, &x, &y);
+    size_px = t->size / cam->mpp;
+    rot = t->angle - cam->up; /* text-up bearing on the screen */
   } else {
     x = t->x;
     y = t->y;
@@ -377,16 +378,64 @@ static int draw_layer(tsr_renderer *r, int slot, const tsv_layer *l, const float
   return 0;
 }
 
+/* The texts of one space (world: through cam) into the two text layers, emptied first; -1 when
+ * out of memory. */
+static int layout_texts(tsr_renderer *r, const tsv_scene *sc, const tsv_camera *cam, int space)
+{
+  r->text[0].n = r->text[1].n = 0;
+  r->text[0].failed = r->text[1].failed = 0;
+  for (size_t i = 0; i < sc->ntexts; i++)
+    if (space < 0 || (int)sc->texts[i].space == space)
+      layout_text(r, cam, &sc->texts[i]);
+  return r->text[0].failed || r->text[1].failed ? -1 : 0;
+}
+
+/* The tiles (compare grid): each its ground, world texts and world vertices through its camera,
+ * clipped to its rectangle; then the screen layer and texts over the whole frame. */
+static int draw_tiles(tsr_renderer *r, const tsv_scene *sc, const float *pix, char *err, size_t cap)
+{
+  tsr_gl *gl = &r->gl;
+  gl->Enable(GL_SCISSOR_TEST);
+  for (int k = 0; k < sc->ntiles; k++) {
+    const tsv_tile *t = &sc->tile[k];
+    float cam[9];
+    tsv_camera_matrix(&t->cam, cam);
+    if (layout_texts(r, sc, &t->cam, TSV_WORLD) != 0) {
+      gl->Disable(GL_SCISSOR_TEST);
+      snprintf(err, cap, "out of memory laying out text");
+      return -1;
+    }
+    const size_t w1 = t->world1 < sc->world.n ? t->world1 : sc->world.n;
+    const tsv_layer part = { sc->world.v + t->world0, w1 > t->world0 ? w1 - t->world0 : 0, 0, sc->world.unit_per_px, 0 };
+    gl->Scissor(t->x0, t->y0, t->x1 - t->x0, t->y1 - t->y0);
+    if (draw_layer(r, L_GROUND, &sc->ground, cam, r->tex[0]) != 0 ||
+        draw_layer(r, L_BIGTEXT, &r->text[1], pix, r->tex[1]) != 0 ||
+        draw_layer(r, L_TEXT, &r->text[0], pix, r->tex[0]) != 0 || draw_layer(r, L_WORLD, &part, cam, r->tex[0]) != 0) {
+      gl->Disable(GL_SCISSOR_TEST);
+      snprintf(err, cap, "out of memory culling the frame's triangles");
+      return -1;
+    }
+  }
+  gl->Disable(GL_SCISSOR_TEST);
+  if (layout_texts(r, sc, &sc->cam, TSV_SCREEN) != 0) {
+    snprintf(err, cap, "out of memory laying out text");
+    return -1;
+  }
+  if (draw_layer(r, L_BIGTEXT, &r->text[1], pix, r->tex[1]) != 0 ||
+      draw_layer(r, L_SCREEN, &sc->screen, pix, r->tex[0]) != 0 ||
+      draw_layer(r, L_TEXT, &r->text[0], pix, r->tex[0]) != 0) {
+    snprintf(err, cap, "out of memory culling the frame's triangles");
+    return -1;
+  }
+  return 0;
+}
+
 int tsr_renderer_draw(tsr_renderer *r, const tsv_scene *sc, uint8_t *rgba, char *err, size_t cap)
 {
   tsr_gl *gl = &r->gl;
   const int w = r->opt.width, h = r->opt.height;
   const double t0 = now_s();
-  r->text[0].n = r->text[1].n = 0;
-  r->text[0].failed = r->text[1].failed = 0;
-  for (size_t i = 0; i < sc->ntexts; i++)
-    layout_text(r, sc, &sc->texts[i]);
-  if (r->text[0].failed || r->text[1].failed) {
+  if (sc->ntiles == 0 && layout_texts(r, sc, &sc->cam, -1) != 0) {
     snprintf(err, cap, "out of memory laying out text");
     return -1;
   }
@@ -404,11 +453,17 @@ int tsr_renderer_draw(tsr_renderer *r, const tsv_scene *sc, uint8_t *rgba, char 
   gl->ActiveTexture(GL_TEXTURE0);
   gl->Uniform1i(r->u_atlas, 0);
 
-  const int drawn = draw_layer(r, L_GROUND, &sc->ground, cam, r->tex[0]) == 0
+  if (sc->ntiles > 0) {
+    const int rc = draw_tiles(r, sc, pix, err, cap);
+    gl->BindVertexArray(0);
+    if (rc != 0)
+      return -1;
+  }
+  const int drawn = sc->ntiles > 0 || (draw_layer(r, L_GROUND, &sc->ground, cam, r->tex[0]) == 0
                     && draw_layer(r, L_BIGTEXT, &r->text[1], pix, r->tex[1]) == 0
                     && draw_layer(r, L_WORLD, &sc->world, cam, r->tex[0]) == 0
                     && draw_layer(r, L_SCREEN, &sc->screen, pix, r->tex[0]) == 0
-                    && draw_layer(r, L_TEXT, &r->text[0], pix, r->tex[0]) == 0;
+                    && draw_layer(r, L_TEXT, &r->text[0], pix, r->tex[0]) == 0);
   gl->BindVertexArray(0);
   if (!drawn) {
     snprintf(err, cap, "out of memory culling the frame's triangles");

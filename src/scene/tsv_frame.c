@@ -24,15 +24,14 @@ static void centre_for(tsv_camera *c, double right, double fwd, double px, doubl
   c->cy = fw * sn + r * cs;
 }
 
-/* the overview camera: the whole path (every case), runway direction pointing right, inside the
- * free area (fx0..fx1, fy0..fy1) with a margin */
-static tsv_camera overview_camera(const tsv_frames *f, const double *fr)
+/* the overview camera: the whole path of cases j0 .. j1 - 1 (or the one run), runway direction
+ * pointing right, inside the area fr = x0, y0, x1, y1 with a margin; at mpp when it is > 0 */
+static tsv_camera paths_camera(const tsv_frames *f, int j0, int j1, const double *fr, double mpp)
 {
   const tsv_view *v = &f->view;
   double lo_f = 1e300, hi_f = -1e300, lo_r = 1e300, hi_r = -1e300;
   tsv_camera c = { 0, 0, v->runway_heading - 0.5 * TS_PI, 1.0, v->width, v->height };
-  const int ncases = v->ncompare > 0 ? v->ncompare : 1;
-  for (int j = 0; j < ncases; j++) {
+  for (int j = j0; j < j1; j++) {
     const ts_trajectory *tj = v->ncompare > 0 ? v->compare_traj[j] : f->traj;
     for (size_t i = 0; i < tj->n; i++) {
       double px, py;
@@ -52,10 +51,38 @@ static tsv_camera overview_camera(const tsv_frames *f, const double *fr)
   /* the aircraft's half length and span around the CG path, at least 60 m */
   const double span_r = fmax(hi_r - lo_r + 40.0, 60.0), span_f = fmax(hi_f - lo_f + 40.0, 60.0);
   const double fw = fmax(fr[2] - fr[0], 16.0), fh = fmax(fr[3] - fr[1], 16.0);
-  c.mpp = 1.1 * fmax(span_r / fw, span_f / fh);
+  c.mpp = mpp > 0 ? mpp : 1.1 * fmax(span_r / fw, span_f / fh);
   const double mr = 0.5 * (lo_r + hi_r) - 0.5 * v->width, mf = 0.5 * (lo_f + hi_f) - 0.5 * v->height;
   centre_for(&c, mr, mf, 0.5 * (fr[0] + fr[2]), 0.5 * (fr[1] + fr[3]));
   return c;
+}
+
+static tsv_camera overview_camera(const tsv_frames *f, const double *fr)
+{
+  return paths_camera(f, 0, f->view.ncompare > 0 ? f->view.ncompare : 1, fr, 0.0);
+}
+
+double tsv_frames_tile_label_px(double fs) { return 2.9 * fs; }
+
+/* the compare grid: the tiles in the free area, each case's camera framing its whole path below the
+ * tile's label, all at the largest metres per pixel any of them needs (one scale); returns it */
+static double grid_cameras(tsv_frames *f, double fs)
+{
+  const tsv_view *v = &f->view;
+  int rows = 0;
+  f->ntiles = tsv_layout_grid(f->free[0], f->free[1], f->free[2], f->free[3], v->ncompare, 0.5 * fs, f->tile,
+                              &rows) > 0 ? v->ncompare : 0;
+  if (f->ntiles == 0)
+    return f->overview.mpp;
+  double inner[TSV_TILES_MAX][4], mpp = 0.0;
+  for (int j = 0; j < f->ntiles; j++) {
+    memcpy(inner[j], f->tile[j], sizeof inner[j]);
+    inner[j][3] = fmax(inner[j][1] + 1.0, inner[j][3] - tsv_frames_tile_label_px(fs));
+    mpp = fmax(mpp, paths_camera(f, j, j + 1, inner[j], 0.0).mpp);
+  }
+  for (int j = 0; j < f->ntiles; j++)
+    f->tile_cam[j] = paths_camera(f, j, j + 1, inner[j], mpp);
+  return mpp;
 }
 
 void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, const ts_trajectory *tr,
@@ -128,11 +155,15 @@ void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, cons
     tsv_scene_free(&sc);
     f->overview = overview_camera(f, f->free);
     view_m = v->camera == TS_CAMERA_OVERVIEW ? f->overview.mpp * v->width : v->view_width;
+    if (v->ncompare > 0 && v->compare_grid)
+      view_m = grid_cameras(f, tsv_hud_text_px(v->height)) * v->width;
   }
 }
 
 tsv_camera tsv_frames_camera(const tsv_frames *f, const ts_sample *s)
 {
+  if (f->ntiles > 0)
+    return f->tile_cam[0];
   if (f->view.camera == TS_CAMERA_OVERVIEW)
     return f->overview;
   tsv_camera c = { s->s.x, s->s.y, f->view.camera == TS_CAMERA_FOLLOW ? s->s.psi : 0.0, f->mpp, f->view.width,
@@ -153,6 +184,10 @@ static void build_ground(tsv_frames *f, tsv_scene *sc)
   if (f->view.camera == TS_CAMERA_OVERVIEW) {
     n0 = n1 = f->overview.cx;
     e0 = e1 = f->overview.cy;
+  }
+  for (int j = 0; j < f->ntiles; j++) { /* every tile's view */
+    n0 = fmin(n0, f->tile_cam[j].cx); n1 = fmax(n1, f->tile_cam[j].cx);
+    e0 = fmin(e0, f->tile_cam[j].cy); e1 = fmax(e1, f->tile_cam[j].cy);
   }
   n0 -= reach; n1 += reach; e0 -= reach; e1 += reach;
   sc->ground.n = 0;
@@ -212,6 +247,63 @@ static void compare_legend(tsv_frames *f, double t, tsv_scene *sc, double fs0)
   }
 }
 
+/* the compare grid's shared clock: the time, once for the frame, and the units of the tiles' values */
+static void grid_clock(tsv_frames *f, double t, tsv_scene *sc, double fs)
+{
+  const int av = f->view.aviation_units;
+  char line[96];
+  snprintf(line, sizeof line, "t %6.2f s   (Vx %s, r deg/s, psi deg)", t, av ? "kt" : "m/s");
+  const double pad = 0.6 * fs, top = f->view.height - pad, h = 1.35 * fs + 2 * pad;
+  const double w = tsv_text_width_of(line, fs) + 2 * pad;
+  if (!tsv_layout_reserve(&sc->layout, TSV_BOX_PANEL, "clock", pad, top - h, pad + w, top))
+    return;
+  tsv_rect(&sc->screen, pad, top - h, pad + w, top, 0x0d1117c8u);
+  tsv_text_add(sc, TSV_SCREEN, 2 * pad, top - pad - fs, fs, TSV_LEFT, 0xf0f3f6ffu, "%s", line);
+}
+
+/* tile j's outline: the case's colour, grey once it has ended (drawn before the cards: under them) */
+static void grid_outline(const tsv_frames *f, int j, double t, tsv_scene *sc)
+{
+  const double *r = f->tile[j];
+  const ts_trajectory *tj = f->view.compare_traj[j];
+  const tsv_rgba oc = t > tj->s[tj->n - 1].s.t + 1e-9 ? 0x8a919aa0u : (compare_colors[j % TSV_CHART_CASES] & 0xffffff00u) | 0xc0u;
+  tsv_rect(&sc->screen, r[0], r[1], r[2], r[1] + 1.5, oc);
+  tsv_rect(&sc->screen, r[0], r[3] - 1.5, r[2], r[3], oc);
+  tsv_rect(&sc->screen, r[0], r[1], r[0] + 1.5, r[3], oc);
+  tsv_rect(&sc->screen, r[2] - 1.5, r[1], r[2], r[3], oc);
+}
+
+/* tile j of the grid: its label band (colour, name, mass, CG; its state now,
+ * greyed once the case has ended), left out where a card or panel covers the band */
+static void grid_tile(tsv_frames *f, int j, double t, tsv_scene *sc, double fs)
+{
+  const tsv_view *v = &f->view;
+  const double *r = f->tile[j], lh = tsv_frames_tile_label_px(fs), pad = 0.35 * fs;
+  const ts_trajectory *tj = v->compare_traj[j];
+  const int ended = t > tj->s[tj->n - 1].s.t + 1e-9, av = v->aviation_units;
+  const tsv_rgba c = compare_colors[j % TSV_CHART_CASES], grey = 0x7d8590ffu;
+  tsv_layout_reserve(&sc->layout, TSV_BOX_TILE, "tile", r[0], r[1], r[2], r[3]);
+  /* the label band: one line of name, one of values, cut to the tile's width */
+  const double ls = fmin(fs, 0.42 * lh), chars = floor((r[2] - r[0] - 2 * pad - 2.2 * ls) / tsv_text_width(1, ls));
+  if (chars >= 4 && tsv_layout_hit(&sc->layout, r[0], r[3] - lh, r[2], r[3], TSV_BOX_PANEL | TSV_BOX_CARD) < 0 &&
+      tsv_layout_reserve(&sc->layout, TSV_BOX_LABEL, "tile label", r[0], r[3] - lh, r[2], r[3])) {
+    ts_sample s;
+    ts_trajectory_at(tj, t, &s);
+    char name[TSV_TEXT_BYTES], vals[160], fit[160];
+    tsv_text_fit(name, sizeof name, v->compare_name[j], (size_t)(ended ? fmax(1.0, chars - 7) : chars));
+    snprintf(vals, sizeof vals, "%.0f kg %.1f %%  Vx %.2f r %+.2f psi %+.1f", v->compare_model[j]->mass,
+             100 * v->compare_model[j]->cg, av ? s.s.vx / TSV_KT : s.s.vx, fabs(s.s.r) < 5e-5 ? 0.0 : s.s.r * 180 / TS_PI,
+             s.s.psi * 180 / TS_PI);
+    tsv_rect(&sc->screen, r[0], r[3] - lh, r[2], r[3], 0x0d1117d8u);
+    const double y1 = r[3] - pad - ls, y2 = y1 - 1.25 * ls;
+    tsv_rect(&sc->screen, r[0] + pad, y1, r[0] + pad + 1.6 * ls, y1 + 0.7 * ls, ended ? (c & 0xffffff00u) | 0x60u : c);
+    tsv_text_add(sc, TSV_SCREEN, r[0] + pad + 2.2 * ls, y1, ls, TSV_LEFT, ended ? grey : 0xf0f3f6ffu, "%s%s", name,
+                 ended ? "  ended" : "");
+    tsv_text_add(sc, TSV_SCREEN, r[0] + pad, y2, 0.9 * ls, TSV_LEFT, ended ? grey : 0xd8dee6ffu, "%s",
+                 tsv_text_fit(fit, sizeof fit, vals, (size_t)floor((r[2] - r[0] - 2 * pad) / tsv_text_width(1, 0.9 * ls))));
+  }
+}
+
 /* the vertical room in the column x0..x1 between the panels above and below the middle */
 static void column_room(const tsv_layout *l, double x0, double x1, double gap, double *y0, double *y1)
 {
@@ -231,7 +323,10 @@ static void panels(tsv_frames *f, double t, const ts_sample *s, tsv_scene *sc, d
 {
   const tsv_view *v = &f->view;
   if (v->ncompare > 0) {
-    compare_legend(f, t, sc, fs);
+    if (v->compare_grid)
+      grid_clock(f, t, sc, fs);
+    else
+      compare_legend(f, t, sc, fs);
     tsv_hud_compass(sc, f->grid, v->aviation_units);
   } else {
     tsv_hud_info info = { v->title, f->model, s, f->scales, f->grid, v->speed, v->aviation_units, f->brakes,
@@ -293,6 +388,39 @@ static void stop_mark(tsv_frames *f, tsv_scene *sc, double fs)
     tsv_text_add(sc, TSV_SCREEN, xs[at], ys[at] + 0.3 * ls, ls, TSV_LEFT, TSV_COLOR_STOP, "%s", txt);
 }
 
+/* the compare grid's frame after the panels: the tiles (labels, aircraft boxes), captions and cards,
+ * then each case's trail and aircraft in the world layer, as its tile's part */
+static int grid_build(tsv_frames *f, double t, double t_card, tsv_scene *sc, double fs)
+{
+  const tsv_view *v = &f->view;
+  for (int j = 0; j < f->ntiles; j++) { /* the aircraft's boxes first: the cards keep clear of them */
+    ts_sample sj;
+    ts_trajectory_at(v->compare_traj[j], t, &sj);
+    double b[4];
+    tsv_aircraft_box(&f->tile_cam[j], v->compare_model[j], v->compare_outline[j], &sj, b);
+    tsv_layout_reserve(&sc->layout, TSV_BOX_AIRCRAFT, "aircraft", b[0], b[1], b[2], b[3]);
+    grid_outline(f, j, t, sc);
+  }
+  overlays(f, t, t_card, sc);
+  for (int j = 0; j < f->ntiles; j++)
+    grid_tile(f, j, t, sc, fs);
+  for (int j = 0; j < f->ntiles; j++) {
+    const ts_trajectory *tj = v->compare_traj[j];
+    ts_sample sj;
+    ts_trajectory_at(tj, t, &sj);
+    const int ended = t > tj->s[tj->n - 1].s.t + 1e-9;
+    const size_t w0 = sc->world.n;
+    tsv_trail_draw_color(&sc->world, tj, &sj, compare_colors[j % TSV_CHART_CASES]);
+    tsv_aircraft_draw_tinted(&sc->world, v->compare_model[j], v->compare_outline[j], &sj,
+                             ended ? 0x8a919a90u : (compare_colors[j % TSV_CHART_CASES] & 0xffffff00u) | 0xa0u);
+    const double *r = f->tile[j];
+    sc->tile[j] = (tsv_tile){ f->tile_cam[j], (int)floor(r[0] + 0.5), (int)floor(r[1] + 0.5), (int)floor(r[2] + 0.5),
+                              (int)floor(r[3] + 0.5), w0, sc->world.n };
+  }
+  sc->ntiles = f->ntiles;
+  return tsv_scene_failed(sc) ? -1 : 0;
+}
+
 int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
 {
   const double t_card = t; /* the cards go by the frame's own time; the scene may hold */
@@ -311,8 +439,10 @@ int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
   tsv_ground_texts(sc, &f->runway);
   const double fs = tsv_hud_text_px(f->view.height);
   panels(f, t, &s, sc, fs, NULL);
-  /* the aircraft's boxes first: the cards keep clear of them where the free area allows */
   const tsv_view *v = &f->view;
+  if (f->ntiles > 0)
+    return grid_build(f, t, t_card, sc, fs);
+  /* the aircraft's boxes first: the cards keep clear of them where the free area allows */
   for (int j = 0; j < (v->ncompare > 0 ? v->ncompare : 1); j++) {
     ts_sample sj = s;
     if (v->ncompare > 0)

@@ -33,6 +33,8 @@ typedef struct tsv_view {
   const ts_model *const *compare_model;
   const ts_outline *const *compare_outline;  /* each case's silhouette */
   const char *const *compare_name;
+  int compare_grid;           /* compare mode: 0 overlaid in one view, 1 each case in its own tile of a
+                                 near-square grid (small multiples): one clock, one scale, one scale bar */
   int ncaptions;              /* captions: caption_text[i] shown for caption_seconds from caption_t[i] */
   const double *caption_t;    /* [s] simulated time, increasing */
   const char (*caption_text)[TSV_TEXT_BYTES]; /* UTF-8 */
@@ -64,6 +66,9 @@ typedef struct tsv_frames {
   tsv_charts charts;
   int brakes;                 /* the run brakes or reverses (brake lines in the HUD) */
   double free[4];             /* [px] x0, y0, x1, y1: the free area the cameras frame the aircraft in */
+  int ntiles;                 /* compare grid: one tile a case, 0 = none */
+  double tile[TSV_TILES_MAX][4];  /* [px] x0, y0, x1, y1 of each tile, its label band at its top */
+  tsv_camera tile_cam[TSV_TILES_MAX]; /* each framing its case's whole path below the label; one mpp */
 } tsv_frames;
 
 /* Colour of case i in compare mode. */
@@ -73,6 +78,9 @@ tsv_rgba tsv_compare_color(int i);
  * (view->ncompare > 0), m and tr are those of the first case. */
 void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, const ts_trajectory *tr,
                      const tsv_view *view);
+
+/* The height of a grid tile's label band [px] at the frame's text size fs. */
+double tsv_frames_tile_label_px(double fs);
 
 /* The camera at sample s: the follow cameras put the CG at the centre of the free area. */
 tsv_camera tsv_frames_camera(const tsv_frames *f, const ts_sample *s);

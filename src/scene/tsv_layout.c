@@ -84,3 +84,26 @@ void tsv_layout_free(const tsv_layout *l, double *x0, double *y0, double *x1, do
   if (fy1 <= fy0) { fy0 = 0; fy1 = l->h; }
   *x0 = fx0; *y0 = fy0; *x1 = fx1; *y1 = fy1;
 }
+
+int tsv_layout_grid(double x0, double y0, double x1, double y1, int n, double gap, double tiles[][4], int *rows)
+{
+  if (n < 1 || n > TSV_TILES_MAX)
+    return 0;
+  int cols = 1;
+  while (cols * cols < n)
+    cols++;
+  const int nr = (n + cols - 1) / cols;
+  const double tw = (x1 - x0 - (cols + 1) * gap) / cols, th = (y1 - y0 - (nr + 1) * gap) / nr;
+  if (tw < 1.0 || th < 1.0)
+    return 0;
+  for (int i = 0; i < n; i++) {
+    const int c = i % cols, r = i / cols;
+    const double tx0 = x0 + gap + c * (tw + gap), ty1 = y1 - gap - r * (th + gap);
+    tiles[i][0] = tx0;
+    tiles[i][1] = ty1 - th;
+    tiles[i][2] = tx0 + tw;
+    tiles[i][3] = ty1;
+  }
+  *rows = nr;
+  return cols;
+}

@@ -14,7 +14,8 @@ typedef enum tsv_box_kind {
   TSV_BOX_CARD = 2,      /* title and end cards: over the scene, never over a panel */
   TSV_BOX_LABEL = 4,     /* a text label placed in the scene */
   TSV_BOX_AIRCRAFT = 8,  /* the aircraft's screen box */
-  TSV_BOX_MARK = 16      /* a drawn mark (arrow) labels should avoid when they can */
+  TSV_BOX_MARK = 16,     /* a drawn mark (arrow) labels should avoid when they can */
+  TSV_BOX_TILE = 32      /* a tile of the compare grid: its own camera; its panels sit inside it */
 } tsv_box_kind;
 
 typedef struct tsv_box {
@@ -50,5 +51,13 @@ int tsv_layout_place(tsv_layout *l, const char *what, const double *xs, const do
 /* The free area: the frame less the panels that stand along its left and right edges (columns)
  * and its top and bottom (bands), as x0, y0, x1, y1 [px]. With no panels, the whole frame. */
 void tsv_layout_free(const tsv_layout *l, double *x0, double *y0, double *x1, double *y1);
+
+/* The tiles of a near-square grid of n cases (1..TSV_TILES_MAX) inside the area x0, y0, x1, y1
+ * [px]: cols = ceil(sqrt(n)) columns and ceil(n / cols) rows (2: side by side; 3-4: 2 x 2; 5-6:
+ * 3 x 2), equal in size, `gap` pixels apart and from the area's edges, filled row by row from the
+ * top left. tiles[i] = x0, y0, x1, y1 [px]. Returns the number of columns (rows in *rows), or 0
+ * for n out of range or an area too small for the gaps (nothing written then). */
+#define TSV_TILES_MAX 6
+int tsv_layout_grid(double x0, double y0, double x1, double y1, int n, double gap, double tiles[][4], int *rows);
 
 #endif

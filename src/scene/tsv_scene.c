@@ -37,6 +37,7 @@ void tsv_scene_clear_frame(tsv_scene *sc)
   sc->world.n = 0;
   sc->screen.n = 0;
   sc->ntexts = 0;
+  sc->ntiles = 0;
   tsv_layout_reset(&sc->layout, sc->cam.w, sc->cam.h);
   sc->world.failed = sc->screen.failed = sc->text_failed = 0;
 }

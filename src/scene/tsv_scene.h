@@ -50,8 +50,17 @@ typedef struct tsv_text {
   char s[TSV_TEXT_BYTES];         /* UTF-8 */
 } tsv_text;
 
+/* A tile of the frame with a camera of its own (the compare grid): the renderer draws the ground,
+ * the world texts and the world layer's vertices world0 .. world1 - 1 through `cam`, clipped to the
+ * tile's rectangle; the screen layer and texts go over the whole frame as usual. */
+typedef struct tsv_tile {
+  tsv_camera cam;                 /* w, h: the whole frame's; the centre puts the tile's view in it */
+  int x0, y0, x1, y1;             /* [px] the rectangle, origin bottom-left */
+  size_t world0, world1;          /* the tile's vertices in `world` */
+} tsv_tile;
+
 typedef struct tsv_scene {
-  tsv_camera cam;
+  tsv_camera cam;                 /* the camera of the frame; with tiles, that of the first tile */
   tsv_rgba clear;
   tsv_layer ground, world, screen;
   unsigned ground_version;        /* changes whenever `ground` is rebuilt, so renderers can cache it */
@@ -59,6 +68,8 @@ typedef struct tsv_scene {
   size_t ntexts, text_cap;
   int text_failed;
   tsv_layout layout;              /* the frame's reserved rectangles, emptied with each frame */
+  int ntiles;                     /* 0: one camera for the frame; else tiles, emptied with each frame */
+  tsv_tile tile[TSV_TILES_MAX];
 } tsv_scene;
 
 void tsv_scene_init(tsv_scene *sc);
