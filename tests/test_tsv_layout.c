@@ -12,6 +12,7 @@
 
 #include "ts_sim.h"
 #include "tsv_frame.h"
+#include "tsv_hud.h"
 
 static ts_model lc, rto;
 static ts_outline o;
@@ -93,7 +94,7 @@ static void check_frame(const tsv_scene *sc, const char *what, double t)
   int labels = 0;
   for (int i = 0; i < l->n; i++) {
     const tsv_box *a = &l->box[i];
-    if (a->kind & (TSV_BOX_PANEL | TSV_BOX_CARD | TSV_BOX_LABEL)) {
+    if (a->kind & (TSV_BOX_PANEL | TSV_BOX_CARD | TSV_BOX_LABEL | TSV_BOX_TILE)) {
       if (a->x0 < -0.5 || a->y0 < -0.5 || a->x1 > l->w + 0.5 || a->y1 > l->h + 0.5)
         fail_msg("%s t %g: %s leaves the %dx%d frame (%g %g %g %g)", what, t, a->what, l->w, l->h, a->x0, a->y0,
                  a->x1, a->y1);
@@ -106,7 +107,8 @@ static void check_frame(const tsv_scene *sc, const char *what, double t)
       const int pp = (a->kind & (TSV_BOX_PANEL | TSV_BOX_CARD)) && (b->kind & TSV_BOX_PANEL);
       const int lp = a->kind == TSV_BOX_LABEL && (b->kind & (TSV_BOX_PANEL | TSV_BOX_CARD | TSV_BOX_LABEL));
       const int ap = a->kind == TSV_BOX_AIRCRAFT && b->kind == TSV_BOX_PANEL;
-      if (pp || lp || ap)
+      const int tp = a->kind == TSV_BOX_TILE && (b->kind & (TSV_BOX_PANEL | TSV_BOX_TILE));
+      if (pp || lp || ap || tp)
         fail_msg("%s %dx%d t %g: %s (%.0f %.0f %.0f %.0f) overlaps %s (%.0f %.0f %.0f %.0f)", what, l->w, l->h, t,
                  a->what, a->x0, a->y0, a->x1, a->y1, b->what, b->x0, b->y0, b->x1, b->y1);
     }
@@ -126,12 +128,12 @@ static void run_views(const ts_model *m, const ts_trajectory *tr, const double *
 {
   static const int sizes[3][2] = { { 640, 360 }, { 1280, 720 }, { 1920, 1080 } };
   static const ts_camera_mode cams[3] = { TS_CAMERA_FOLLOW, TS_CAMERA_OVERVIEW, TS_CAMERA_FOLLOW_NORTH };
-  const ts_trajectory *ctr[2] = { tr, tr };
-  const ts_model *cm[2] = { m, m };
-  const ts_outline *co[2] = { &o, &o };
-  const char *cn[2] = { "case one", "case two" };
+  const ts_trajectory *ctr[4] = { tr, tr, tr, tr };
+  const ts_model *cm[4] = { m, m, m, m };
+  const ts_outline *co[4] = { &o, &o, &o, &o };
+  const char *cn[4] = { "case one", "case two", "case three with a long name", "case four" };
   for (int z = 0; z < 3; z++)
-    for (int k = 0; k < 4; k++) { /* follow, overview, follow north, compare */
+    for (int k = 0; k < 5; k++) { /* follow, overview, follow north, compare, compare grid */
       tsv_view v = { 0 };
       v.width = sizes[z][0];
       v.height = sizes[z][1];
@@ -154,8 +156,9 @@ static void run_views(const ts_model *m, const ts_trajectory *tr, const double *
       v.stop = stop;
       v.stop_t = stop ? 50.0 : 0;
       v.stop_distance = 1000;
-      if (k == 3) {
-        v.ncompare = 2;
+      if (k >= 3) {
+        v.ncompare = k == 3 ? 2 : 4;
+        v.compare_grid = k == 4;
         v.compare_traj = ctr;
         v.compare_model = cm;
         v.compare_outline = co;
@@ -168,12 +171,15 @@ static void run_views(const ts_model *m, const ts_trajectory *tr, const double *
       for (int i = 0; i < nt; i++) {
         assert_int_equal(tsv_frames_build(&f, times[i], &sc), 0);
         char what[64];
-        snprintf(what, sizeof what, "camera %d%s", (int)v.camera, k == 3 ? " compare" : "");
+        snprintf(what, sizeof what, "camera %d%s", (int)v.camera, k == 3 ? " compare" : k == 4 ? " grid" : "");
         check_frame(&sc, what, times[i]);
         /* at 1280x720 and above every panel is there, and the charts in every view */
         assert_int_equal(count(&sc, "charts"), 1);
         if (k < 3)
           assert_int_equal(count(&sc, "telemetry") + count(&sc, "legend"), 2);
+        if (k == 4) /* one clock, four tiles, a label on each but under a card */
+          assert_true(count(&sc, "clock") == 1 && count(&sc, "tile") == 4 &&
+                      (count(&sc, "card") > 0 || count(&sc, "tile label") == 4));
         assert_int_equal(count(&sc, "north") + count(&sc, "scale"), 2);
         if (times[i] < 1.0)
           assert_int_equal(count(&sc, "card"), 1);
@@ -220,6 +226,111 @@ static void overview_keeps_the_path_in_the_free_area(void **st)
   assert_true(f.free[2] < 640 - 0.27 * 640 + 1); /* left of the chart column */
 }
 
+/* the grid's rectangles: near square, equal, inside the area, `gap` apart, row by row */
+static void grid_tiles_are_equal_and_apart(void **st)
+{
+  (void)st;
+  static const int want_cols[7] = { 0, 1, 2, 2, 2, 3, 3 }, want_rows[7] = { 0, 1, 1, 2, 2, 2, 2 };
+  const double ax0 = 10, ay0 = 20, ax1 = 1010, ay1 = 620, gap = 8;
+  for (int n = 1; n <= TSV_TILES_MAX; n++) {
+    double t[TSV_TILES_MAX][4];
+    int rows = 0;
+    assert_int_equal(tsv_layout_grid(ax0, ay0, ax1, ay1, n, gap, t, &rows), want_cols[n]);
+    assert_int_equal(rows, want_rows[n]);
+    const double w = (ax1 - ax0 - (want_cols[n] + 1) * gap) / want_cols[n];
+    const double h = (ay1 - ay0 - (want_rows[n] + 1) * gap) / want_rows[n];
+    for (int i = 0; i < n; i++) {
+      assert_near(t[i][2] - t[i][0], w, 1e-9);
+      assert_near(t[i][3] - t[i][1], h, 1e-9);
+      assert_true(t[i][0] >= ax0 + gap - 1e-9 && t[i][2] <= ax1 - gap + 1e-9);
+      assert_true(t[i][1] >= ay0 + gap - 1e-9 && t[i][3] <= ay1 - gap + 1e-9);
+      for (int j = 0; j < i; j++) { /* apart by the gap at least, one way or the other */
+        const double dx = fmax(t[i][0] - t[j][2], t[j][0] - t[i][2]), dy = fmax(t[i][1] - t[j][3], t[j][1] - t[i][3]);
+        assert_true(fmax(dx, dy) >= gap - 1e-9);
+      }
+    }
+    assert_true(t[0][0] < t[n - 1][0] + 1e-9 && t[0][3] >= t[n - 1][3] - 1e-9); /* from the top left */
+  }
+  double t[TSV_TILES_MAX][4];
+  int rows = 0;
+  assert_int_equal(tsv_layout_grid(ax0, ay0, ax1, ay1, 0, gap, t, &rows), 0);
+  assert_int_equal(tsv_layout_grid(ax0, ay0, ax1, ay1, TSV_TILES_MAX + 1, gap, t, &rows), 0);
+  assert_int_equal(tsv_layout_grid(0, 0, 20, 20, 4, 8, t, &rows), 0); /* no room for the gaps */
+}
+
+/* the compare grid on real runs: one tile a case inside the frame and clear of every panel, one
+ * scale in every tile (the scale bar's too), each case's whole path inside its tile below its label,
+ * and the scene's tiles (the renderer's cameras and clip rectangles) the same, their world parts
+ * one after another */
+static void grid_tiles_frame_each_path_at_one_scale(void **st)
+{
+  (void)st;
+  static const int sizes[3][2] = { { 640, 360 }, { 1280, 720 }, { 1920, 1080 } };
+  const ts_trajectory *ctr[4] = { &tr_lc, &tr_rto, &tr_lc, &tr_rto };
+  const ts_model *cm[4] = { &lc, &rto, &lc, &rto };
+  const ts_outline *co[4] = { &o, &o, &o, &o };
+  const char *cn[4] = { "lc", "rto", "lc again", "rto again" };
+  for (int z = 0; z < 3; z++)
+    for (int charts = 0; charts < 2; charts++) {
+      tsv_view v = { 0 };
+      v.width = sizes[z][0];
+      v.height = sizes[z][1];
+      v.ncompare = 4;
+      v.compare_grid = 1;
+      v.compare_traj = ctr;
+      v.compare_model = cm;
+      v.compare_outline = co;
+      v.compare_name = cn;
+      v.ncharts = charts ? 2 : 0;
+      v.charts[0] = TS_F_vx;
+      v.charts[1] = TS_F_r;
+      tsv_frames f;
+      tsv_frames_init(&f, &lc, &o, &tr_lc, &v);
+      assert_int_equal(f.ntiles, 4);
+      const double fs = tsv_hud_text_px(v.height), lh = tsv_frames_tile_label_px(fs);
+      for (int j = 0; j < 4; j++) {
+        assert_true(f.tile_cam[j].mpp == f.tile_cam[0].mpp);
+        assert_true(f.tile[j][0] >= f.free[0] && f.tile[j][2] <= f.free[2] && f.tile[j][1] >= f.free[1] &&
+                    f.tile[j][3] <= f.free[3]);
+        for (size_t i = 0; i < ctr[j]->n; i++) {
+          double px, py;
+          tsv_camera_to_px(&f.tile_cam[j], ctr[j]->s[i].s.x, ctr[j]->s[i].s.y, &px, &py);
+          if (!(px >= f.tile[j][0] && px <= f.tile[j][2] && py >= f.tile[j][1] && py <= f.tile[j][3] - lh))
+            fail_msg("%dx%d case %d t %g: (%.0f, %.0f) outside its tile", v.width, v.height, j, ctr[j]->s[i].s.t, px,
+                     py);
+        }
+      }
+      /* the longest path (rto) sets the scale: its tile is filled across, within the 10 % margin */
+      double lo = 1e300, hi = -1e300;
+      for (size_t i = 0; i < tr_rto.n; i++) {
+        double px, py;
+        tsv_camera_to_px(&f.tile_cam[1], tr_rto.s[i].s.x, tr_rto.s[i].s.y, &px, &py);
+        lo = fmin(lo, px);
+        hi = fmax(hi, px);
+      }
+      assert_true(hi - lo > 0.75 * (f.tile[1][2] - f.tile[1][0]));
+      tsv_scene sc;
+      tsv_scene_init(&sc);
+      const double times[3] = { 5.0, 25.0, 59.0 };
+      for (int i = 0; i < 3; i++) {
+        assert_int_equal(tsv_frames_build(&f, times[i], &sc), 0);
+        check_frame(&sc, "grid", times[i]);
+        assert_int_equal(sc.ntiles, 4);
+        assert_true(sc.cam.mpp == f.tile_cam[0].mpp); /* the scale bar's scale */
+        assert_int_equal(count(&sc, "scale"), 1);
+        size_t w = 0;
+        for (int j = 0; j < 4; j++) {
+          assert_true(fabs(sc.tile[j].x0 - f.tile[j][0]) <= 0.5 && fabs(sc.tile[j].y1 - f.tile[j][3]) <= 0.5);
+          assert_true(sc.tile[j].cam.mpp == f.tile_cam[0].mpp);
+          assert_true(sc.tile[j].world0 == w && sc.tile[j].world1 > w);
+          w = sc.tile[j].world1;
+        }
+        assert_true(w == sc.world.n);
+      }
+      tsv_scene_free(&sc);
+    }
+}
+
 int main(void)
 {
   (void)cap_t;
@@ -228,6 +339,8 @@ int main(void)
     cmocka_unit_test(lane_change_frames_have_no_overlaps),
     cmocka_unit_test(rto_frames_have_no_overlaps),
     cmocka_unit_test(overview_keeps_the_path_in_the_free_area),
+    cmocka_unit_test(grid_tiles_are_equal_and_apart),
+    cmocka_unit_test(grid_tiles_frame_each_path_at_one_scale),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }
