@@ -1,6 +1,8 @@
 #!/bin/sh
 # --compare: the four lane changes in one video. The frame count is that of the longest case;
-# a golden frame (through taxisim diff); bad uses exit 2. TAXISIM_UPDATE_GOLDENS=1 rewrites the golden.
+# a golden frame (through taxisim diff); --layout overlay is the default's frame; --layout grid: the
+# four lane changes in a 2 x 2 grid at 1280x720, a golden frame at 12 s; bad uses exit 2.
+# TAXISIM_UPDATE_GOLDENS=1 rewrites the goldens.
 # Usage: test_compare.sh TAXISIM SOURCE_DIR
 SUITE=compare
 . "$(dirname "$0")/common.sh" "$@"
@@ -22,4 +24,30 @@ fi
 check "compare frame at 10 s matches its golden" $?
 "$bin" run "$src/scenarios/lane_change_heavy_fwd.ini" --compare -o "$tmp/bad" --quiet 2>"$tmp/err"
 [ $? -eq 2 ] && grep -q "takes 2 to 6 scenarios" "$tmp/err" && [ ! -e "$tmp/bad" ]; check "one scenario: exit 2" $?
+# --layout overlay is today's view, pixel for pixel
+"$bin" run "$src"/scenarios/lane_change_*.ini "$tmp/short.ini" --compare --layout overlay -o "$tmp/ov" --width 320 \
+  --height 180 --fps 1 --start 10 --end 10 --title-card 0 --charts vx,r --quiet 2>/dev/null
+check "--layout overlay: exit 0" $?
+"$bin" diff "$g/five_cases_t10.png" "$tmp/ov/compare/frames/frame_000000.png" --threshold 0 --quiet >/dev/null
+check "--layout overlay is the default's frame" $?
+# --layout grid: the four lane changes, each in its tile
+"$bin" run "$src"/scenarios/lane_change_*.ini --compare --layout grid -o "$tmp/grid" --width 1280 --height 720 --fps 1 \
+  --start 12 --end 12 --charts vx,r --no-video --quiet 2>/dev/null
+check "--layout grid: exit 0" $?
+if [ "${TAXISIM_UPDATE_GOLDENS:-0}" = 1 ]; then
+  update_golden "$tmp/grid/compare/frames/frame_000000.png" "$g/grid_four_lane_changes_1280x720_t12.png"
+fi
+"$bin" diff "$g/grid_four_lane_changes_1280x720_t12.png" "$tmp/grid/compare/frames/frame_000000.png" \
+  --max-diff-ratio 0.0005 --quiet >/dev/null
+check "grid frame at 12 s matches its golden" $?
+# --layout: only with --compare, and only its two names
+for bad in "--layout grid" "--layout overlay"; do
+  "$bin" run "$src/scenarios/lane_change_heavy_fwd.ini" $bad -o "$tmp/bad" --quiet 2>"$tmp/err"
+  [ $? -eq 2 ] && grep -q "add --compare" "$tmp/err" && [ ! -e "$tmp/bad" ]; check "$bad without --compare: exit 2" $?
+done
+"$bin" run "$src"/scenarios/lane_change_heavy_*.ini --compare --layout tiles -o "$tmp/bad" --quiet 2>"$tmp/err"
+[ $? -eq 2 ] && grep -q "overlay" "$tmp/err" && [ ! -e "$tmp/bad" ]; check "--layout tiles: exit 2" $?
+"$bin" run "$src"/scenarios/lane_change_heavy_*.ini --compare --layout grid --camera follow -o "$tmp/bad" --quiet \
+  2>"$tmp/err"
+[ $? -eq 2 ] && grep -q "overview camera" "$tmp/err" && [ ! -e "$tmp/bad" ]; check "--layout grid --camera follow: exit 2" $?
 finish
