@@ -76,6 +76,17 @@ static void panels_refuse_overlaps_and_labels_take_a_free_place(void **st)
   assert_int_equal(tsv_layout_reserve(&l, TSV_BOX_PANEL, "band", 250, 330, 600, 360), 1);
   tsv_layout_free(&l, &x0, &y0, &x1, &y1);
   assert_near(y1, 330, 0);
+  /* the grid's area: the tall panel a column, the small corner panels bands (never columns) */
+  tsv_layout g;
+  tsv_layout_reset(&g, 640, 360);
+  assert_int_equal(tsv_layout_reserve(&g, TSV_BOX_PANEL, "clock", 5, 330, 200, 355), 1);
+  assert_int_equal(tsv_layout_reserve(&g, TSV_BOX_PANEL, "north", 600, 320, 635, 355), 1);
+  assert_int_equal(tsv_layout_reserve(&g, TSV_BOX_PANEL, "scale", 560, 5, 635, 40), 1);
+  tsv_layout_free_tiles(&g, &x0, &y0, &x1, &y1);
+  assert_true(x0 == 0 && x1 == 640 && y0 == 40 && y1 == 320);
+  assert_int_equal(tsv_layout_reserve(&g, TSV_BOX_PANEL, "charts", 460, 45, 635, 315), 1);
+  tsv_layout_free_tiles(&g, &x0, &y0, &x1, &y1);
+  assert_true(x0 == 0 && x1 == 460 && y0 == 0 && y1 == 330); /* the scale and north now beside the tiles */
 }
 
 /* --- whole frames ------------------------------------------------------------------------ */

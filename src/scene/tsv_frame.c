@@ -151,7 +151,10 @@ void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, cons
     /* measured, not drawn: the layers and texts refuse everything, so nothing is allocated */
     sc.ground.failed = sc.world.failed = sc.screen.failed = sc.text_failed = 1;
     panels(f, tr->s[0].s.t, &tr->s[0], &sc, tsv_hud_text_px(v->height), longest);
-    tsv_layout_free(&sc.layout, &f->free[0], &f->free[1], &f->free[2], &f->free[3]);
+    if (v->ncompare > 0 && v->compare_grid)
+      tsv_layout_free_tiles(&sc.layout, &f->free[0], &f->free[1], &f->free[2], &f->free[3]);
+    else
+      tsv_layout_free(&sc.layout, &f->free[0], &f->free[1], &f->free[2], &f->free[3]);
     tsv_scene_free(&sc);
     f->overview = overview_camera(f, f->free);
     view_m = v->camera == TS_CAMERA_OVERVIEW ? f->overview.mpp * v->width : v->view_width;

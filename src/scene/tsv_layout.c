@@ -107,3 +107,29 @@ int tsv_layout_grid(double x0, double y0, double x1, double y1, int n, double ga
   *rows = nr;
   return cols;
 }
+
+void tsv_layout_free_tiles(const tsv_layout *l, double *x0, double *y0, double *x1, double *y1)
+{
+  double fx0 = 0, fy0 = 0, fx1 = l->w, fy1 = l->h;
+  for (int i = 0; i < l->n; i++) {
+    const tsv_box *b = &l->box[i];
+    if (b->kind != TSV_BOX_PANEL || b->y1 - b->y0 <= 0.5 * l->h)
+      continue;
+    if (b->x0 + b->x1 < l->w)
+      fx0 = fmax(fx0, b->x1);
+    else
+      fx1 = fmin(fx1, b->x0);
+  }
+  for (int i = 0; i < l->n; i++) {
+    const tsv_box *b = &l->box[i];
+    if (b->kind != TSV_BOX_PANEL || b->y1 - b->y0 > 0.5 * l->h || b->x1 <= fx0 || b->x0 >= fx1)
+      continue;
+    if (b->y0 + b->y1 > l->h)
+      fy1 = fmin(fy1, b->y0);
+    else
+      fy0 = fmax(fy0, b->y1);
+  }
+  if (fx1 <= fx0) { fx0 = 0; fx1 = l->w; }
+  if (fy1 <= fy0) { fy0 = 0; fy1 = l->h; }
+  *x0 = fx0; *y0 = fy0; *x1 = fx1; *y1 = fy1;
+}

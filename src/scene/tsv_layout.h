@@ -52,6 +52,12 @@ int tsv_layout_place(tsv_layout *l, const char *what, const double *xs, const do
  * and its top and bottom (bands), as x0, y0, x1, y1 [px]. With no panels, the whole frame. */
 void tsv_layout_free(const tsv_layout *l, double *x0, double *y0, double *x1, double *y1);
 
+/* The area for the compare grid: between the panels that are columns (taller than half the frame:
+ * the strip charts) and, in what lies between them, below the panels of the frame's upper half and
+ * above those of its lower half (the small corner panels cut bands, never columns), as x0, y0, x1,
+ * y1 [px]. With no panels, the whole frame. */
+void tsv_layout_free_tiles(const tsv_layout *l, double *x0, double *y0, double *x1, double *y1);
+
 /* The tiles of a near-square grid of n cases (1..TSV_TILES_MAX) inside the area x0, y0, x1, y1
  * [px]: cols = ceil(sqrt(n)) columns and ceil(n / cols) rows (2: side by side; 3-4: 2 x 2; 5-6:
  * 3 x 2), equal in size, `gap` pixels apart and from the area's edges, filled row by row from the
