@@ -118,6 +118,14 @@ static void compare_mode(void **st)
   assert_ptr_equal(v.view.compare_model[1], &sc[1].model);
   assert_string_equal(v.title[0], "compare: 2 cases");
   assert_int_equal(v.view.nend, 0);
+  assert_int_equal(v.view.compare_grid, 0); /* overlaid unless asked */
+  show.look.compare_grid = 1;
+  tsp_view_of(&v, &show);
+  assert_int_equal(v.view.compare_grid, 1);
+  /* the scene builder then lays out one tile a case */
+  tsv_frames f;
+  tsp_frames_init(&f, &show, &v);
+  assert_int_equal(f.ntiles, 2);
 }
 
 int main(void)
