@@ -302,8 +302,11 @@ static void grid_tile(tsv_frames *f, int j, double t, tsv_scene *sc, double fs)
     tsv_rect(&sc->screen, r[0] + pad, y1, r[0] + pad + 1.6 * ls, y1 + 0.7 * ls, ended ? (c & 0xffffff00u) | 0x60u : c);
     tsv_text_add(sc, TSV_SCREEN, r[0] + pad + 2.2 * ls, y1, ls, TSV_LEFT, ended ? grey : 0xf0f3f6ffu, "%s%s", name,
                  ended ? "  ended" : "");
+    const size_t room = (size_t)floor((r[2] - r[0] - 2 * pad) / tsv_text_width(1, 0.9 * ls));
+    if (ts_utf8_chars(vals) > room) /* a narrow tile: the state now before the mass and CG */
+      memmove(vals, strstr(vals, "Vx"), strlen(strstr(vals, "Vx")) + 1);
     tsv_text_add(sc, TSV_SCREEN, r[0] + pad, y2, 0.9 * ls, TSV_LEFT, ended ? grey : 0xd8dee6ffu, "%s",
-                 tsv_text_fit(fit, sizeof fit, vals, (size_t)floor((r[2] - r[0] - 2 * pad) / tsv_text_width(1, 0.9 * ls))));
+                 tsv_text_fit(fit, sizeof fit, vals, room));
   }
 }
 
