@@ -206,6 +206,56 @@ static void failed_engine_is_marked_on_its_side(void **st)
   assert_int_equal(engines, 2);
 }
 
+/* after lift-off the shadow falls on the ground north-east of the aircraft, as far as it is high */
+static void airborne_aircraft_casts_its_shadow(void **st)
+{
+  (void)st;
+  ts_outline o;
+  tt_outline(&o);
+  known_state();
+  tsv_layer l = { 0 };
+  l.unit_per_px = 0.05;
+  tsv_aircraft_draw(&l, &m, &o, &s); /* on the ground: no shadow */
+  for (size_t i = 0; i < l.n; i++)
+    assert_false(l.v[i].rgba[3] == (TSV_COLOR_SHADOW & 255u) && l.v[i].rgba[0] == 0 && l.v[i].rgba[1] == 0);
+  double n0 = 1e9, e0 = 1e9; /* the silhouette's south-west corner, on the ground */
+  for (size_t i = 0; i < l.n; i++)
+    if (l.v[i].hw >= TSV_FILL) {
+      n0 = fmin(n0, l.v[i].y);
+      e0 = fmin(e0, l.v[i].x);
+    }
+  l.n = 0;
+  s.height = 12.0;
+  tsv_aircraft_draw(&l, &m, &o, &s);
+  double sn0 = 1e9, se0 = 1e9;
+  int shadow = 0;
+  for (size_t i = 0; i < l.n; i++)
+    if (l.v[i].rgba[0] == 0 && l.v[i].rgba[1] == 0 && l.v[i].rgba[2] == 0 && l.v[i].rgba[3] == (TSV_COLOR_SHADOW & 255u)) {
+      shadow++;
+      sn0 = fmin(sn0, l.v[i].y);
+      se0 = fmin(se0, l.v[i].x);
+    }
+  assert_true(shadow > 0);
+  /* 12 m up: the shadow's corner 12 / sqrt(2) m north and east of the silhouette's */
+  assert_near(sn0 - n0, 12.0 / sqrt(2.0), 1e-4); /* vertices are floats */
+  assert_near(se0 - e0, 12.0 / sqrt(2.0), 1e-4);
+  free(l.v);
+  /* and the gears' arrows, slip arcs and labels are gone: nothing touches the ground */
+  tsv_scene sc;
+  tsv_scene_init(&sc);
+  sc.cam = (tsv_camera){ s.s.x, s.s.y, 0, 0.05, 1280, 720 };
+  sc.world.unit_per_px = 0.05;
+  const tsv_vector_scales vs = { 0.2, 2e3 };
+  s.airborne = 1;
+  tsv_gear_vectors_draw(&sc, &sc.world, &m, &s, &vs, 12.0);
+  assert_int_equal(sc.world.n, 0);
+  assert_int_equal(sc.ntexts, 0);
+  s.airborne = 0;
+  tsv_gear_vectors_draw(&sc, &sc.world, &m, &s, &vs, 12.0);
+  assert_true(sc.world.n > 0 && sc.ntexts > 0);
+  tsv_scene_free(&sc);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -215,6 +265,7 @@ int main(void)
     cmocka_unit_test(trail_ends_at_the_aircraft),
     cmocka_unit_test(friction_use_colours),
     cmocka_unit_test(failed_engine_is_marked_on_its_side),
+    cmocka_unit_test(airborne_aircraft_casts_its_shadow),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

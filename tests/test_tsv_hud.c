@@ -118,6 +118,33 @@ static int has_box(const tsv_scene *sc, const char *what, tsv_box *out)
  * heading), its panel under the north arrow only when the model has wind, the rudder, tiller and
  * pedals in display units, the nose-wheel command while the slew limit holds the wheel back, and
  * a failed engine's thrust marked */
+/* a take-off with rotation: the height and pitch in the telemetry, in feet with aviation units */
+static void hud_shows_height_and_pitch_with_rotation(void **st)
+{
+  (void)st;
+  ts_model m;
+  tt_a319(&m, 62200, 25);
+  ts_sample s = { 0 };
+  s.s = (ts_state){ 28.0, 1500, 0, 0, 80.0, 0, 0 };
+  s.height = 10.668; /* 35 ft */
+  s.pitch = 9.5 * TT_DEG;
+  tsv_scene sc;
+  tsv_scene_init(&sc);
+  sc.cam = (tsv_camera){ 0, 0, 0, 0.1, 1280, 720 };
+  tsv_hud_info in = { "to", &m, &s, { 0.2, 5e3 }, 10.0, 1.0, 0, 0, 0, 0, 0 };
+  tsv_hud_draw(&sc, &in); /* no rotation in the model: no height line */
+  assert_false(has_text(&sc, "height"));
+  m.ctl.rotate_speed = 73.3;
+  tsv_scene_clear_frame(&sc);
+  tsv_hud_draw(&sc, &in);
+  assert_true(has_text(&sc, "height     10.7 m  pitch  9.5 deg"));
+  in.aviation_units = 1;
+  tsv_scene_clear_frame(&sc);
+  tsv_hud_draw(&sc, &in);
+  assert_true(has_text(&sc, "height       35 ft  pitch  9.5 deg"));
+  tsv_scene_free(&sc);
+}
+
 static void hud_shows_wind_rudder_and_steering(void **st)
 {
   (void)st;
@@ -206,6 +233,7 @@ static void hud_shows_wind_rudder_and_steering(void **st)
 int main(void)
 {
   const struct CMUnitTest tests[] = { cmocka_unit_test(hud_shows_values_with_units), cmocka_unit_test(caption_fits_the_frame),
-                                      cmocka_unit_test(hud_shows_wind_rudder_and_steering) };
+                                      cmocka_unit_test(hud_shows_wind_rudder_and_steering),
+                                      cmocka_unit_test(hud_shows_height_and_pitch_with_rotation) };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -86,6 +86,19 @@ static void draw_aircraft(tsv_layer *l, const ts_model *m, const ts_outline *o, 
 {
   /* outline coordinates are aft of the nose tip; the CG sits cg * MAC aft of the LEMAC */
   const double x_cg = o->lemac_from_nose + m->cg * m->ac.mac;
+  if (s->height > 0.01) { /* after lift-off: the shadow on the ground, offset by the height, under the aircraft */
+    const double d = TSV_SHADOW_PER_M * s->height * 0.70710678118654752;
+    for (int p = 0; p < o->nparts; p++) {
+      const ts_outline_part *part = &o->part[p];
+      double n[TS_OUTLINE_MAX_POINTS], e[TS_OUTLINE_MAX_POINTS];
+      for (int i = 0; i < part->n; i++) {
+        tsv_body_to_earth(s, x_cg - part->x[i], part->y[i], &n[i], &e[i]);
+        n[i] += d;
+        e[i] += d;
+      }
+      tsv_convex(l, e, n, part->n, TSV_COLOR_SHADOW);
+    }
+  }
   for (int p = 0; p < o->nparts; p++) {
     const ts_outline_part *part = &o->part[p];
     double n[TS_OUTLINE_MAX_POINTS], e[TS_OUTLINE_MAX_POINTS];
@@ -171,6 +184,8 @@ void tsv_gear_vectors_draw(tsv_scene *sc, tsv_layer *l, const ts_model *m, const
   const double upp = l->unit_per_px, ring = 1.1 * label_px * upp;
   if (sc->layout.w != sc->cam.w || sc->layout.h != sc->cam.h)
     tsv_layout_reset(&sc->layout, sc->cam.w, sc->cam.h);
+  if (s->airborne > 0.5)
+    return; /* off the ground: no contact velocity, slip or tyre force to show */
   tsv_gear_geom q[TS_GEAR_COUNT];
   double radius[TS_GEAR_COUNT];
   for (int g = 0; g < TS_GEAR_COUNT; g++) {

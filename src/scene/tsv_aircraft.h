@@ -73,6 +73,10 @@ void tsv_trail_draw_color(tsv_layer *l, const ts_trajectory *tr, const ts_sample
 #define TSV_COLOR_BRAKE 0xff5a4affu
 #define TSV_COLOR_STOP 0xff3b30ffu
 #define TSV_COLOR_FAILED 0xff3b30ffu       /* a failed engine's nacelle */
+#define TSV_COLOR_SHADOW 0x0000004cu       /* the airborne aircraft's shadow on the ground */
+/* [m of ground offset per m of height] the shadow of a sun 45 deg up in the south-west: it falls
+ * north-east of the aircraft, one metre for each metre of height */
+#define TSV_SHADOW_PER_M 1.0
 #define TSV_COLOR_FAILED_MARK 0x5a0a06ffu  /* its rim and cross */
 
 #endif

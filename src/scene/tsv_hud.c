@@ -83,6 +83,12 @@ static void telemetry(tsv_scene *sc, const tsv_hud_info *in, double fs)
   if (ts_schedule_max_abs(&m->ctl.tiller) > 0 || ts_schedule_max_abs(&m->ctl.pedals) > 0)
     snprintf(lines[n++], 64, "tiller  %7.1f deg  pedals %4.0f %%", shown(s->tiller * DEG, 0.1),
              shown(100.0 * s->pedals, 1.0));
+  if (m->ctl.rotate_speed > 0) { /* a take-off with rotation: height and pitch once it rotates */
+    if (in->aviation_units)
+      snprintf(lines[n++], 64, "height  %7.0f ft  pitch %4.1f deg", shown(s->height / TSV_FT, 1.0), shown(s->pitch * DEG, 0.1));
+    else
+      snprintf(lines[n++], 64, "height  %7.1f m  pitch %4.1f deg", shown(s->height, 0.1), shown(s->pitch * DEG, 0.1));
+  }
   if (s->engine_out_left > 0.5)
     snprintf(lines[n++], 64, "thrust L %5.1f kN failed", s->thrust_left / 1e3);
   else
