@@ -22,6 +22,9 @@ static void runway_is_placed_and_numbered(void **st)
   assert_int_equal(rw.number, 9);
   tsv_runway_place(&rw, &start, 264 * TT_DEG, 0.0, 3000.0);
   assert_int_equal(rw.number, 26);
+  /* the sim's X axis along a true 183 deg ([location] heading): a runway along X is runway 18 */
+  tsv_runway_number(&rw, 0.0 + 183 * TT_DEG);
+  assert_int_equal(rw.number, 18);
 }
 
 static void markings_stay_on_the_runway(void **st)

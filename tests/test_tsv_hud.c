@@ -26,7 +26,7 @@ static void hud_shows_values_with_units(void **st)
   tsv_scene_init(&sc);
   sc.cam = (tsv_camera){ 0, 0, 0, 0.1, 1280, 720 };
   s.throttle_left = s.throttle_right = 0.182;
-  tsv_hud_info in = { "lane_change", &m, &s, { 0.5, 10e3 }, 10.0, 0.5, 0, 0, 0, 0, 0 };
+  tsv_hud_info in = { "lane_change", &m, &s, { 0.5, 10e3 }, 10.0, 0.5, 0, 0, 0, 0, 0, 0 };
   tsv_hud_draw(&sc, &in);
   const char *want[] = { "lane_change  0.5x", "12.50 s", "12.12 m/s", "-0.249 m/s", "9.66 deg/s", "28.4 deg",
                          "10.0 deg", "17.1 kN 18.2 %", "62400 kg", "21.0 % MAC", "travel in 0.5 s",
@@ -118,6 +118,36 @@ static int has_box(const tsv_scene *sc, const char *what, tsv_box *out)
  * heading), its panel under the north arrow only when the model has wind, the rudder, tiller and
  * pedals in display units, the nose-wheel command while the slew limit holds the wheel back, and
  * a failed engine's thrust marked */
+/* with a [location] whose X axis points east (true bearing 090), the north arrow points to the
+ * left of a north-up frame and the heading is the true one */
+static void north_arrow_and_heading_are_true(void **st)
+{
+  (void)st;
+  ts_model m;
+  tt_a319(&m, 62200, 25);
+  ts_sample s = { 0 };
+  tsv_scene sc;
+  tsv_scene_init(&sc);
+  sc.cam = (tsv_camera){ 0, 0, 0, 0.1, 1280, 720 };
+  double nx[2] = { 0, 0 }, cx[2] = { 0, 0 };
+  for (int k = 0; k < 2; k++) {
+    tsv_hud_info in = { "n", &m, &s, { 0.2, 5e3 }, 10.0, 1.0, 0, 0, 0, 0, 0, k ? 90 * TT_DEG : 0.0 };
+    tsv_scene_clear_frame(&sc);
+    tsv_layout_reset(&sc.layout, 1280, 720);
+    tsv_hud_draw(&sc, &in);
+    tsv_box b = { 0 };
+    assert_true(has_box(&sc, "north", &b));
+    cx[k] = 0.5 * (b.x0 + b.x1);
+    for (size_t i = 0; i < sc.ntexts; i++)
+      if (strcmp(sc.texts[i].s, "N") == 0)
+        nx[k] = sc.texts[i].x;
+    assert_true(has_text(&sc, k ? "heading    90.0 deg" : "heading     0.0 deg"));
+  }
+  assert_near(nx[0], cx[0], 1e-9);  /* X is north: the N straight up */
+  assert_true(nx[1] < cx[1] - 10.0); /* X is east: north is to the left */
+  tsv_scene_free(&sc);
+}
+
 /* a take-off with rotation: the height and pitch in the telemetry, in feet with aviation units */
 static void hud_shows_height_and_pitch_with_rotation(void **st)
 {
@@ -131,7 +161,7 @@ static void hud_shows_height_and_pitch_with_rotation(void **st)
   tsv_scene sc;
   tsv_scene_init(&sc);
   sc.cam = (tsv_camera){ 0, 0, 0, 0.1, 1280, 720 };
-  tsv_hud_info in = { "to", &m, &s, { 0.2, 5e3 }, 10.0, 1.0, 0, 0, 0, 0, 0 };
+  tsv_hud_info in = { "to", &m, &s, { 0.2, 5e3 }, 10.0, 1.0, 0, 0, 0, 0, 0, 0 };
   tsv_hud_draw(&sc, &in); /* no rotation in the model: no height line */
   assert_false(has_text(&sc, "height"));
   m.ctl.rotate_speed = 73.3;
@@ -180,7 +210,7 @@ static void hud_shows_wind_rudder_and_steering(void **st)
   s.crosswind = W;
   s.thrust_left = s.thrust_right = 76200;
   s.throttle_left = s.throttle_right = 0.906;
-  tsv_hud_info in = { "xw", &m, &s, { 0.2, 5e3 }, 10.0, 1.0, 1, 0, 0, 0, 0 };
+  tsv_hud_info in = { "xw", &m, &s, { 0.2, 5e3 }, 10.0, 1.0, 1, 0, 0, 0, 0, 0 };
   /* calm model: no wind panel, no rudder line, no steering inputs */
   assert_int_equal(tsv_hud_has_wind(&m), 0);
   assert_int_equal(tsv_hud_has_rudder(&m), 0);
@@ -234,6 +264,7 @@ int main(void)
 {
   const struct CMUnitTest tests[] = { cmocka_unit_test(hud_shows_values_with_units), cmocka_unit_test(caption_fits_the_frame),
                                       cmocka_unit_test(hud_shows_wind_rudder_and_steering),
-                                      cmocka_unit_test(hud_shows_height_and_pitch_with_rotation) };
+                                      cmocka_unit_test(hud_shows_height_and_pitch_with_rotation),
+                                      cmocka_unit_test(north_arrow_and_heading_are_true) };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -83,6 +83,7 @@ void tsp_view_of(tsp_view *pv, const tsp_show *show)
   v->apron = r->surroundings == TSC_SURROUND_APRON;
   v->runway_length = r->runway_length;
   v->runway_heading = r->runway_heading;
+  v->x_true_bearing = sc->has_location ? sc->location_heading : 0.0; /* the north arrow points to true north */
   v->threshold_behind = r->threshold_behind;
   v->title = show->name;
   v->ncaptions = sc->ncaptions;

@@ -102,6 +102,8 @@ void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, cons
   f->outline = o;
   f->traj = tr;
   tsv_runway_place(&f->runway, &tr->s[0].s, v->runway_heading, v->threshold_behind, v->runway_length);
+  /* its designation from its true bearing: the sim's X axis points along [location] heading */
+  tsv_runway_number(&f->runway, v->runway_heading + v->x_true_bearing);
   tsv_pavement_runway(&f->runway, m ? m->pavement : NULL);   /* an [airport]'s runway, when it has one */
   if (v->ncompare > 0)
     v->camera = TS_CAMERA_OVERVIEW; /* one camera frames them all */
@@ -337,10 +339,10 @@ static void panels(tsv_frames *f, double t, const ts_sample *s, tsv_scene *sc, d
       grid_clock(f, t, sc, fs);
     else
       compare_legend(f, t, sc, fs);
-    tsv_hud_compass(sc, f->grid, v->aviation_units);
+    tsv_hud_compass(sc, f->grid, v->aviation_units, v->x_true_bearing);
   } else {
     tsv_hud_info info = { v->title, f->model, s, f->scales, f->grid, v->speed, v->aviation_units, f->brakes,
-                          v->stop, v->stop_t, v->stop_distance };
+                          v->stop, v->stop_t, v->stop_distance, v->x_true_bearing };
     tsv_hud_draw(sc, &info);
   }
   if (f->charts.n > 0) { /* down the right side, between the north arrow and the scale bar */

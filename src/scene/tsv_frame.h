@@ -20,6 +20,7 @@ typedef struct tsv_view {
   int apron;                  /* 0: grass around the runway, 1: apron */
   double runway_length;       /* [m] 3000 */
   double runway_heading;      /* [rad] runway bearing */
+  double x_true_bearing;      /* [rad] true bearing of the sim's X axis ([location] heading); 0: X is north */
   double threshold_behind;    /* [m] threshold distance behind the initial position */
   const char *title;          /* scenario name for the HUD */
   double speed;               /* playback speed shown in the HUD when not 1 (slow motion < 1); 0 = 1 */

@@ -15,7 +15,12 @@ void tsv_runway_place(tsv_runway *rw, const ts_state *start, double heading, dou
   rw->length = length;
   rw->n0 = start->x - behind * cos(heading);
   rw->e0 = start->y - behind * sin(heading);
-  double deg = fmod(heading * 180.0 / TS_PI, 360.0);
+  tsv_runway_number(rw, heading);
+}
+
+void tsv_runway_number(tsv_runway *rw, double true_bearing)
+{
+  double deg = fmod(true_bearing * 180.0 / TS_PI, 360.0);
   if (deg < 0)
     deg += 360.0;
   int num = (int)floor(deg / 10.0 + 0.5) % 36;

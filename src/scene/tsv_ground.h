@@ -41,6 +41,9 @@ int tsv_runway_marks(double width, double length, tsv_mark *out, int cap);
 /* The runway through start, along heading, its threshold `behind` metres back. */
 void tsv_runway_place(tsv_runway *rw, const ts_state *start, double heading, double behind, double length);
 
+/* The designation painted on it: the runway's true bearing [rad] in tens of degrees (01-36). */
+void tsv_runway_number(tsv_runway *rw, double true_bearing);
+
 /* Earth position of a point `along` metres down the runway and `right` metres right of the centre line. */
 void tsv_runway_point(const tsv_runway *rw, double along, double right, double *north, double *east);
 

@@ -70,7 +70,8 @@ static void telemetry(tsv_scene *sc, const tsv_hud_info *in, double fs)
     snprintf(lines[n++], 64, "Vy      %7.3f m/s", shown(s->s.vy, 0.001));
   }
   snprintf(lines[n++], 64, "r       %7.2f deg/s", shown(s->s.r * DEG, 0.01));
-  snprintf(lines[n++], 64, "heading %7.1f deg", fmod(fmod(s->s.psi * DEG, 360.0) + 360.0, 360.0));
+  /* true heading: the sim's heading plus the true bearing of its X axis ([location] heading) */
+  snprintf(lines[n++], 64, "heading %7.1f deg", fmod(fmod((s->s.psi + in->x_true_bearing) * DEG, 360.0) + 360.0, 360.0));
   /* the nose-wheel angle achieved, and the command beside it while the slew limit holds it back */
   if (m->ctl.nws_off)
     snprintf(lines[n++], 64, "delta   %7.1f deg  castering", shown(s->delta * DEG, 0.1));
@@ -207,14 +208,15 @@ static void scale_bar(tsv_scene *sc, double grid_m, int aviation_units, double f
   tsv_text_add(sc, TSV_SCREEN, x1, pad + 0.35 * fs, 0.85 * fs, TSV_RIGHT, DIM, "%s", grid);
 }
 
-static void north_arrow(tsv_scene *sc, double fs)
+/* x_true_bearing: the sim's X axis is drawn as the camera's "north"; true north lies that far to its left */
+static void north_arrow(tsv_scene *sc, double fs, double x_true_bearing)
 {
   const tsv_camera *c = &sc->cam;
   const double r = 1.6 * fs, R = r + 0.3 * fs, cx = c->w - 0.6 * fs - R, cy = c->h - 0.6 * fs - R;
   if (!tsv_layout_reserve(lay(sc), TSV_BOX_PANEL, "north", cx - R, cy - R, cx + R, cy + R))
     return;
   tsv_disc(&sc->screen, cx, cy, R, PANEL);
-  const double a = -c->up, sa = sin(a), ca = cos(a); /* screen bearing of north */
+  const double a = -c->up - x_true_bearing, sa = sin(a), ca = cos(a); /* screen bearing of true north */
   /* the arrow from the tail to its head, the "N" beyond the head, both inside the disc */
   tsv_arrow(&sc->screen, cx - 0.85 * r * sa, cy - 0.85 * r * ca, cx + 0.25 * r * sa, cy + 0.25 * r * ca, 2.0,
             0.6 * fs, TEXT);
@@ -271,10 +273,10 @@ static void wind_panel(tsv_scene *sc, const tsv_hud_info *in, double fs)
   tsv_text_add(sc, TSV_SCREEN, cx, top - h + 0.4 * fs + 0.2 * ts, ts, TSV_CENTER, TEXT, "%s", txt);
 }
 
-void tsv_hud_compass(tsv_scene *sc, double grid, int aviation_units)
+void tsv_hud_compass(tsv_scene *sc, double grid, int aviation_units, double x_true_bearing)
 {
   const double fs = tsv_hud_text_px(sc->cam.h);
-  north_arrow(sc, fs);
+  north_arrow(sc, fs, x_true_bearing);
   scale_bar(sc, grid, aviation_units, fs);
 }
 
@@ -282,7 +284,7 @@ void tsv_hud_draw(tsv_scene *sc, const tsv_hud_info *in)
 {
   const double fs = tsv_hud_text_px(sc->cam.h);
   telemetry(sc, in, fs);
-  north_arrow(sc, fs);
+  north_arrow(sc, fs, in->x_true_bearing);
   wind_panel(sc, in, fs);
   scale_bar(sc, in->grid, in->aviation_units, fs);
   legend(sc, in, fs);

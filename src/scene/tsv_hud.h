@@ -20,6 +20,7 @@ typedef struct tsv_hud_info {
   int brakes;                             /* 1: the run brakes or reverses: brake lines and legend */
   int stop;                               /* 1: the run comes to rest: a stop line */
   double stop_t, stop_distance;           /* [s], [m] along the path */
+  double x_true_bearing;                  /* [rad] true bearing of the sim's X axis; 0: X is north */
 } tsv_hud_info;
 
 /* Text em size [px] for a frame of height h. */
@@ -47,7 +48,7 @@ int tsv_hud_has_rudder(const ts_model *m);
 int tsv_hud_wind(const ts_sample *s, double *speed, double *towards);
 
 /* The scale bar and the north arrow alone (compare mode). */
-void tsv_hud_compass(tsv_scene *sc, double grid, int aviation_units);
+void tsv_hud_compass(tsv_scene *sc, double grid, int aviation_units, double x_true_bearing);
 
 /* A card in the free area of the layout (between the panels): lines[0] large, the rest below it;
  * centred, or at the top or bottom of the free area when that keeps it off the aircraft's box;
