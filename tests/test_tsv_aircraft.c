@@ -124,6 +124,25 @@ static void trail_ends_at_the_aircraft(void **st)
     if (l.v[i].rgba[0] == 0xff && l.v[i].rgba[1] == 0x9a) /* trail colour */
       nmax = fmax(nmax, l.v[i].y);
   assert_near(nmax, 50.5, 1e-4);
+  /* no [airport]: no swept paths */
+  for (size_t i = 0; i < l.n; i++)
+    assert_false(l.v[i].rgba[0] == 0xf2 && l.v[i].rgba[3] == 0xa0);
+  /* on an airport's pavement the wing tips', nose's and tail's paths come too: the wing tips'
+   * half a span either side of the CG's straight path, the nose's ahead of it */
+  static const char pavement_stand_in = 0; /* the trail only asks whether there is one */
+  m.pavement = (const struct ts_pavement *)(const void *)&pavement_stand_in;
+  l.n = 0;
+  tsv_trail_draw(&l, &m, &tr, &now);
+  double emin = 1e9, emax = -1e9, nfar = -1e9;
+  for (size_t i = 0; i < l.n; i++)
+    if (l.v[i].rgba[0] == 0xf2 && l.v[i].rgba[3] == 0xa0) {
+      emin = fmin(emin, l.v[i].x);
+      emax = fmax(emax, l.v[i].x);
+      nfar = fmax(nfar, l.v[i].y);
+    }
+  assert_near(emax - emin, m.ac.span, 0.5); /* plus the strokes' width, a pixel or two at 0.1 m/px */
+  assert_near(nfar, 50.5 + m.lxn + m.ac.nose_ahead_nlg, 0.3);
+  m.pavement = NULL;
   free(l.v);
   ts_trajectory_free(&tr);
 }

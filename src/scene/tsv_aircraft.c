@@ -252,6 +252,21 @@ void tsv_gear_vectors_draw(tsv_scene *sc, tsv_layer *l, const ts_model *m, const
   }
 }
 
+/* the path of body point (xb, yb) [m from the CG] up to now */
+static void body_path(tsv_layer *l, const ts_trajectory *tr, const ts_sample *now, double xb, double yb, double px,
+                      tsv_rgba c)
+{
+  enum { MAXP = 1500 };
+  const size_t last = ts_trajectory_index(tr, now->s.t);
+  const size_t step = last / MAXP + 1;
+  double n[MAXP + 2], e[MAXP + 2];
+  int k = 0;
+  for (size_t i = 0; i <= last && k < MAXP; i += step)
+    tsv_body_to_earth(&tr->s[i], xb, yb, &n[k], &e[k]), k++;
+  tsv_body_to_earth(now, xb, yb, &n[k], &e[k]);
+  tsv_polyline(l, e, n, k + 1, px, c);
+}
+
 void tsv_trail_draw(tsv_layer *l, const ts_model *m, const ts_trajectory *tr, const ts_sample *now)
 {
   enum { MAXP = 1500 };
@@ -259,6 +274,13 @@ void tsv_trail_draw(tsv_layer *l, const ts_model *m, const ts_trajectory *tr, co
   const size_t last = ts_trajectory_index(tr, now->s.t);
   const size_t step = last / MAXP + 1;
   double n[MAXP + 2], e[MAXP + 2];
+  if (m->pavement) { /* on an airport's pavement: the swept paths that clearances are taken from */
+    const double wx = -m->lxm - m->ac.wingtip_aft_mlg, hs = 0.5 * m->ac.span;
+    body_path(l, tr, now, wx, -hs, 1.0, TSV_COLOR_SWEPT);
+    body_path(l, tr, now, wx, hs, 1.0, TSV_COLOR_SWEPT);
+    body_path(l, tr, now, m->lxn + m->ac.nose_ahead_nlg, 0.0, 1.0, TSV_COLOR_SWEPT);
+    body_path(l, tr, now, -m->lxm - m->ac.tail_aft_mlg, 0.0, 1.0, TSV_COLOR_SWEPT);
+  }
   for (int track = 0; track < 3; track++) {
     int k = 0;
     for (size_t i = 0; i <= last && k < MAXP; i += step) {

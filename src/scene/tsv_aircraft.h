@@ -74,6 +74,7 @@ void tsv_trail_draw_color(tsv_layer *l, const ts_trajectory *tr, const ts_sample
 #define TSV_COLOR_STOP 0xff3b30ffu
 #define TSV_COLOR_FAILED 0xff3b30ffu       /* a failed engine's nacelle */
 #define TSV_COLOR_SHADOW 0x0000004cu       /* the airborne aircraft's shadow on the ground */
+#define TSV_COLOR_SWEPT 0xf2f2f2a0u        /* the swept paths of the wing tips, nose and tail (an [airport]) */
 /* [m of ground offset per m of height] the shadow of a sun 45 deg up in the south-west: it falls
  * north-east of the aircraft, one metre for each metre of height */
 #define TSV_SHADOW_PER_M 1.0

@@ -143,7 +143,7 @@ static void telemetry(tsv_scene *sc, const tsv_hud_info *in, double fs)
 
 static void legend(tsv_scene *sc, const tsv_hud_info *in, double fs)
 {
-  enum { N = 8 };
+  enum { N = 9 };
   char lines[N][64];
   int n = 0;
   snprintf(lines[n++], 64, "wheel heading");
@@ -158,9 +158,14 @@ static void legend(tsv_scene *sc, const tsv_hud_info *in, double fs)
     snprintf(lines[n++], 64, "brake force, aft (4 radii = load)");
   snprintf(lines[n++], 64, "CG trail");
   snprintf(lines[n++], 64, "main-gear tracks");
-  const tsv_rgba col[N] = { TSV_COLOR_HEADING, TSV_COLOR_VELOCITY, TSV_COLOR_SLIP, TSV_COLOR_FORCE, 0,
-                            in->brakes ? TSV_COLOR_BRAKE : TSV_COLOR_TRAIL, in->brakes ? TSV_COLOR_TRAIL : TSV_COLOR_TRACK,
-                            TSV_COLOR_TRACK };
+  const int swept = in->model && in->model->pavement; /* an [airport]: the swept paths are drawn */
+  if (swept)
+    snprintf(lines[n++], 64, "wing tips, nose, tail");
+  tsv_rgba col[N] = { TSV_COLOR_HEADING, TSV_COLOR_VELOCITY, TSV_COLOR_SLIP, TSV_COLOR_FORCE, 0,
+                      in->brakes ? TSV_COLOR_BRAKE : TSV_COLOR_TRAIL, in->brakes ? TSV_COLOR_TRAIL : TSV_COLOR_TRACK,
+                      TSV_COLOR_TRACK, 0 };
+  if (swept)
+    col[n - 1] = TSV_COLOR_SWEPT;
   const double lh = 1.3 * fs, pad = 0.6 * fs, sw = 2.2 * fs;
   size_t wmax = 0;
   for (int i = 0; i < n; i++)
