@@ -182,7 +182,8 @@ add_library(tsp_pipeline STATIC
   src/pipeline/tsp_plot.c
   src/pipeline/tsp_sweep.c
   src/pipeline/tsp_sweep_merge.c
-  src/pipeline/tsp_sweep_plot.c)
+  src/pipeline/tsp_sweep_plot.c
+  src/pipeline/tsp_results.c)
 target_include_directories(tsp_pipeline PUBLIC src/pipeline)
 target_link_libraries(tsp_pipeline PUBLIC ts_core tsc_scenario tsv_scene tsr_render tso_output)
 taxisim_target_defaults(tsp_pipeline)

@@ -42,7 +42,7 @@ foreach(m tsd_diff tsd_set)
   taxisim_unit_test(${m} tsd_imgdiff)
 endforeach()
 # the pipeline and what crosses every layer: the paper's cases, the golden frames, fault injection
-foreach(m tsp_timeline tsp_show tsp_simulate tsp_render tsp_run tsp_plot tsp_sweep tsp_sweep_plot paper_cases physics_cases
+foreach(m tsp_timeline tsp_show tsp_simulate tsp_render tsp_run tsp_plot tsp_sweep tsp_sweep_plot tsp_results paper_cases physics_cases
           physics3_cases faults_alloc)
   taxisim_unit_test(${m} tsp_pipeline)
 endforeach()

@@ -8,13 +8,13 @@
 
 #include "ts_alloc.h"
 #include "tso_png.h"
+#include "tsp_results.h"
 #include "tsp_run.h"
 #include "tsr_renderer.h"
 #include "tsv_charts.h"
 #include "tsv_heatmap.h"
 #include "tsv_plot.h"
 
-#define MAX_BYTES (256L << 20) /* a million cases of a dozen columns fit with room to spare */
 #define MAX_POINTS 4096
 
 /* --- statistics ---------------------------------------------------------------------------------- */
@@ -83,139 +83,6 @@ int tsp_sweep_points(const double *x, const double *y, const double *z, int n, i
   ts_free(r);
   ts_free(zs);
   return np;
-}
-
-/* --- results.csv --------------------------------------------------------------------------------- */
-
-typedef struct table {
-  char *text;                 /* the file, cut into fields in place */
-  char **cell;                /* rows x cols pointers into text; row 0 the header */
-  long rows;
-  int cols;
-} table;
-
-static void table_free(table *t)
-{
-  ts_free(t->text);
-  ts_free(t->cell);
-  memset(t, 0, sizeof *t);
-}
-
-/* RFC 4180 fields: quoted ones may hold commas, quotes (doubled) and newlines */
-static int table_read(table *t, const char *path, char *err, size_t cap)
-{
-  memset(t, 0, sizeof *t);
-  FILE *f = fopen(path, "rb");
-  if (!f) {
-    snprintf(err, cap, "%s: cannot open: %s", path, strerror(errno));
-    return -2;
-  }
-  size_t len = 0, room = 1 << 16;
-  t->text = ts_malloc(room);
-  for (;;) {
-    if (!t->text) {
-      fclose(f);
-      snprintf(err, cap, "%s: out of memory reading the file", path);
-      return -1;
-    }
-    len += fread(t->text + len, 1, room - len - 1, f);
-    if (len < room - 1)
-      break;
-    if ((long)room > MAX_BYTES) {
-      fclose(f);
-      snprintf(err, cap, "%s: larger than %ld MiB; is this a sweep's results.csv?", path, MAX_BYTES >> 20);
-      return -2;
-    }
-    char *g = ts_realloc(t->text, room * 2);
-    if (!g)
-      ts_free(t->text);
-    t->text = g;
-    room *= 2;
-  }
-  const int bad = ferror(f);
-  fclose(f);
-  if (bad) {
-    snprintf(err, cap, "%s: read failed", path);
-    return -2;
-  }
-  t->text[len] = '\0';
-  size_t ncell = 0, cells_cap = 0;
-  int col = 0;
-  char *w = t->text, *p = t->text;
-  while (*p || col > 0) { /* col > 0: a last empty field after a final comma */
-    char *start = w;
-    if (*p == '"') { /* quoted: copy down, undoubling quotes */
-      p++;
-      for (; *p; p++) {
-        if (*p == '"' && p[1] != '"')
-          break;
-        if (*p == '"')
-          p++; /* a doubled quote stands for one */
-        *w++ = *p;
-      }
-      if (*p == '"')
-        p++;
-    } else {
-      while (*p && *p != ',' && *p != '\n' && *p != '\r')
-        *w++ = *p++;
-    }
-    const char end = *p;
-    if (*p == '\r')
-      p++;
-    if (*p == ',' || *p == '\n')
-      p++;
-    *w++ = '\0';
-    if (ncell == cells_cap) {
-      cells_cap = cells_cap ? 2 * cells_cap : 1024;
-      char **c = ts_realloc(t->cell, cells_cap * sizeof *c);
-      if (!c) {
-        snprintf(err, cap, "%s: out of memory reading the file", path);
-        return -1;
-      }
-      t->cell = c;
-    }
-    t->cell[ncell++] = start;
-    col++;
-    if (end != ',') { /* the end of a row */
-      if (t->rows == 0)
-        t->cols = col;
-      else if (col != t->cols) {
-        snprintf(err, cap, "%s:%ld: %d fields; the header has %d", path, t->rows + 1, col, t->cols);
-        return -2;
-      }
-      t->rows++;
-      col = 0;
-    }
-  }
-  if (t->rows < 1 || t->cols < 2) {
-    snprintf(err, cap, "%s: no header row; is this a sweep's results.csv?", path);
-    return -2;
-  }
-  return 0;
-}
-
-/* KEY itself, or KEY with a unit suffix ("aircraft.mass" finds "aircraft.mass_kg") */
-static int find_column(const table *t, const char *key, const char *path, const char *option, char *err, size_t cap)
-{
-  int found = -1, matches = 0;
-  const size_t n = strlen(key);
-  for (int c = 0; c < t->cols; c++) {
-    const char *name = t->cell[c];
-    if (strcmp(name, key) == 0)
-      return c;
-    if (strncmp(name, key, n) == 0 && name[n] == '_' && !strchr(name + n + 1, '.')) {
-      found = c;
-      matches++;
-    }
-  }
-  if (matches == 1)
-    return found;
-  int len = snprintf(err, cap, "%s %s: %s in %s; its columns: ", option, key,
-                     matches ? "more than one column starts so" : "no such column", path);
-  for (int c = 1; c < t->cols && len > 0 && (size_t)len < cap; c++)
-    if (strcmp(t->cell[c], "error") != 0)
-      len += snprintf(err + len, cap - (size_t)len, "%s%s", c > 1 ? ", " : "", t->cell[c]);
-  return -1;
 }
 
 static int number(const char *s, double *v)
@@ -390,21 +257,21 @@ int tsp_sweep_plot(const tsp_sweep_plot_options *o, char *path, size_t pcap, tsp
 {
   *counts = (tsp_sweep_plot_counts){ 0, 0 };
   long *left_out = &counts->left_out;
-  table t;
-  int rc = table_read(&t, o->results, err, cap);
+  tsp_results t;
+  int rc = tsp_results_read(&t, o->results, err, cap);
   if (rc != 0) {
-    table_free(&t);
+    tsp_results_free(&t);
     return rc;
   }
-  const int cx = find_column(&t, o->x, o->results, "--x", err, cap);
-  const int cy = cx >= 0 && o->y ? find_column(&t, o->y, o->results, "--y", err, cap) : -1;
-  const int cz = cx >= 0 && (cy >= 0 || !o->y) ? find_column(&t, o->metric, o->results, "--metric", err, cap) : -1;
+  const int cx = tsp_results_column(&t, o->x, o->results, "--x", err, cap);
+  const int cy = cx >= 0 && o->y ? tsp_results_column(&t, o->y, o->results, "--y", err, cap) : -1;
+  const int cz = cx >= 0 && (cy >= 0 || !o->y) ? tsp_results_column(&t, o->metric, o->results, "--metric", err, cap) : -1;
   int ce = -1;
   for (int c = 0; c < t.cols; c++)
     if (strcmp(t.cell[c], "error") == 0)
       ce = c;
   if (cx < 0 || (o->y && cy < 0) || cz < 0) {
-    table_free(&t);
+    tsp_results_free(&t);
     return -2;
   }
   const long nrows = t.rows - 1;
@@ -512,6 +379,6 @@ int tsp_sweep_plot(const tsp_sweep_plot_options *o, char *path, size_t pcap, tsp
   }
   ts_free(v);
   ts_free(pt);
-  table_free(&t);
+  tsp_results_free(&t);
   return rc;
 }
