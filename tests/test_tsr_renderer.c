@@ -125,6 +125,41 @@ static void context_failure_names_the_backend(void **st)
   unsetenv("GALLIUM_DRIVER");
 }
 
+/* a minus sign at a small size, at every tenth of a pixel of height: never lost between two rows
+ * of pixel centres (it was, in a heat map's "-6.35" at some heights) */
+static void thin_glyphs_never_vanish(void **st)
+{
+  (void)st;
+  enum { TW = 220, TH = 40 };
+  tsv_scene sc;
+  tsv_scene_init(&sc);
+  sc.cam = (tsv_camera){ 0, 0, 0, 1.0, TW, TH };
+  sc.clear = 0x000000ffu;
+  sc.screen.unit_per_px = 1;
+  for (int i = 0; i < 10; i++) /* 10 px text from a 15 px atlas: the bar is under a pixel high */
+    tsv_text_add(&sc, TSV_SCREEN, 10 + 20 * i, 12 + 0.1 * i, 10, TSV_LEFT, 0xffffffffu, "-");
+  char err[600];
+  tsr_options o = { TW, TH, TSR_BACKEND_OSMESA, 0, 15 };
+  tsr_renderer *r = tsr_renderer_create(&o, err, sizeof err);
+  if (!r)
+    fail_msg("%s", err);
+  uint8_t *px = malloc(TW * TH * 4);
+  if (tsr_renderer_draw(r, &sc, px, err, sizeof err) != 0)
+    fail_msg("%s", err);
+  for (int i = 0; i < 10; i++) {
+    int brightest = 0;
+    for (int y = 0; y < TH; y++)
+      for (int x = 10 + 20 * i; x < 22 + 20 * i; x++)
+        if (px[4 * (y * TW + x)] > brightest)
+          brightest = px[4 * (y * TW + x)];
+    if (brightest < 64)
+      fail_msg("the minus at +%.1f px is lost (brightest %d)", 0.1 * i, brightest);
+  }
+  free(px);
+  tsr_renderer_destroy(r);
+  tsv_scene_free(&sc);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -132,6 +167,7 @@ int main(void)
     cmocka_unit_test(culling_keeps_what_reaches_the_frame),
     cmocka_unit_test(same_frame_twice_and_on_both_backends),
     cmocka_unit_test(msaa_is_clamped_to_the_limit),
+    cmocka_unit_test(thin_glyphs_never_vanish),
     cmocka_unit_test(context_failure_names_the_backend),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -286,10 +286,16 @@ static void layout_text(tsr_renderer *r, const tsv_camera *cam, const tsv_text *
   for (const char *p = t->s; *p;) {
     const tsr_glyph *g = tsr_font_glyph(f, ts_utf8_next(&p, NULL));
     if (g->w > 0 && g->h > 0) {
-      const double x0 = pen + g->left * k, x1 = x0 + g->w * k;
-      const double y1 = g->top * k, y0 = y1 - g->h * k;
+      /* a glyph thinner than 1.5 px on screen (a minus at a small size) could fall between two
+       * rows or columns of pixel centres and vanish: it grows by half a texel each side, into the
+       * atlas's blank padding, so that it always covers one */
+      const double ex = g->w * k < 1.5 ? 0.5 : 0.0, ey = g->h * k < 1.5 ? 0.5 : 0.0;
+      const float du = (float)ex * (g->u1 - g->u0) / (float)g->w, dv = (float)ey * (g->v1 - g->v0) / (float)g->h;
+      const double x0 = pen + (g->left - ex) * k, x1 = x0 + (g->w + 2 * ex) * k;
+      const double y1 = (g->top + ey) * k, y0 = y1 - (g->h + 2 * ey) * k;
       const double cx[4] = { x0, x1, x1, x0 }, cy[4] = { y0, y0, y1, y1 };
-      const float cu[4] = { g->u0, g->u1, g->u1, g->u0 }, cv[4] = { g->v1, g->v1, g->v0, g->v0 };
+      const float cu[4] = { g->u0 - du, g->u1 + du, g->u1 + du, g->u0 - du };
+      const float cv[4] = { g->v1 + dv, g->v1 + dv, g->v0 - dv, g->v0 - dv };
       static const int idx[6] = { 0, 1, 2, 0, 2, 3 };
       if (l->n + 6 > l->cap) {
         size_t cap = l->cap ? 2 * l->cap : 1024;
