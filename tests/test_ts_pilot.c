@@ -8,6 +8,7 @@
 #include "ts_excursion.h"
 #include "ts_pilot.h"
 #include "ts_sim.h"
+#include "ts_steer.h"
 
 static ts_pilot pilot;
 
@@ -76,6 +77,69 @@ static void one_look_is_pure_pursuit(void **st)
   const ts_state fast = { 0, 100, 5, 0, 9, 0, 0 };
   ts_pilot_look(&m, &pilot, &fast, 0.1, &mem, &c);
   assert_true(c.throttle == 0 && c.brake > m.ac.brake_deadband);
+}
+
+/* P6: the handwheel the pilot turns gives its wanted angle through the law: map(h) fT(V) = delta
+ * (notes-2 6: fT = 1 to 20 kt, 0.5 at 45 kt, 0 from 70 kt, where the pilot turns the wheel fully) */
+static void one_look_writes_the_tiller(void **st)
+{
+  (void)st;
+  ts_model m;
+  tt_a319(&m, 60000, 30);
+  const double x[] = { 0, 1000 }, y[] = { 5, 5 };
+  path(x, y, 2);
+  pilot.speed.v[0] = 5;
+  const double speeds[] = { 4.0, 45 * 0.514444, 75 * 0.514444 }, ft[] = { 1.0, 0.5, 0.0 };
+  for (int i = 0; i < 3; i++) {
+    const ts_state s = { 0, 100, 0, 0, speeds[i], 0, 0 };
+    ts_pilot_memory mem = { 0, 0 };
+    ts_pilot_cmd c;
+    ts_pilot_look(&m, &pilot, &s, 0.0, &mem, &c);
+    assert_true(c.delta > 0.0);
+    if (ft[i] > 0)
+      assert_near(ft[i] * ts_steer_tiller_map(&m.ac, c.tiller), c.delta, 1e-9);
+    else
+      assert_near(c.tiller, 75 * TT_DEG, 1e-9);
+  }
+}
+
+/* The tiller pilot's wheel is the law's: it slews at no more than 12 deg/s and lags its command;
+ * steer_with = nose_wheel follows the pilot's angle exactly (delta = delta_cmd) */
+static void the_tiller_goes_through_the_law(void **st)
+{
+  (void)st;
+  for (int with = 0; with < 2; with++) {
+    ts_model m;
+    tt_a319(&m, 60000, 30);
+    const double x[] = { 0, 400 }, y[] = { 0, 0 };
+    path(x, y, 2);
+    pilot.speed.v[0] = 5.144;
+    pilot.steer_with = (ts_steer_with)with;
+    pilot.steer_rate = 100 * TT_DEG;   /* the pilot's own limit out of the way: only the law's is left */
+    m.pilot = &pilot;
+    m.initial = (ts_state){ 0, 20, 3.0, 0, 5.144, 0, 0 };
+    m.duration = 10;
+    m.sample_rate = 20;
+    ts_sim sim;
+    assert_int_equal(ts_sim_init(&sim, &m), 0);
+    ts_sample smp, prev = { 0 };
+    double lag = 0, jump = 0;
+    int k = 0;
+    while (ts_sim_next(&sim, &smp) == TS_SIM_SAMPLE) {
+      lag = fmax(lag, fabs(smp.delta - smp.delta_cmd));
+      if (k++ > 0)
+        jump = fmax(jump, fabs(smp.delta - prev.delta) * m.sample_rate);
+      prev = smp;
+    }
+    ts_sim_free(&sim);
+    if (with == TS_STEER_WITH_TILLER) {
+      assert_true(jump <= 12 * TT_DEG * (1 + 1e-6));
+      assert_true(lag > 0.1 * TT_DEG);
+    } else {
+      assert_true(jump > 12 * TT_DEG);   /* 100 deg/s allowed: the wheel steps with the pilot */
+      assert_near(lag, 0, 1e-12);
+    }
+  }
 }
 
 /* Runs m; the largest |cross-track| of nose and main gear after t_settle, and the last sample */
@@ -171,6 +235,8 @@ int main(void)
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(projection_and_points),
     cmocka_unit_test(one_look_is_pure_pursuit),
+    cmocka_unit_test(one_look_writes_the_tiller),
+    cmocka_unit_test(the_tiller_goes_through_the_law),
     cmocka_unit_test(settles_on_a_straight),
     cmocka_unit_test(turns_ninety_and_oversteer_helps_the_main_gear),
   };

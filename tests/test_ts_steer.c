@@ -40,6 +40,26 @@ static void tiller_map_is_odd_and_follows_the_table(void **st)
   }
 }
 
+/* The inverse map: map(inverse(w)) = w on the table, and the closed forms between its points */
+static void tiller_inverse_undoes_the_map(void **st)
+{
+  (void)st;
+  ts_model m;
+  tt_a319(&m, 62200, 25);
+  const double w[] = { 0.5, 4, 9.5, 15, 30, 45, 60, 74.9 };
+  for (int i = 0; i < 8; i++) {
+    assert_near(ts_steer_tiller_map(&m.ac, ts_steer_tiller_inverse(&m.ac, w[i] * TT_DEG)) / TT_DEG, w[i], 1e-9);
+    assert_near(ts_steer_tiller_map(&m.ac, ts_steer_tiller_inverse(&m.ac, -w[i] * TT_DEG)) / TT_DEG, -w[i], 1e-9);
+  }
+  /* 15 -> 40; 9.5 -> 30 (halfway 20..40); 60 -> 66 + 9 x 15/30 = 70.5; 2 -> 1 + 19 x 2/4 = 10.5 */
+  assert_near(ts_steer_tiller_inverse(&m.ac, 15 * TT_DEG) / TT_DEG, 40, 1e-9);
+  assert_near(ts_steer_tiller_inverse(&m.ac, 9.5 * TT_DEG) / TT_DEG, 30, 1e-9);
+  assert_near(ts_steer_tiller_inverse(&m.ac, 60 * TT_DEG) / TT_DEG, 70.5, 1e-9);
+  assert_near(ts_steer_tiller_inverse(&m.ac, -2 * TT_DEG) / TT_DEG, -10.5, 1e-9);
+  assert_near(ts_steer_tiller_inverse(&m.ac, 0.0), 0.0, 0.0);
+  assert_near(ts_steer_tiller_inverse(&m.ac, 80 * TT_DEG) / TT_DEG, 75, 1e-9);   /* beyond: full handwheel */
+}
+
 static void command_sums_and_clips(void **st)
 {
   (void)st;
@@ -111,6 +131,7 @@ int main(void)
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(authority_curves),
     cmocka_unit_test(tiller_map_is_odd_and_follows_the_table),
+    cmocka_unit_test(tiller_inverse_undoes_the_map),
     cmocka_unit_test(command_sums_and_clips),
     cmocka_unit_test(slew_rate_limit),
     cmocka_unit_test(tiller_step_slews_at_the_rate),

@@ -34,6 +34,9 @@ static void reads_a_polyline_and_a_schedule(void **st)
   assert_near(ts_schedule_eval(&p.speed, 50), 3.5, 1e-12);
   assert_near(p.steer_rate, 20 * TT_DEG, 1e-12);
   assert_near(p.throttle_max, 0.3, 1e-12);
+  assert_int_equal(p.steer_with, TS_STEER_WITH_TILLER);   /* the default */
+  assert_int_equal(read_text("[pilot]\npath = 0:0, 100:0\nspeed = 5\nsteer_with = nose_wheel\n", NULL, &err), 1);
+  assert_int_equal(p.steer_with, TS_STEER_WITH_NOSE_WHEEL);
   assert_int_equal(read_text("[scenario]\nname = x\n", NULL, &err), 0);
 }
 
@@ -75,6 +78,8 @@ static void bad_values_name_the_line(void **st)
   expect_bad("[pilot]\npath = 0:0, 10:0\nspeed = 0:5, 10:50\n", "point 2: 50 m/s is outside 0 to 40");
   expect_bad("[pilot]\npath = 0:0, 10:0\nspeed = 10:5, 5:3\n", "distances along the path");
   expect_bad("[pilot]\npath = 0:0, 10:0\nspeed = 5\ntechnique = hope\n", "cockpit_over_centreline");
+  expect_bad("[pilot]\npath = 0:0, 10:0\nspeed = 5\nsteer_with = rudder\n", "s.ini:4: [pilot] steer_with = rudder");
+  expect_bad("[pilot]\npath = 0:0, 10:0\nspeed = 5\nsteer_with = rudder\n", "nose_wheel");
   expect_bad("[pilot]\npath = 0:0, 10:0\nspeed = 5\nrate = 0\n", "s.ini:4: [pilot] rate = 0");
   expect_bad("[pilot]\npath = 0:0, 10:0\nspeed = 5\nlookahead_min = 0.5\n", "lookahead");
 }
@@ -88,6 +93,11 @@ static void controls_the_pilot_sets_are_refused(void **st)
   assert_int_equal(tsc_ini_parse(&ini, "s.ini", text, strlen(text), &err), 0);
   assert_int_equal(tsc_pilot_check_controls(&ini, &err), -1);
   assert_non_null(strstr(err.msg, "s.ini:2: [controls] steering = 3: the [pilot] (line 3)"));
+  tsc_ini_free(&ini);
+  const char *t2 = "[controls]\ntiller = 75\n[pilot]\npath = 0:0, 10:0\nspeed = 5\n";
+  assert_int_equal(tsc_ini_parse(&ini, "s.ini", t2, strlen(t2), &err), 0);
+  assert_int_equal(tsc_pilot_check_controls(&ini, &err), -1);
+  assert_non_null(strstr(err.msg, "s.ini:2: [controls] tiller = 75: the [pilot] (line 3)"));
   tsc_ini_free(&ini);
 }
 

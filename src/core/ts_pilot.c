@@ -3,6 +3,7 @@
 #include <math.h>
 
 #include "ts_brake.h"
+#include "ts_steer.h"
 #include "ts_thrust.h"
 
 #define DEG (TS_PI / 180.0)
@@ -12,6 +13,7 @@ void ts_pilot_defaults(ts_pilot *p)
   p->n = 0;
   ts_schedule_constant(&p->speed, 0.0);
   p->technique = TS_TECH_COCKPIT;
+  p->steer_with = TS_STEER_WITH_TILLER;
   p->lookahead_time = 1.5;
   p->lookahead_min = 6.0;
   p->rate = 10.0;
@@ -117,6 +119,11 @@ void ts_pilot_look(const ts_model *m, const ts_pilot *p, const ts_state *s, doub
   }
   mem->delta = delta;
   out->delta = delta;
+  /* P6: the handwheel angle whose mapped angle, faded by the authority fT(V), is delta; the pilot
+   * turns further as the authority fades, up to the full handwheel (fT = 0: full, towards delta) */
+  const double ft = ts_steer_tiller_authority(ac, v);
+  const double want = ft > 1e-6 ? delta / ft : (delta > 0.0 ? lim : delta < 0.0 ? -lim : 0.0);
+  out->tiller = ts_steer_tiller_inverse(ac, want < -lim ? -lim : want > lim ? lim : want);
 
   /* P4: speed hold, a_cmd = k (V_t - V) limited; thrust for a_cmd plus rolling resistance, brakes
    * for the rest; at the end of the path the target is 0 and the brakes hold */

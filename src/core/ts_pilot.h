@@ -1,5 +1,6 @@
-/* ts_pilot.h: a pilot that follows a path on the ground: pure-pursuit steering on the nose-wheel
- * angle and speed hold with thrust and brakes (docs/model.md, "Pilot", P1-P5).
+/* ts_pilot.h: a pilot that follows a path on the ground: pure-pursuit steering (a wanted nose-wheel
+ * angle, turned into a handwheel angle through the steering law's map and authority, or given to the
+ * nose wheel directly) and speed hold with thrust and brakes (docs/model.md, "Pilot", P1-P6).
  *
  * The pilot samples the state at `rate` and holds its commands until the next look (a zero-order
  * hold, like a person's reaction), so the dynamics between looks are smooth. It sees the path only
@@ -19,12 +20,18 @@
 
 typedef enum ts_technique { TS_TECH_COCKPIT = 0, TS_TECH_OVERSTEER = 1 } ts_technique;
 
+/* What the pilot's steering order drives (docs/model.md P6): the tiller (handwheel) through the
+ * steering law N1-N3 (authority fade, servo slew), or the nose-wheel angle itself (`steering`,
+ * followed exactly: an idealised nose-wheel controller with no fade). */
+typedef enum ts_steer_with { TS_STEER_WITH_TILLER = 0, TS_STEER_WITH_NOSE_WHEEL = 1 } ts_steer_with;
+
 typedef struct ts_pilot {
   int n;                                  /* path vertices, >= 2 */
   double x[TS_PILOT_MAX_POINTS], y[TS_PILOT_MAX_POINTS]; /* [m] sim axes */
   double s[TS_PILOT_MAX_POINTS];          /* [m] distance along the path at each vertex */
   ts_schedule speed;                      /* target ground speed [m/s] against distance along the path [m] */
   ts_technique technique;
+  ts_steer_with steer_with;               /* default TS_STEER_WITH_TILLER */
   double lookahead_time;                  /* [s] Ld = max(lookahead_min, lookahead_time * V) */
   double lookahead_min;                   /* [m] */
   double rate;                            /* [Hz] looks per second */
@@ -41,14 +48,15 @@ typedef struct ts_pilot_memory {
 } ts_pilot_memory;
 
 typedef struct ts_pilot_cmd {
-  double delta;                           /* [rad] nose-wheel angle, + right */
+  double delta;                           /* [rad] nose-wheel angle wanted, + right */
+  double tiller;                          /* [rad] handwheel angle asking for delta through the law (P6) */
   double throttle;                        /* both engines, 0..1 */
   double brake;                           /* pedal fraction, both mains, 0..1 */
   double target_speed;                    /* [m/s] */
   double goal_x, goal_y;                  /* [m] the pursuit's goal point */
 } ts_pilot_cmd;
 
-/* Defaults of the law's parameters (docs/model.md P1-P5); the path and speed are left empty. */
+/* Defaults of the law's parameters (docs/model.md P1-P6); the path and speed are left empty. */
 void ts_pilot_defaults(ts_pilot *p);
 
 /* Fills p->s from the vertices. Returns 0, or -1 when a segment has zero length. */

@@ -112,7 +112,10 @@ static void pilot_look(ts_sim *sim, const ts_state *s)
   ts_pilot_look(pm, pm->pilot, s, dt, &mem, &cmd);
   sim->pilot_mem[0] = mem.progress;
   sim->pilot_mem[1] = mem.delta;
-  ts_schedule_constant(&pm->ctl.steering, cmd.delta);
+  if (pm->pilot->steer_with == TS_STEER_WITH_TILLER)
+    ts_schedule_constant(&pm->ctl.tiller, cmd.tiller);
+  else
+    ts_schedule_constant(&pm->ctl.steering, cmd.delta);
   ts_schedule_constant(&pm->ctl.throttle_left, cmd.throttle);
   ts_schedule_constant(&pm->ctl.throttle_right, cmd.throttle);
   ts_schedule_constant(&pm->ctl.brake_left, cmd.brake);
@@ -128,6 +131,10 @@ int ts_sim_init(ts_sim *sim, const ts_model *m)
     if (!pm)
       return -1;
     *pm = *m;
+    if (m->pilot->steer_with == TS_STEER_WITH_TILLER && !m->ctl.nws_off) {
+      pm->ctl.steer_law = 1;     /* the pilot's handwheel goes through N1-N3 (P6) */
+      pm->ctl.steer_tiller = 1;
+    }
     sim->piloted = pm;
     m = pm;
   }
@@ -151,10 +158,10 @@ int ts_sim_init(ts_sim *sim, const ts_model *m)
   sim->driver = d;
   sim->state = m->initial;
   sim->state.t = 0.0;
+  if (sim->piloted)
+    pilot_look(sim, &sim->state);   /* first, so that the wheel starts at the pilot's first command */
   sim->x.delta = m->ctl.steer_law ? ts_steer_command(m, 0.0, hypot(m->initial.vx, m->initial.vy)) : 0.0;
   sim->count = ts_sim_sample_count(m);
-  if (sim->piloted)
-    pilot_look(sim, &sim->state);
   return 0;
 }
 

@@ -35,6 +35,26 @@ double ts_steer_tiller_map(const ts_aircraft *ac, double h)
   return h < 0.0 ? -w : w;
 }
 
+double ts_steer_tiller_inverse(const ts_aircraft *ac, double w)
+{
+  const ts_schedule *map = &ac->tiller_map;
+  if (map->n < 1)
+    return w;
+  const double a = fabs(w);
+  double h = map->t[map->n - 1];
+  if (a <= 0.0)
+    h = 0.0;
+  else if (a < map->v[0])
+    h = map->t[0] * a / map->v[0];           /* the segment from the origin */
+  else
+    for (int i = 0; i + 1 < map->n; i++)
+      if (a < map->v[i + 1] && map->v[i + 1] > map->v[i]) {   /* the first increasing segment past a */
+        h = map->t[i] + (map->t[i + 1] - map->t[i]) * (a - map->v[i]) / (map->v[i + 1] - map->v[i]);
+        break;
+      }
+  return w < 0.0 ? -h : h;
+}
+
 double ts_steer_command(const ts_model *m, double t, double v)
 {
   const ts_aircraft *ac = &m->ac;

@@ -19,6 +19,11 @@ double ts_steer_pedal_authority(const ts_aircraft *ac, double v);
  * odd in h, held at its last point beyond it. */
 double ts_steer_tiller_map(const ts_aircraft *ac, double h);
 
+/* Handwheel angle [rad] whose map is the wheel angle w [rad]: the inverse of ts_steer_tiller_map on
+ * its increasing part (the smallest such handwheel angle), odd in w, the last point's handwheel
+ * angle for w at or beyond its wheel angle; 0 for w = 0 (inside the dead band). */
+double ts_steer_tiller_inverse(const ts_aircraft *ac, double w);
+
 /* The commanded nose-wheel angle [rad] at time t and ground speed v. */
 double ts_steer_command(const ts_model *m, double t, double v);
 

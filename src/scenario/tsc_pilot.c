@@ -10,7 +10,7 @@
 #define DEG (TS_PI / 180.0)
 
 const char *const tsc_pilot_keys[] = { "path", "speed", "technique", "lookahead_time", "lookahead_min", "rate",
-                                       "steer_rate", "speed_gain", "accel_max", "throttle_max", NULL };
+                                       "steer_rate", "steer_with", "speed_gain", "accel_max", "throttle_max", NULL };
 const char *const tsc_pilot_multiline[] = { "path", "speed", NULL };
 
 static int named_path(tsc_ini *ini, tsc_entry *e, const ts_pavement *pv, ts_pilot *p, tsc_error *err)
@@ -98,6 +98,11 @@ int tsc_pilot_read(tsc_ini *ini, const ts_pavement *pv, ts_pilot *p, tsc_error *
   if (tsc_ini_choice(ini, "pilot", "technique", 0, techniques, "steering technique", &tech, err) < 0)
     return -1;
   p->technique = (ts_technique)tech;
+  static const char *const withs[] = { "tiller", "nose_wheel", NULL };
+  int with = TS_STEER_WITH_TILLER;
+  if (tsc_ini_choice(ini, "pilot", "steer_with", 0, withs, "what the pilot steers with", &with, err) < 0)
+    return -1;
+  p->steer_with = (ts_steer_with)with;
   double steer = p->steer_rate / DEG, thr = p->throttle_max * 100.0;
   if (tsc_ini_number(ini, "pilot", "lookahead_time", 0, (tsc_range){ 0, 10, 0, "s", "lookahead time" },
                      &p->lookahead_time, err) < 0
@@ -120,12 +125,12 @@ int tsc_pilot_read(tsc_ini *ini, const ts_pavement *pv, ts_pilot *p, tsc_error *
 
 int tsc_pilot_check_controls(tsc_ini *ini, tsc_error *err)
 {
-  static const char *const taken[] = { "thrust", "thrust_left", "thrust_right", "steering", "brake", "brake_left",
-                                       "brake_right", NULL };
+  static const char *const taken[] = { "thrust", "thrust_left", "thrust_right", "steering", "tiller", "brake",
+                                       "brake_left", "brake_right", NULL };
   for (int i = 0; taken[i]; i++) {
     tsc_entry *e = tsc_ini_find(ini, "controls", taken[i]);
     if (e)
-      return tsc_ini_fail(ini, e, err, "the [pilot] (line %d) sets steering, thrust and brakes; remove this key",
+      return tsc_ini_fail(ini, e, err, "the [pilot] (line %d) sets steering (tiller or nose wheel), thrust and brakes; remove this key",
                           tsc_ini_section_line(ini, "pilot"));
   }
   return 0;

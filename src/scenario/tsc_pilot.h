@@ -7,7 +7,7 @@
  *                             along the path [m]
  *   technique = cockpit_over_centreline (default) | oversteer
  *   lookahead_time [s], lookahead_min [m], rate [Hz], steer_rate [deg/s], speed_gain [1/s],
- *   accel_max [m/s^2], throttle_max [%]: the law's parameters (docs/model.md P1-P5) */
+ *   accel_max [m/s^2], throttle_max [%]: the law's parameters (docs/model.md P1-P6) */
 #ifndef TSC_PILOT_H
 #define TSC_PILOT_H
 
