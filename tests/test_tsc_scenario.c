@@ -7,6 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ts_excursion.h"
+#include "ts_pavement.h"
 #include "tsc_scenario.h"
 
 static const char base[] =
@@ -259,6 +261,42 @@ static void other_values(void **st)
   EXPECT(variant("rolling_resistance", "rolling_resistance = 0.9"), "bad.ini:20:", "0 to 0.5");
 }
 
+/* Without [airport] the gear margins are taken against the drawn runway: 45 m wide, [render]
+ * runway_length (3000 m) long from threshold_behind (100 m) behind the start, along runway_heading
+ * (the initial heading, here 090: the runway runs east, along sim Y); no clearances, nothing drawn */
+static void generated_runway_for_the_margins(void **st)
+{
+  (void)st;
+  tsc_error err;
+  if (tsc_scenario_load(tt_write("ok.ini", base), NULL, &sc, &err) != 0)
+    fail_msg("%s", err.msg);
+  const ts_model *m = &sc.model;
+  assert_null(m->pavement);
+  const ts_pavement *pv = m->runway_area;
+  assert_non_null(pv);
+  assert_ptr_equal(ts_excursion_pavement(m), pv);
+  assert_near(ts_pavement_margin(pv, 0, 0), 22.5, 1e-9);
+  assert_near(ts_pavement_margin(pv, 10, 500), 12.5, 1e-9);
+  assert_near(ts_pavement_margin(pv, -30, 500), -7.5, 1e-9);
+  assert_near(ts_pavement_margin(pv, 0, -105), -5, 1e-9);           /* behind the threshold */
+  assert_near(ts_pavement_margin(pv, 0, 2890), 10, 1e-9);           /* 3000 - 100 m: the far end */
+  assert_near(ts_pavement_margin(pv, 30, 3000), -hypot(7.5, 100), 1e-9);
+  /* E1 on the centreline: W/2 - half the nose wheel span, W/2 - (lym + half the main wheel span) */
+  ts_sample smp;
+  memset(&smp, 0, sizeof smp);
+  ts_excursion_sample(m, &m->initial, &smp);
+  assert_near(smp.margin[TS_GEAR_NOSE], 22.5 - 0.5 * m->ac.nose_wheel_span, 1e-9);
+  assert_near(smp.margin[TS_GEAR_LEFT], 22.5 - m->lym - 0.5 * m->ac.main_wheel_span, 1e-9);
+  assert_true(isnan(smp.clear_wl) && isnan(smp.clear_tail));
+  /* [render] moves it: a 1000 m runway with the threshold 10 m behind */
+  char text[sizeof base + 64];
+  snprintf(text, sizeof text, "%s[render]\nrunway_length = 1000\nthreshold_behind = 10\n", base);
+  if (tsc_scenario_load(tt_write("ok.ini", text), NULL, &sc, &err) != 0)
+    fail_msg("%s", err.msg);
+  assert_near(ts_pavement_margin(sc.model.runway_area, 0, -15), -5, 1e-9);
+  assert_near(ts_pavement_margin(sc.model.runway_area, 0, 985), 5, 1e-9);
+}
+
 static void physics2_defaults(void **st)
 {
   (void)st;
@@ -356,6 +394,7 @@ int main(void)
     cmocka_unit_test(resource_limits),
     cmocka_unit_test(captions),
     cmocka_unit_test(other_values),
+    cmocka_unit_test(generated_runway_for_the_margins),
     cmocka_unit_test(physics2_defaults),
     cmocka_unit_test(physics2_keys),
     cmocka_unit_test(physics2_bad_values),

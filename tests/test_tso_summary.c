@@ -179,9 +179,19 @@ static void summary_reports_margins_and_excursions(void **st)
   assert_true(cJSON_IsNull(cJSON_GetObjectItem(j, "path")));
   cJSON_Delete(j);
   free(txt);
-  /* without [airport]: null */
+  /* without [airport]: margins against the generated runway, no clearances; with neither: null */
   ts_stats_init(&stats);
   tt_scenario_model("scenarios/lane_change_light_fwd.ini", &m);
+  assert_non_null(m.runway_area);
+  ts_excursion_init(&stats.pavement, &m);
+  txt = tso_summary_json(&meta, &m, &stats);
+  j = cJSON_Parse(txt);
+  assert_true(cJSON_IsObject(cJSON_GetObjectItem(j, "pavement")));
+  assert_true(cJSON_IsNull(cJSON_GetObjectItem(j, "clearance_min_m")));
+  cJSON_Delete(j);
+  free(txt);
+  m.runway_area = NULL;
+  ts_stats_init(&stats);
   ts_excursion_init(&stats.pavement, &m);
   txt = tso_summary_json(&meta, &m, &stats);
   j = cJSON_Parse(txt);

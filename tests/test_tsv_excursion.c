@@ -36,6 +36,7 @@ static void marks_a_gear_off_the_pavement(void **st)
   sc.cam.w = 800;
   sc.cam.h = 600;
   sc.world.unit_per_px = 0.1;
+  tsv_layout_reset(&sc.layout, 800, 600);
   tsv_excursion_draw(&sc, &m, &tr, &tr.s[k - 1], 14);
   assert_int_equal(sc.world.n, 0);
   assert_int_equal(sc.ntexts, 0);
@@ -44,6 +45,43 @@ static void marks_a_gear_off_the_pavement(void **st)
   char want[64];
   snprintf(want, sizeof want, "right main gear off the pavement since %.2f s", tr.s[k].s.t);
   assert_non_null(strstr(sc.texts[0].s, want));
+  /* the caption keeps off the panels: a panel where it goes (under the top caption) makes it the brief
+   * form; panels all over the top leave the red marks alone */
+  tsv_scene_clear_frame(&sc);
+  tsv_layout_reset(&sc.layout, 800, 600);
+  assert_int_equal(tsv_layout_reserve(&sc.layout, TSV_BOX_PANEL, "telemetry", 0, 520, 300, 600), 1);
+  tsv_excursion_draw(&sc, &m, &tr, &tr.s[k + 10], 14);
+  assert_int_equal(sc.ntexts, 1);
+  snprintf(want, sizeof want, "off the pavement: right %.2f s", tr.s[k].s.t);
+  assert_string_equal(sc.texts[0].s, want);
+  tsv_scene_clear_frame(&sc);
+  tsv_layout_reset(&sc.layout, 800, 600);
+  assert_int_equal(tsv_layout_reserve(&sc.layout, TSV_BOX_PANEL, "charts", 0, 0, 800, 600), 1);
+  tsv_excursion_draw(&sc, &m, &tr, &tr.s[k + 10], 14);
+  assert_true(sc.world.n > 0 && sc.ntexts == 0);
+  /* the least margin so far: drifting right, the last sample's right main gear; its value beside it */
+  tsv_scene_clear_frame(&sc);
+  tsv_layout_reset(&sc.layout, 800, 600);
+  sc.cam = (tsv_camera){ tr.s[k].s.x, tr.s[k].s.y, 0, 0.1, 800, 600 };
+  assert_int_equal(tsv_excursion_min_draw(&sc, &m, &tr, tr.s[k - 1].s.t, 14), (long)(k - 1));
+  assert_true(sc.world.n > 0 && sc.ntexts == 1);
+  snprintf(want, sizeof want, "min %.2f m", tr.s[k - 1].margin[TS_GEAR_RIGHT]);
+  assert_string_equal(sc.texts[0].s, want);
+  assert_true(tr.s[k - 1].margin[TS_GEAR_RIGHT] < tr.s[k - 1].margin[TS_GEAR_LEFT]);
+  /* a panel over the whole frame: the mark stays, its value is left out */
+  tsv_scene_clear_frame(&sc);
+  tsv_layout_reset(&sc.layout, 800, 600);
+  assert_int_equal(tsv_layout_reserve(&sc.layout, TSV_BOX_PANEL, "charts", 0, 0, 800, 600), 1);
+  assert_int_equal(tsv_excursion_min_draw(&sc, &m, &tr, tr.s[k - 1].s.t, 14), (long)(k - 1));
+  assert_true(sc.world.n > 0 && sc.ntexts == 0);
+  /* only on an [airport]: the generated runway gets no least-margin mark */
+  tsv_scene_clear_frame(&sc);
+  tsv_layout_reset(&sc.layout, 800, 600);
+  m.runway_area = &pv;
+  m.pavement = NULL;
+  assert_int_equal(tsv_excursion_min_draw(&sc, &m, &tr, tr.s[k - 1].s.t, 14), -1);
+  m.runway_area = NULL;
+  m.pavement = &pv;
   /* no pavement: nothing */
   tsv_scene_clear_frame(&sc);
   m.pavement = NULL;

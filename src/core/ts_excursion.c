@@ -23,9 +23,14 @@ static void gear_edges(const ts_model *m, int g, double bx[3], double by[3])
   by[0] = side * (m->lym - h); by[1] = side * (m->lym + h); by[2] = side * m->lym;
 }
 
+const ts_pavement *ts_excursion_pavement(const ts_model *m)
+{
+  return m->pavement ? m->pavement : m->runway_area;
+}
+
 void ts_excursion_sample(const ts_model *m, const ts_state *s, ts_sample *out)
 {
-  const ts_pavement *pv = m->pavement;
+  const ts_pavement *pv = ts_excursion_pavement(m);
   const ts_aircraft *ac = &m->ac;
   for (int g = 0; g < TS_GEAR_COUNT; g++) {
     out->margin[g] = NAN;
@@ -47,7 +52,7 @@ void ts_excursion_sample(const ts_model *m, const ts_state *s, ts_sample *out)
   for (int k = 0; k < TS_CLEAR_COUNT; k++) {
     double x, y;
     ts_body_point(s, px[k], py[k], &x, &y);
-    c[k] = pv ? ts_pavement_clearance(pv, x, y) : NAN;
+    c[k] = m->pavement ? ts_pavement_clearance(m->pavement, x, y) : NAN;   /* an [airport]'s only */
   }
   out->clear_wl = c[TS_CLEAR_WINGTIP_LEFT];
   out->clear_wr = c[TS_CLEAR_WINGTIP_RIGHT];
@@ -70,7 +75,7 @@ void ts_excursion_init(ts_excursion *ex, const ts_model *m)
   ex->lxn = m->lxn;
   ex->lxm = m->lxm;
   ex->lym = m->lym;
-  ex->has_pavement = m->pavement != NULL;
+  ex->has_pavement = ts_excursion_pavement(m) != NULL;
   ex->has_obstacles = m->pavement && m->pavement->nobstacles > 0;
   ex->has_path = m->pilot != NULL;
   for (int g = 0; g < TS_GEAR_COUNT; g++)
@@ -101,7 +106,8 @@ void ts_excursion_add(ts_excursion *ex, const ts_sample *smp)
     }
     const double c[TS_CLEAR_COUNT] = { smp->clear_wl, smp->clear_wr, smp->clear_nose, smp->clear_tail };
     for (int k = 0; k < TS_CLEAR_COUNT; k++)
-      ex->min_clearance[k] = fmin(ex->min_clearance[k], c[k]);
+      if (!isnan(c[k]))
+        ex->min_clearance[k] = fmin(ex->min_clearance[k], c[k]);
   }
   if (ex->has_path) {
     ex->max_cross_track_nose = fmax(ex->max_cross_track_nose, fabs(smp->xtrack_nose));

@@ -43,6 +43,10 @@ typedef struct ts_excursion {
 } ts_excursion;
 
 /* Margins, clearances and cross-track errors of state s into out (the fields margin, clear_*, xtrack_*). */
+/* The pavement the gear margins are taken against: the [airport]'s, else the generated runway's
+ * rectangle (m->runway_area), else NULL (no margins). */
+const struct ts_pavement *ts_excursion_pavement(const ts_model *m);
+
 void ts_excursion_sample(const ts_model *m, const ts_state *s, ts_sample *out);
 
 void ts_excursion_init(ts_excursion *ex, const ts_model *m);

@@ -206,7 +206,9 @@ typedef struct ts_model {
   ts_state initial;
   double duration;              /* [s] */
   double sample_rate;           /* [Hz] output samples */
-  const struct ts_pavement *pavement; /* [airport] geometry (ts_pavement.h), NULL: none, no margins */
+  const struct ts_pavement *pavement; /* [airport] geometry (ts_pavement.h), NULL: none */
+  const struct ts_pavement *runway_area; /* without [airport]: the generated runway's rectangle, for the
+                                            gear margins only (no obstacles, no clearances); NULL: none */
   const struct ts_pilot *pilot; /* [pilot] (ts_pilot.h), NULL: the [controls] schedules drive */
 
   /* derived by ts_model_derive() */

@@ -83,6 +83,27 @@ static int read_location(tsc_ini *ini, tsc_scenario *sc, tsc_error *err)
   return 0;
 }
 
+/* Without [airport]: the runway the frames draw (tsv_ground), TSC_RUNWAY_WIDTH wide and [render]
+ * runway_length long, from threshold_behind behind the start along runway_heading, as a rectangle
+ * for the gear margins (docs/model.md E5). */
+#define TSC_RUNWAY_WIDTH 45.0   /* [m] the drawn runway's width (TSV_RUNWAY_WIDTH) */
+static void generated_runway(tsc_scenario *sc)
+{
+  const tsc_render *r = &sc->render;
+  const ts_state *s0 = &sc->model.initial;
+  const double c = cos(r->runway_heading), sn = sin(r->runway_heading), hw = 0.5 * TSC_RUNWAY_WIDTH;
+  const double n0 = s0->x - r->threshold_behind * c, e0 = s0->y - r->threshold_behind * sn;
+  const double along[4] = { 0.0, r->runway_length, r->runway_length, 0.0 }, right[4] = { -hw, -hw, hw, hw };
+  double x[4], y[4];
+  for (int k = 0; k < 4; k++) {
+    x[k] = n0 + along[k] * c - right[k] * sn;
+    y[k] = e0 + along[k] * sn + right[k] * c;
+  }
+  ts_pavement_init(&sc->pavement);
+  if (ts_pavement_add_ring(&sc->pavement, x, y, 4, TS_AREA_RUNWAY, 0) == 0 && ts_pavement_finish(&sc->pavement) == 0)
+    sc->model.runway_area = &sc->pavement;
+}
+
 /* [airport] file (GeoJSON, beside the scenario) placed by [location]; then [pilot] */
 static int read_airport(tsc_ini *ini, const char *path, tsc_scenario *sc, tsc_error *err)
 {
@@ -102,6 +123,8 @@ static int read_airport(tsc_ini *ini, const char *path, tsc_scenario *sc, tsc_er
     if (tsc_airport_load(sc->airport_path, &o, &sc->pavement, &why) != 0)
       return tsc_ini_fail(ini, e, err, "%s", why.msg);
     sc->model.pavement = &sc->pavement;
+  } else {
+    generated_runway(sc);   /* four points always fit; were it to fail, no margins */
   }
   const int rc = tsc_pilot_read(ini, sc->model.pavement, &sc->pilot, err);
   if (rc > 0)

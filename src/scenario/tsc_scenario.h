@@ -39,7 +39,8 @@ typedef struct tsc_scenario {
   double latitude, longitude; /* [deg] of the sim's origin (X = Y = 0) */
   double location_heading;    /* [rad] true bearing of the sim's X axis (a runway's direction) */
   char airport_path[1024];    /* [airport] file, resolved against the scenario's folder; "" when none */
-  ts_pavement pavement;       /* its geometry; model.pavement points here (re-point it in a copy) */
+  ts_pavement pavement;       /* its geometry, or the generated runway's rectangle without [airport]; model.pavement
+                                 (or model.runway_area) points here (re-point it in a copy) */
   ts_pilot pilot;             /* [pilot]; model.pilot points here when there is one */
 } tsc_scenario;
 

@@ -1,6 +1,8 @@
-/* tsv_excursion.h: a frame overlay for an [airport] run: a gear whose pavement margin is negative
- * at the frame's time gets a red disc at its wheels and a red caption near the top naming it and
- * the time it left the pavement (the first sample of that excursion). */
+/* tsv_excursion.h: frame overlays for the pavement margins: a gear whose margin is negative at the
+ * frame's time (an [airport]'s pavement or the generated runway) gets a red disc at its wheels and a
+ * red caption near the top naming it and the time it left the pavement (the first sample of that
+ * excursion), placed through the layout, never over a panel; on an [airport], the least margin so
+ * far is marked where it happened: an amber disc at that gear's centre and its value beside it. */
 #ifndef TSV_EXCURSION_H
 #define TSV_EXCURSION_H
 
@@ -11,5 +13,10 @@
 /* s: the sample at the frame's time (interpolated); fs: the HUD text size [px]. Nothing without a
  * pavement or while every gear is on it. */
 void tsv_excursion_draw(tsv_scene *sc, const ts_model *m, const ts_trajectory *tr, const ts_sample *s, double fs);
+
+/* The least gear margin of the samples up to the frame's time t [s], on an [airport] only: an amber
+ * disc at that gear's centre then, and "min X.XX m" beside it, placed by tsv_layout_place (left
+ * out when no candidate is clear of the panels). Returns the sample's index, or -1 (nothing drawn). */
+long tsv_excursion_min_draw(tsv_scene *sc, const ts_model *m, const ts_trajectory *tr, double t, double fs);
 
 #endif

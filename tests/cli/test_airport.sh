@@ -28,8 +28,9 @@ grep -q '"min_margin_m"' "$tmp/ok.json" && grep -q '"excursions":	\[\]' "$tmp/ok
 check "summary: pavement, clearance_min_m, path" $?
 
 "$bin" simulate "$src/scenarios/lane_change_heavy_fwd.ini" --summary "$tmp/lc.json" > "$tmp/lc.csv" 2>"$tmp/err"
-grep -q '"pavement":	null' "$tmp/lc.json" && grep -q '"path":	null' "$tmp/lc.json"
-check "no [airport]: pavement and path null" $?
+grep -q '"left_pavement":	true' "$tmp/lc.json" && grep -q '"gear":	"nose"' "$tmp/lc.json" \
+  && grep -q '"clearance_min_m":	null' "$tmp/lc.json" && grep -q '"path":	null' "$tmp/lc.json"
+check "no [airport]: margins against the generated runway (the lane change leaves it), no clearances, path null" $?
 
 "$bin" plot "$src/scenarios/taxiway_90_fillet.ini" -o "$tmp/plots" --width 400 --height 300 >/dev/null 2>"$tmp/err"
 [ $? -eq 0 ] && [ -s "$tmp/plots/swept.png" ]; check "plot: swept.png" $?
