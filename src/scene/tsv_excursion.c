@@ -10,6 +10,7 @@
 
 #define RED 0xff3030ffu
 #define AMBER 0xffb020ffu
+#define TSV_MIN_MARGIN_AGE 1.0   /* [s] the least margin is marked once it is this far behind */
 
 static const char *const gear_names[TS_GEAR_COUNT] = { "nose gear", "left main gear", "right main gear" };
 static const char *const short_names[TS_GEAR_COUNT] = { "nose", "left", "right" };
@@ -92,7 +93,7 @@ long tsv_excursion_min_draw(tsv_scene *sc, const ts_model *m, const ts_trajector
         at = (long)k;
         gear = g;
       }
-  if (at < 0)
+  if (at < 0 || tr->s[at].s.t > t - TSV_MIN_MARGIN_AGE)   /* where the aircraft is now: its gears speak */
     return -1;
   const ts_state *st = &tr->s[at].s;
   double north, east;
@@ -104,9 +105,10 @@ long tsv_excursion_min_draw(tsv_scene *sc, const ts_model *m, const ts_trajector
   double x, y;
   tsv_camera_to_px(&sc->cam, north, east, &x, &y);
   const double ls = 0.8 * fs, tw = tsv_text_width_of(txt, ls), th = 1.05 * ls;
-  /* right of the mark, left of it, above, below */
-  const double xs[4] = { x + 6, x - 6 - tw, x - 0.5 * tw, x - 0.5 * tw };
-  const double ys[4] = { y - 0.5 * th, y - 0.5 * th, y + 6, y - 6 - th };
+  /* right of the mark, left of it, above, below: clear of the disc (0.7 m) by 3 px */
+  const double d = 3.0 + (sc->cam.mpp > 0.0 ? 0.7 / sc->cam.mpp : 0.0);
+  const double xs[4] = { x + d, x - d - tw, x - 0.5 * tw, x - 0.5 * tw };
+  const double ys[4] = { y - 0.5 * th, y - 0.5 * th, y + d, y - d - th };
   const int k = tsv_layout_place(&sc->layout, "least margin", xs, ys, 4, tw, th);
   if (k >= 0)
     tsv_text_add(sc, TSV_SCREEN, xs[k], ys[k] + 0.3 * ls, ls, TSV_LEFT, AMBER, "%s", txt);

@@ -2,7 +2,7 @@
  * frame's time (an [airport]'s pavement or the generated runway) gets a red disc at its wheels and a
  * red caption near the top naming it and the time it left the pavement (the first sample of that
  * excursion), placed through the layout, never over a panel; on an [airport], the least margin so
- * far is marked where it happened: an amber disc at that gear's centre and its value beside it. */
+ * far is marked where it happened (once 1 s behind): an amber disc at that gear's centre and its value. */
 #ifndef TSV_EXCURSION_H
 #define TSV_EXCURSION_H
 
@@ -14,9 +14,10 @@
  * pavement or while every gear is on it. */
 void tsv_excursion_draw(tsv_scene *sc, const ts_model *m, const ts_trajectory *tr, const ts_sample *s, double fs);
 
-/* The least gear margin of the samples up to the frame's time t [s], on an [airport] only: an amber
- * disc at that gear's centre then, and "min X.XX m" beside it, placed by tsv_layout_place (left
- * out when no candidate is clear of the panels). Returns the sample's index, or -1 (nothing drawn). */
+/* The least gear margin of the samples up to the frame's time t [s], on an [airport] only, once it
+ * is at least 1 s behind t (while it is where the aircraft is, nothing): an amber disc at that
+ * gear's centre then, and "min X.XX m" beside it, placed by tsv_layout_place (left out when no
+ * candidate is clear of the panels). Returns the sample's index, or -1 (nothing drawn). */
 long tsv_excursion_min_draw(tsv_scene *sc, const ts_model *m, const ts_trajectory *tr, double t, double fs);
 
 #endif
