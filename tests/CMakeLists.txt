@@ -24,10 +24,17 @@ foreach(m ts_atmosphere ts_thrust ts_tyre ts_runway ts_brake ts_loads ts_gear ts
           ts_trajectory ts_fields ts_utf8 ts_rng ts_pavement ts_excursion ts_pilot ts_turning)
   taxisim_unit_test(${m} ts_core)
 endforeach()
+# the scenario tests' shared fixture (tests/support/tt_scenario.c), for tests of the scenario layer
+add_library(tt_scenario STATIC support/tt_scenario.c)
+target_include_directories(tt_scenario PUBLIC support)
+target_link_libraries(tt_scenario PUBLIC tt_support tsc_scenario)
+taxisim_target_defaults(tt_scenario)
 foreach(m tsc_value tsc_ini tsc_assets tsc_aircraft tsc_scenario tsc_lateral tsc_outline tsc_render tsc_plan tsc_airport
           tsc_pilot)
   taxisim_unit_test(${m} tsc_scenario)
 endforeach()
+target_link_libraries(test_tsc_scenario PRIVATE tt_scenario)
+target_link_libraries(test_tsc_lateral PRIVATE tt_scenario)
 foreach(m tsv_scene tsv_camera tsv_ground tsv_aircraft tsv_hud tsv_charts tsv_plot tsv_heatmap tsv_frame tsv_layout
           tsv_pavement tsv_swept tsv_excursion)
   taxisim_unit_test(${m} tsv_scene)

@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "ts_alloc.h"
 #include "tsc_ini.h"
 
 static int load(const char *content, tsc_ini *ini, tsc_error *err)
@@ -195,9 +196,41 @@ static void repeated_section_is_refused(void **st)
   tsc_ini_free(&ini);
 }
 
+/* the one whole-file reader (scenarios, airports, sweeps): its content NUL-terminated, its limit,
+ * and why it failed */
+static void whole_files_are_read_with_their_limit(void **st)
+{
+  (void)st;
+  char err[600];
+  size_t len = 0;
+  tsc_read_status why;
+  char *b = tsc_read_file(tt_write("five.txt", "12345"), 5, "test file", &len, &why, err, sizeof err);
+  assert_non_null(b);
+  assert_int_equal(why, TSC_READ_OK);
+  assert_int_equal(len, 5);
+  assert_string_equal(b, "12345");
+  ts_free(b);
+  assert_null(tsc_read_file(tt_write("six.txt", "123456"), 5, "test file", &len, &why, err, sizeof err));
+  assert_int_equal(why, TSC_READ_TOO_BIG);
+  assert_non_null(strstr(err, "six.txt: file larger than 5 bytes; is this a test file?"));
+  assert_null(tsc_read_file("/nonexistent/x.ini", 5, "test file", &len, &why, err, sizeof err));
+  assert_int_equal(why, TSC_READ_MISSING);
+  assert_non_null(strstr(err, "/nonexistent/x.ini: cannot open: No such file or directory"));
+  /* past the first buffer (1 MiB): read in steps to the end */
+  static char big[(1 << 20) + 3000];
+  memset(big, 'a', sizeof big - 1);
+  big[sizeof big - 1] = '\0';
+  b = tsc_read_file(tt_write("big.txt", big), 4u << 20, "test file", &len, &why, err, sizeof err);
+  assert_non_null(b);
+  assert_int_equal(len, sizeof big - 1);
+  assert_int_equal(b[len], '\0');
+  ts_free(b);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
+    cmocka_unit_test(whole_files_are_read_with_their_limit),
     cmocka_unit_test(entries_carry_lines),
     cmocka_unit_test(continuation_lines_join),
     cmocka_unit_test(bad_files),

@@ -10,64 +10,10 @@
 #include "ts_excursion.h"
 #include "ts_pavement.h"
 #include "tsc_scenario.h"
+#include "tt_scenario.h"
 
-static const char base[] =
-  "[scenario]\n"                    /* 1 */
-  "name = test_case\n"              /* 2 */
-  "duration = 20\n"                 /* 3 */
-  "sample_rate = 25\n"              /* 4 */
-  "[aircraft]\n"                    /* 5 */
-  "type = a319\n"                   /* 6 */
-  "mass = 62400\n"                  /* 7 */
-  "cg = 21\n"                       /* 8 */
-  "flaps = clean\n"                 /* 9 */
-  "[initial]\n"                     /* 10 */
-  "vx = 10\n"                       /* 11 */
-  "heading = 90\n"                  /* 12 */
-  "yaw_rate = 1\n"                  /* 13 */
-  "[controls]\n"                    /* 14 */
-  "thrust = 18.2\n"                 /* 15 */
-  "steering = 0:0, 2:0, 4:10, 9:10\n" /* 16 */
-  "[environment]\n"                 /* 17 */
-  "elevation = 25\n"                /* 18 */
-  "isa_deviation = 5.9\n"           /* 19 */
-  "rolling_resistance = 0.02\n";    /* 20 */
-
+static const char *const base = tt_base_scenario;
 static tsc_scenario sc;
-
-/* base with the line starting with `key =` replaced by `line` (or removed when line is "") */
-static const char *variant(const char *key, const char *line)
-{
-  static char out[4096];
-  out[0] = '\0';
-  char copy[sizeof base];
-  strcpy(copy, base);
-  size_t klen = strlen(key);
-  int replaced = 0;
-  for (char *l = strtok(copy, "\n"); l; l = strtok(NULL, "\n")) {
-    if (!replaced && strncmp(l, key, klen) == 0 && l[klen] == ' ') {
-      replaced = 1;
-      if (line[0])
-        strcat(strcat(out, line), "\n");
-      continue;
-    }
-    strcat(strcat(out, l), "\n");
-  }
-  if (!replaced)
-    fail_msg("no key %s in base", key);
-  return tt_write("bad.ini", out);
-}
-
-static void expect_error(const char *path, const char *const *needles)
-{
-  tsc_error err;
-  assert_int_equal(tsc_scenario_load(path, NULL, &sc, &err), -1);
-  for (; *needles; needles++)
-    if (!strstr(err.msg, *needles))
-      fail_msg("message\n  %s\nlacks\n  %s", err.msg, *needles);
-}
-
-#define EXPECT(path, ...) expect_error((path), (const char *const[]){ __VA_ARGS__, NULL })
 
 static void valid_file_resolves_to_si(void **st)
 {
@@ -96,12 +42,12 @@ static void separate_engines_and_izz_override(void **st)
 {
   (void)st;
   tsc_error err;
-  const char *p = variant("thrust", "thrust_left = 0:10, 5:20\nthrust_right = 15");
+  const char *p = tt_variant("thrust", "thrust_left = 0:10, 5:20\nthrust_right = 15");
   if (tsc_scenario_load(p, NULL, &sc, &err) != 0)
     fail_msg("%s", err.msg);
   assert_int_equal(sc.model.ctl.throttle_left.n, 2);
   assert_near(sc.model.ctl.throttle_right.v[0], 0.15, 1e-15);
-  p = variant("flaps", "flaps = 1+F\nizz = 4e6");
+  p = tt_variant("flaps", "flaps = 1+F\nizz = 4e6");
   if (tsc_scenario_load(p, NULL, &sc, &err) != 0)
     fail_msg("%s", err.msg);
   assert_near(sc.model.izz, 4e6, 0);
@@ -126,88 +72,88 @@ static void unreadable_empty_binary(void **st)
 static void unknown_section_and_key(void **st)
 {
   (void)st;
-  EXPECT(variant("elevation", "[wind]\nspeed = 3"), "bad.ini:18: unknown section [wind]", "[scenario]", "[environment]");
-  EXPECT(variant("mass", "mas = 62400"), "bad.ini:7: [aircraft] mas: unknown key", "mass, cg");
-  EXPECT(variant("cg", "cg = 21\ncg = 22"), "bad.ini:9: [aircraft] cg: given twice (first at line 8)");
+  EXPECT(tt_variant("elevation", "[wind]\nspeed = 3"), "bad.ini:18: unknown section [wind]", "[scenario]", "[environment]");
+  EXPECT(tt_variant("mass", "mas = 62400"), "bad.ini:7: [aircraft] mas: unknown key", "mass, cg");
+  EXPECT(tt_variant("cg", "cg = 21\ncg = 22"), "bad.ini:9: [aircraft] cg: given twice (first at line 8)");
 }
 
 static void non_numeric_values(void **st)
 {
   (void)st;
-  EXPECT(variant("mass", "mass = heavy"), "bad.ini:7: [aircraft] mass = heavy: 'heavy' is not a number", "35400 to 75500 kg");
-  EXPECT(variant("mass", "mass = nan"), "bad.ini:7: [aircraft] mass = nan:", "not a number");
-  EXPECT(variant("vx", "vx = inf"), "bad.ini:11: [initial] vx = inf:", "not a number");
-  EXPECT(variant("duration", "duration = 1e999"), "bad.ini:3: [scenario] duration = 1e999:", "out of the range");
-  EXPECT(variant("steering", "steering = 0:0, 2:ten"), "bad.ini:16: [controls] steering = 0:0, 2:ten: point 2", "not a number");
+  EXPECT(tt_variant("mass", "mass = heavy"), "bad.ini:7: [aircraft] mass = heavy: 'heavy' is not a number", "35400 to 75500 kg");
+  EXPECT(tt_variant("mass", "mass = nan"), "bad.ini:7: [aircraft] mass = nan:", "not a number");
+  EXPECT(tt_variant("vx", "vx = inf"), "bad.ini:11: [initial] vx = inf:", "not a number");
+  EXPECT(tt_variant("duration", "duration = 1e999"), "bad.ini:3: [scenario] duration = 1e999:", "out of the range");
+  EXPECT(tt_variant("steering", "steering = 0:0, 2:ten"), "bad.ini:16: [controls] steering = 0:0, 2:ten: point 2", "not a number");
 }
 
 static void mass_limits(void **st)
 {
   (void)st;
-  EXPECT(variant("mass", "mass = 0"), "bad.ini:7: [aircraft] mass = 0:", "out of range; allowed 35400 to 75500 kg");
-  EXPECT(variant("mass", "mass = -62400"), "bad.ini:7: [aircraft] mass = -62400:", "35400 to 75500 kg");
-  EXPECT(variant("mass", "mass = 35399"), "bad.ini:7:", "35400 to 75500 kg");
-  EXPECT(variant("mass", "mass = 75501"), "bad.ini:7:", "35400 to 75500 kg");
+  EXPECT(tt_variant("mass", "mass = 0"), "bad.ini:7: [aircraft] mass = 0:", "out of range; allowed 35400 to 75500 kg");
+  EXPECT(tt_variant("mass", "mass = -62400"), "bad.ini:7: [aircraft] mass = -62400:", "35400 to 75500 kg");
+  EXPECT(tt_variant("mass", "mass = 35399"), "bad.ini:7:", "35400 to 75500 kg");
+  EXPECT(tt_variant("mass", "mass = 75501"), "bad.ini:7:", "35400 to 75500 kg");
 }
 
 static void cg_limits(void **st)
 {
   (void)st;
-  EXPECT(variant("cg", "cg = 14.9"), "bad.ini:8: [aircraft] cg = 14.9:", "allowed 15 to 41 % MAC");
-  EXPECT(variant("cg", "cg = 42"), "bad.ini:8: [aircraft] cg = 42:", "allowed 15 to 41 % MAC");
+  EXPECT(tt_variant("cg", "cg = 14.9"), "bad.ini:8: [aircraft] cg = 14.9:", "allowed 15 to 41 % MAC");
+  EXPECT(tt_variant("cg", "cg = 42"), "bad.ini:8: [aircraft] cg = 42:", "allowed 15 to 41 % MAC");
 }
 
 static void steering_limit(void **st)
 {
   (void)st;
-  EXPECT(variant("steering", "steering = 0:0, 2:76"), "bad.ini:16: [controls] steering = 0:0, 2:76: point 2: 76 deg",
+  EXPECT(tt_variant("steering", "steering = 0:0, 2:76"), "bad.ini:16: [controls] steering = 0:0, 2:76: point 2: 76 deg",
          "steering limit (-75 to 75 deg)");
-  EXPECT(variant("steering", "steering = -80"), "bad.ini:16:", "-80 deg is outside", "-75 to 75 deg");
+  EXPECT(tt_variant("steering", "steering = -80"), "bad.ini:16:", "-80 deg is outside", "-75 to 75 deg");
 }
 
 static void thrust_limits(void **st)
 {
   (void)st;
-  EXPECT(variant("thrust", "thrust = 101"), "bad.ini:15: [controls] thrust = 101: 101 % is outside", "0 to 100 %");
-  EXPECT(variant("thrust", "thrust = 0:10, 5:-1"), "bad.ini:15:", "point 2: -1 %", "0 to 100 %");
-  EXPECT(variant("thrust", "thrust_left = 10"), "[controls] thrust_right: required key missing");
-  EXPECT(variant("thrust", "thrust = 10\nthrust_left = 10\nthrust_right = 10"), "bad.ini:16: [controls] thrust_left = 10:",
+  EXPECT(tt_variant("thrust", "thrust = 101"), "bad.ini:15: [controls] thrust = 101: 101 % is outside", "0 to 100 %");
+  EXPECT(tt_variant("thrust", "thrust = 0:10, 5:-1"), "bad.ini:15:", "point 2: -1 %", "0 to 100 %");
+  EXPECT(tt_variant("thrust", "thrust_left = 10"), "[controls] thrust_right: required key missing");
+  EXPECT(tt_variant("thrust", "thrust = 10\nthrust_left = 10\nthrust_right = 10"), "bad.ini:16: [controls] thrust_left = 10:",
          "not both");
 }
 
 static void duration_and_rate(void **st)
 {
   (void)st;
-  EXPECT(variant("duration", "duration = 0"), "bad.ini:3: [scenario] duration = 0:", "more than 0 and at most 3600 s");
-  EXPECT(variant("duration", "duration = 3600.5"), "bad.ini:3:", "more than 0 and at most 3600 s");
-  EXPECT(variant("sample_rate", "sample_rate = 0"), "bad.ini:4: [scenario] sample_rate = 0:", "more than 0 and at most 1000 Hz");
-  EXPECT(variant("sample_rate", "sample_rate = 1001"), "bad.ini:4:", "at most 1000 Hz");
+  EXPECT(tt_variant("duration", "duration = 0"), "bad.ini:3: [scenario] duration = 0:", "more than 0 and at most 3600 s");
+  EXPECT(tt_variant("duration", "duration = 3600.5"), "bad.ini:3:", "more than 0 and at most 3600 s");
+  EXPECT(tt_variant("sample_rate", "sample_rate = 0"), "bad.ini:4: [scenario] sample_rate = 0:", "more than 0 and at most 1000 Hz");
+  EXPECT(tt_variant("sample_rate", "sample_rate = 1001"), "bad.ini:4:", "at most 1000 Hz");
 }
 
 static void schedule_times(void **st)
 {
   (void)st;
-  EXPECT(variant("steering", "steering = 0:0, 4:10, 3:0"), "bad.ini:16: [controls] steering = 0:0, 4:10, 3:0: point 3: time 3 s",
+  EXPECT(tt_variant("steering", "steering = 0:0, 4:10, 3:0"), "bad.ini:16: [controls] steering = 0:0, 4:10, 3:0: point 3: time 3 s",
          "strictly increase");
-  EXPECT(variant("steering", "steering = 0:0, 4:10, 4:0"), "bad.ini:16:", "strictly increase");
+  EXPECT(tt_variant("steering", "steering = 0:0, 4:10, 4:0"), "bad.ini:16:", "strictly increase");
 }
 
 static void aircraft_type(void **st)
 {
   (void)st;
-  EXPECT(variant("type", "type = a320"), "bad.ini:6: [aircraft] type = a320: unknown aircraft type 'a320'", "a320.ini");
-  EXPECT(variant("type", "type = ../a319"), "bad.ini:6:", "not a valid name");
+  EXPECT(tt_variant("type", "type = a320"), "bad.ini:6: [aircraft] type = a320: unknown aircraft type 'a320'", "a320.ini");
+  EXPECT(tt_variant("type", "type = ../a319"), "bad.ini:6:", "not a valid name");
 }
 
 static void missing_required(void **st)
 {
   (void)st;
-  EXPECT(variant("mass", ""), "bad.ini:5: [aircraft] mass: required key missing", "35400 to 75500 kg");
-  EXPECT(variant("duration", ""), "bad.ini:1: [scenario] duration: required key missing");
-  EXPECT(variant("name", ""), "[scenario] name: required key missing");
-  EXPECT(variant("thrust", ""), "bad.ini:14: [controls] thrust: required key missing");
-  EXPECT(variant("type", ""), "[aircraft] type: required key missing");
-  EXPECT(variant("cg", ""), "[aircraft] cg: required key missing", "15 to 41 % MAC");
+  EXPECT(tt_variant("mass", ""), "bad.ini:5: [aircraft] mass: required key missing", "35400 to 75500 kg");
+  EXPECT(tt_variant("duration", ""), "bad.ini:1: [scenario] duration: required key missing");
+  EXPECT(tt_variant("name", ""), "[scenario] name: required key missing");
+  EXPECT(tt_variant("thrust", ""), "bad.ini:14: [controls] thrust: required key missing");
+  EXPECT(tt_variant("type", ""), "[aircraft] type: required key missing");
+  EXPECT(tt_variant("cg", ""), "[aircraft] cg: required key missing", "15 to 41 % MAC");
 }
 
 /* base with its "duration = 20\nsample_rate = 25" lines replaced */
@@ -233,7 +179,7 @@ static void resource_limits(void **st)
   size_t n = (size_t)snprintf(long_schedule, sizeof long_schedule, "steering = 0:0");
   for (int i = 1; i <= 300; i++)
     n += (size_t)snprintf(long_schedule + n, sizeof long_schedule - n, "%s%d:1", i % 10 ? ", " : ",\n  ", i);
-  EXPECT(variant("steering", long_schedule), "[controls] steering = ", "more than 256 points");
+  EXPECT(tt_variant("steering", long_schedule), "[controls] steering = ", "more than 256 points");
 }
 
 static void captions(void **st)
@@ -256,9 +202,9 @@ static void captions(void **st)
 static void other_values(void **st)
 {
   (void)st;
-  EXPECT(variant("flaps", "flaps = 2"), "bad.ini:9: [aircraft] flaps = 2: unknown flap configuration; allowed: clean | 1+F");
-  EXPECT(variant("name", "name = ../etc"), "bad.ini:2: [scenario] name = ../etc:", "letters, digits");
-  EXPECT(variant("rolling_resistance", "rolling_resistance = 0.9"), "bad.ini:20:", "0 to 0.5");
+  EXPECT(tt_variant("flaps", "flaps = 2"), "bad.ini:9: [aircraft] flaps = 2: unknown flap configuration; allowed: clean | 1+F");
+  EXPECT(tt_variant("name", "name = ../etc"), "bad.ini:2: [scenario] name = ../etc:", "letters, digits");
+  EXPECT(tt_variant("rolling_resistance", "rolling_resistance = 0.9"), "bad.ini:20:", "0 to 0.5");
 }
 
 /* Without [airport] the gear margins are taken against the drawn runway: 45 m wide, [render]
@@ -289,7 +235,7 @@ static void generated_runway_for_the_margins(void **st)
   assert_near(smp.margin[TS_GEAR_LEFT], 22.5 - m->lym - 0.5 * m->ac.main_wheel_span, 1e-9);
   assert_true(isnan(smp.clear_wl) && isnan(smp.clear_tail));
   /* [render] moves it: a 1000 m runway with the threshold 10 m behind */
-  char text[sizeof base + 64];
+  char text[1024]; /* the base (under 400 bytes) and three lines */
   snprintf(text, sizeof text, "%s[render]\nrunway_length = 1000\nthreshold_behind = 10\n", base);
   if (tsc_scenario_load(tt_write("ok.ini", text), NULL, &sc, &err) != 0)
     fail_msg("%s", err.msg);
@@ -325,12 +271,12 @@ static void physics2_keys(void **st)
 {
   (void)st;
   tsc_error err;
-  const char *p = variant("flaps", "flaps = clean\ntyres = linear\nload_transfer = off");
+  const char *p = tt_variant("flaps", "flaps = clean\ntyres = linear\nload_transfer = off");
   if (tsc_scenario_load(p, NULL, &sc, &err) != 0)
     fail_msg("%s", err.msg);
   assert_int_equal(sc.model.tyres, TS_TYRE_LINEAR);
   assert_int_equal(sc.model.load_transfer, 0);
-  p = variant("steering", "steering = 0\nbrake_left = 0:0, 5:100\nbrake_right = 40\nautobrake = med\n"
+  p = tt_variant("steering", "steering = 0\nbrake_left = 0:0, 5:100\nbrake_right = 40\nautobrake = med\n"
                           "autobrake_from = 2.5\nreverse = 0:0, 3:80");
   if (tsc_scenario_load(p, NULL, &sc, &err) != 0)
     fail_msg("%s", err.msg);
@@ -339,13 +285,13 @@ static void physics2_keys(void **st)
   assert_int_equal(sc.model.ctl.autobrake, TS_AUTOBRAKE_MED);
   assert_near(sc.model.ctl.autobrake_from, 2.5, 0);
   assert_near(sc.model.ctl.reverse.v[1], 0.8, 1e-15);
-  p = variant("rolling_resistance", "rolling_resistance = 0.02\nrunway_condition = slush\nfriction = 0.3");
+  p = tt_variant("rolling_resistance", "rolling_resistance = 0.02\nrunway_condition = slush\nfriction = 0.3");
   if (tsc_scenario_load(p, NULL, &sc, &err) != 0)
     fail_msg("%s", err.msg);
   assert_int_equal(sc.model.env.runway, TS_RWY_SLUSH);
   assert_near(sc.model.env.friction, 0.3, 0);
   assert_near(sc.model.env.contaminant_depth, 12.7e-3, 1e-15);   /* the condition's default depth */
-  p = variant("rolling_resistance", "runway_condition = standing_water\ncontaminant_depth = 10");
+  p = tt_variant("rolling_resistance", "runway_condition = standing_water\ncontaminant_depth = 10");
   if (tsc_scenario_load(p, NULL, &sc, &err) != 0)
     fail_msg("%s", err.msg);
   assert_near(sc.model.env.contaminant_depth, 10e-3, 1e-15);
@@ -354,25 +300,25 @@ static void physics2_keys(void **st)
 static void physics2_bad_values(void **st)
 {
   (void)st;
-  EXPECT(variant("flaps", "tyres = rankin"), "bad.ini:9: [aircraft] tyres = rankin: unknown tyre law; allowed: linear | saturating");
-  EXPECT(variant("flaps", "load_transfer = yes"), "bad.ini:9: [aircraft] load_transfer = yes:", "allowed: off | on");
-  EXPECT(variant("steering", "brake = 101"), "bad.ini:16: [controls] brake = 101: 101 % is outside the brake pedal travel (0 to 100 %)");
-  EXPECT(variant("steering", "brake = 0:0, 2:-5"), "bad.ini:16:", "point 2: -5 %");
-  EXPECT(variant("steering", "brake = 50\nbrake_left = 50"), "bad.ini:17: [controls] brake_left = 50:", "not both (brake is at line 16)");
-  EXPECT(variant("steering", "brake_right = 50"), "[controls] brake_left: required key missing", "go together");
-  EXPECT(variant("steering", "autobrake = high"), "bad.ini:16: [controls] autobrake = high: unknown autobrake mode; allowed: off | lo | med | max");
-  EXPECT(variant("steering", "autobrake_from = 3"), "bad.ini:16: [controls] autobrake_from = 3: needs autobrake = lo, med or max");
-  EXPECT(variant("steering", "autobrake = lo\nautobrake_from = 25"), "bad.ini:17: [controls] autobrake_from = 25:",
+  EXPECT(tt_variant("flaps", "tyres = rankin"), "bad.ini:9: [aircraft] tyres = rankin: unknown tyre law; allowed: linear | saturating");
+  EXPECT(tt_variant("flaps", "load_transfer = yes"), "bad.ini:9: [aircraft] load_transfer = yes:", "allowed: off | on");
+  EXPECT(tt_variant("steering", "brake = 101"), "bad.ini:16: [controls] brake = 101: 101 % is outside the brake pedal travel (0 to 100 %)");
+  EXPECT(tt_variant("steering", "brake = 0:0, 2:-5"), "bad.ini:16:", "point 2: -5 %");
+  EXPECT(tt_variant("steering", "brake = 50\nbrake_left = 50"), "bad.ini:17: [controls] brake_left = 50:", "not both (brake is at line 16)");
+  EXPECT(tt_variant("steering", "brake_right = 50"), "[controls] brake_left: required key missing", "go together");
+  EXPECT(tt_variant("steering", "autobrake = high"), "bad.ini:16: [controls] autobrake = high: unknown autobrake mode; allowed: off | lo | med | max");
+  EXPECT(tt_variant("steering", "autobrake_from = 3"), "bad.ini:16: [controls] autobrake_from = 3: needs autobrake = lo, med or max");
+  EXPECT(tt_variant("steering", "autobrake = lo\nautobrake_from = 25"), "bad.ini:17: [controls] autobrake_from = 25:",
          "0 to 20 s");
-  EXPECT(variant("steering", "reverse = 0:0, 4:120"), "bad.ini:16: [controls] reverse = 0:0, 4:120: point 2: 120 %",
+  EXPECT(tt_variant("steering", "reverse = 0:0, 4:120"), "bad.ini:16: [controls] reverse = 0:0, 4:120: point 2: 120 %",
          "the reverse thrust range (0 to 100 %)");
-  EXPECT(variant("rolling_resistance", "runway_condition = mud"), "bad.ini:20: [environment] runway_condition = mud:",
+  EXPECT(tt_variant("rolling_resistance", "runway_condition = mud"), "bad.ini:20: [environment] runway_condition = mud:",
          "allowed: dry | wet | wet_grooved | standing_water | slush | compacted_snow | dry_snow | ice | wet_ice");
-  EXPECT(variant("rolling_resistance", "friction = 0.01"), "bad.ini:20: [environment] friction = 0.01:", "0.02 to 1");
-  EXPECT(variant("rolling_resistance", "friction = 1.5"), "bad.ini:20:", "0.02 to 1");
-  EXPECT(variant("rolling_resistance", "contaminant_depth = 5"), "bad.ini:20: [environment] contaminant_depth = 5:",
+  EXPECT(tt_variant("rolling_resistance", "friction = 0.01"), "bad.ini:20: [environment] friction = 0.01:", "0.02 to 1");
+  EXPECT(tt_variant("rolling_resistance", "friction = 1.5"), "bad.ini:20:", "0.02 to 1");
+  EXPECT(tt_variant("rolling_resistance", "contaminant_depth = 5"), "bad.ini:20: [environment] contaminant_depth = 5:",
          "standing_water, slush or dry_snow only");
-  EXPECT(variant("rolling_resistance", "runway_condition = slush\ncontaminant_depth = 60"), "bad.ini:21:", "0 to 50 mm");
+  EXPECT(tt_variant("rolling_resistance", "runway_condition = slush\ncontaminant_depth = 60"), "bad.ini:21:", "0 to 50 mm");
 }
 
 int main(void)

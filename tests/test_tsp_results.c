@@ -7,22 +7,11 @@
 
 #include "tsp_results.h"
 
-static const char *write_csv(const char *name, const char *text)
-{
-  static char path[600];
-  snprintf(path, sizeof path, "%s/%s", tt_tmpdir(), name);
-  FILE *f = fopen(path, "w");
-  assert_non_null(f);
-  fputs(text, f);
-  fclose(f);
-  return path;
-}
-
 static void fields_as_rfc_4180_quotes_them(void **st)
 {
   (void)st;
   /* a quoted field with a comma, doubled quotes and a newline; an empty last field; CRLF rows */
-  const char *p = write_csv("q.csv", "case,a_m,error\r\n0,1,\"x, \"\"y\"\"\nz\"\r\n1,2,\r\n2,3,");
+  const char *p = tt_write("q.csv", "case,a_m,error\r\n0,1,\"x, \"\"y\"\"\nz\"\r\n1,2,\r\n2,3,");
   tsp_results t;
   char err[600];
   assert_int_equal(tsp_results_read(&t, p, err, sizeof err), 0);
@@ -40,10 +29,10 @@ static void ragged_rows_and_empty_files_are_refused(void **st)
   (void)st;
   tsp_results t;
   char err[600];
-  assert_int_equal(tsp_results_read(&t, write_csv("r.csv", "case,a,error\n0,1,\n1,2\n"), err, sizeof err), -2);
+  assert_int_equal(tsp_results_read(&t, tt_write("r.csv", "case,a,error\n0,1,\n1,2\n"), err, sizeof err), -2);
   assert_non_null(strstr(err, "r.csv:3: 2 fields; the header has 3"));
   tsp_results_free(&t);
-  assert_int_equal(tsp_results_read(&t, write_csv("e.csv", ""), err, sizeof err), -2);
+  assert_int_equal(tsp_results_read(&t, tt_write("e.csv", ""), err, sizeof err), -2);
   assert_non_null(strstr(err, "no header row"));
   tsp_results_free(&t);
   assert_int_equal(tsp_results_read(&t, "/nonexistent/r.csv", err, sizeof err), -2);
@@ -54,7 +43,7 @@ static void ragged_rows_and_empty_files_are_refused(void **st)
 static void columns_by_name_with_or_without_unit(void **st)
 {
   (void)st;
-  const char *p = write_csv("c.csv", "case,aircraft.mass_kg,aircraft.cg_pct_mac,environment.wind_speed,peaks.abs_r,"
+  const char *p = tt_write("c.csv", "case,aircraft.mass_kg,aircraft.cg_pct_mac,environment.wind_speed,peaks.abs_r,"
                                      "peaks.abs_r_x,error\n0,1,2,3,4,5,\n");
   tsp_results t;
   char err[800];

@@ -46,21 +46,10 @@ static void flags_get_wilson_intervals(void **st)
   assert_near(p[1].hi95, 0.7007, 1e-4);
 }
 
-static const char *write_csv(const char *name, const char *text)
-{
-  static char path[600];
-  snprintf(path, sizeof path, "%s/%s", tt_tmpdir(), name);
-  FILE *f = fopen(path, "w");
-  assert_non_null(f);
-  fputs(text, f);
-  fclose(f);
-  return path;
-}
-
 static void figures_and_errors(void **st)
 {
   (void)st;
-  const char *csv = write_csv("results.csv",
+  const char *csv = tt_write("results.csv",
                               "case,environment.wind_speed_mps,aircraft.cg_pct,peaks.abs_r_degps,flag,error\n"
                               "0,0,21,1.5,0,\n1,0,36,2.5,1,\n2,10,21,3.5,0,\n"
                               "4,10,36,,1,\"integration failed, at \"\"t = 3 s\"\"\"\n3,10,36,4.5,1,\n");
@@ -88,13 +77,13 @@ static void figures_and_errors(void **st)
   assert_non_null(strstr(err, "--x wind: no such column in "));
   assert_non_null(strstr(err, "its columns: environment.wind_speed_mps, aircraft.cg_pct, peaks.abs_r_degps, flag"));
   o.x = "environment.wind_speed";
-  o.results = write_csv("bad.csv", "case,a_m,b,error\n0,1,2,\n1,2,x,\n");
+  o.results = tt_write("bad.csv", "case,a_m,b,error\n0,1,2,\n1,2,x,\n");
   o.x = "a";
   o.metric = "b";
   assert_int_equal(tsp_sweep_plot(&o, path, sizeof path, &out, err, sizeof err), -2);
   assert_non_null(strstr(err, "bad.csv:3: b = 'x' is not a number"));
   /* an axis of texts (a runway condition) is an axis of categories, in the cases' order */
-  o.results = write_csv("rwy.csv", "case,environment.runway_condition,environment.wind_speed_mps,m,error\n"
+  o.results = tt_write("rwy.csv", "case,environment.runway_condition,environment.wind_speed_mps,m,error\n"
                                    "0,wet,0,1,\n1,dry,0,2,\n2,wet,5,3,\n3,dry,5,4,\n");
   o.x = "environment.wind_speed";
   o.y = "environment.runway_condition";
@@ -107,10 +96,10 @@ static void figures_and_errors(void **st)
   assert_non_null(strstr(path, "/m_by_environment.runway_condition.png"));
   o.x = "a";
   o.metric = "b";
-  o.results = write_csv("ragged.csv", "case,a,b,error\n0,1,2,\n1,2\n");
+  o.results = tt_write("ragged.csv", "case,a,b,error\n0,1,2,\n1,2\n");
   assert_int_equal(tsp_sweep_plot(&o, path, sizeof path, &out, err, sizeof err), -2);
   assert_non_null(strstr(err, "ragged.csv:3: 2 fields; the header has 4"));
-  o.results = write_csv("empty_metric.csv", "case,a,b,error\n0,1,,\n1,2,,\n");
+  o.results = tt_write("empty_metric.csv", "case,a,b,error\n0,1,,\n1,2,,\n");
   assert_int_equal(tsp_sweep_plot(&o, path, sizeof path, &out, err, sizeof err), -2);
   assert_non_null(strstr(err, "no case with a value of b"));
   o.results = "/nonexistent/results.csv";

@@ -5,8 +5,9 @@
 #include <string.h>
 
 #include "ts_alloc.h"
+#include "tsc_ini.h"
 
-#define MAX_BYTES (256L << 20) /* a million cases of a dozen columns fit with room to spare */
+#define MAX_BYTES ((size_t)256 << 20) /* a million cases of a dozen columns fit with room to spare */
 
 void tsp_results_free(tsp_results *t)
 {
@@ -18,40 +19,11 @@ void tsp_results_free(tsp_results *t)
 int tsp_results_read(tsp_results *t, const char *path, char *err, size_t cap)
 {
   memset(t, 0, sizeof *t);
-  FILE *f = fopen(path, "rb");
-  if (!f) {
-    snprintf(err, cap, "%s: cannot open: %s", path, strerror(errno));
-    return -2;
-  }
-  size_t len = 0, room = 1 << 16;
-  t->text = ts_malloc(room);
-  for (;;) {
-    if (!t->text) {
-      fclose(f);
-      snprintf(err, cap, "%s: out of memory reading the file", path);
-      return -1;
-    }
-    len += fread(t->text + len, 1, room - len - 1, f);
-    if (len < room - 1)
-      break;
-    if ((long)room > MAX_BYTES) {
-      fclose(f);
-      snprintf(err, cap, "%s: larger than %ld MiB; is this a sweep's results.csv?", path, MAX_BYTES >> 20);
-      return -2;
-    }
-    char *g = ts_realloc(t->text, room * 2);
-    if (!g)
-      ts_free(t->text);
-    t->text = g;
-    room *= 2;
-  }
-  const int bad = ferror(f);
-  fclose(f);
-  if (bad) {
-    snprintf(err, cap, "%s: read failed", path);
-    return -2;
-  }
-  t->text[len] = '\0';
+  size_t len = 0;
+  tsc_read_status why;
+  t->text = tsc_read_file(path, MAX_BYTES, "sweep's results.csv", &len, &why, err, cap);
+  if (!t->text)
+    return why == TSC_READ_NOMEM ? -1 : -2;
   size_t ncell = 0, cells_cap = 0;
   int col = 0;
   char *w = t->text, *p = t->text;

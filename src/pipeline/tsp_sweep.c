@@ -17,40 +17,6 @@
 #include "tsp_run.h"
 #include "tsp_simulate.h"
 
-static char *read_all(const char *path, size_t *len, char *err, size_t cap)
-{
-  FILE *f = fopen(path, "rb");
-  if (!f) {
-    snprintf(err, cap, "%s: cannot open: %s", path, strerror(errno));
-    return NULL;
-  }
-  size_t n = 0, room = 4096;
-  char *buf = ts_malloc(room + 1);
-  while (buf) {
-    n += fread(buf + n, 1, room - n, f);
-    if (n < room)
-      break;
-    char *grown = ts_realloc(buf, 2 * room + 1);
-    if (!grown) {
-      ts_free(buf);
-      buf = NULL;
-      break;
-    }
-    buf = grown;
-    room *= 2;
-  }
-  const int bad = ferror(f);
-  fclose(f);
-  if (!buf || bad) {
-    ts_free(buf);
-    snprintf(err, cap, "%s: %s", path, bad ? "cannot read" : "out of memory");
-    return NULL;
-  }
-  buf[n] = '\0';
-  *len = n;
-  return buf;
-}
-
 /* base with the one override (or none) through the scenario reader */
 static int check_one(const tsp_sweep *s, const char *assets, const tsc_override *ov, int n, char *err, size_t cap)
 {
@@ -100,7 +66,7 @@ int tsp_sweep_open(tsp_sweep *s, const char *plan_path, const tsp_sweep_options 
     snprintf(err, cap, "%s", e.msg);
     return -1;
   }
-  s->base_text = read_all(s->plan.base, &s->base_len, err, cap);
+  s->base_text = tsc_read_file(s->plan.base, TSC_INI_MAX_BYTES, "scenario file", &s->base_len, NULL, err, cap);
   if (!s->base_text || check_one(s, o->assets, NULL, 0, err, cap) != 0)
     return -1;
   int ops = 0;
@@ -222,7 +188,8 @@ int tsp_sweep_prepare(tsp_sweep *s, const tsp_sweep_options *o, char *err, size_
   snprintf(path, sizeof path, "%s/sweep.json", s->dir);
   size_t n = 0;
   char why[64];
-  char *old = access(path, F_OK) == 0 ? read_all(path, &n, why, sizeof why) : NULL;
+  char *old = access(path, F_OK) == 0 ? tsc_read_file(path, TSP_SWEEP_JSON_MAX, "sweep's sweep.json", &n, NULL, why, sizeof why)
+                                      : NULL;
   int rc = 0;
   if (old && !o->force && (n != strlen(txt) + 1 || memcmp(old, txt, n - 1) != 0)) {
     snprintf(err, cap, "%s: the folder holds another plan's sweep (cases, values or metrics differ); use --force to "

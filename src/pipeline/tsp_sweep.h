@@ -20,6 +20,8 @@
 #include "tsc_plan.h"
 #include "tsc_scenario.h"
 
+#define TSP_SWEEP_JSON_MAX (16u << 20) /* [bytes] a sweep.json or a case's summary.json: far above either */
+
 typedef struct tsp_sweep_options {
   const char *out_dir;        /* NULL: "out" */
   const char *assets;         /* aircraft search folder, may be NULL */

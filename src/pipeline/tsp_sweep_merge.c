@@ -13,32 +13,12 @@
 
 static cJSON *read_json(const char *path, int *missing)
 {
-  *missing = 0;
-  FILE *f = fopen(path, "rb");
-  if (!f) {
-    *missing = errno == ENOENT;
-    return NULL;
-  }
-  size_t n = 0, room = 65536;
-  char *buf = ts_malloc(room + 1);
-  while (buf) {
-    n += fread(buf + n, 1, room - n, f);
-    if (n < room)
-      break;
-    char *grown = ts_realloc(buf, 2 * room + 1);
-    if (!grown) {
-      ts_free(buf);
-      buf = NULL;
-      break;
-    }
-    buf = grown;
-    room *= 2;
-  }
-  fclose(f);
-  if (!buf)
-    return NULL;
-  buf[n] = '\0';
-  cJSON *j = cJSON_Parse(buf);
+  size_t n;
+  tsc_read_status why;
+  char err[64];
+  char *buf = tsc_read_file(path, TSP_SWEEP_JSON_MAX, "sweep file", &n, &why, err, sizeof err);
+  *missing = why == TSC_READ_MISSING;
+  cJSON *j = buf ? cJSON_Parse(buf) : NULL;
   ts_free(buf);
   return j;
 }

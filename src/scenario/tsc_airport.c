@@ -8,6 +8,7 @@
 #include <cjson/cJSON.h>
 
 #include "ts_alloc.h"
+#include "tsc_ini.h"
 
 #define PI 3.14159265358979323846
 #define WGS84_A 6378137.0
@@ -268,23 +269,13 @@ int tsc_airport_parse(const char *name, const char *text, size_t len, const tsc_
 
 int tsc_airport_load(const char *path, const tsc_origin *o, ts_pavement *pv, tsc_error *err)
 {
-  FILE *f = fopen(path, "rb");
-  if (!f)
-    return tsc_fail(err, "%s: cannot open the airport file", path);
-  char *buf = NULL;
-  long n = -1;
-  if (fseek(f, 0, SEEK_END) == 0 && (n = ftell(f)) >= 0 && n <= TSC_AIRPORT_MAX_BYTES && fseek(f, 0, SEEK_SET) == 0)
-    buf = ts_malloc((size_t)n + 1);
-  int rc;
-  if (n < 0 || n > TSC_AIRPORT_MAX_BYTES)
-    rc = tsc_fail(err, "%s: not a readable file of at most 64 MB", path);
-  else if (!buf)
-    rc = tsc_fail(err, "%s: out of memory", path);
-  else if (fread(buf, 1, (size_t)n, f) != (size_t)n)
-    rc = tsc_fail(err, "%s: read failed", path);
-  else
-    rc = tsc_airport_parse(path, buf, (size_t)n, o, pv, err);
+  size_t n = 0;
+  tsc_read_status why;
+  char *buf = tsc_read_file(path, TSC_AIRPORT_MAX_BYTES, "GeoJSON airport file", &n, &why, err->msg,
+                            sizeof err->msg);
+  if (!buf)
+    return why == TSC_READ_MISSING ? tsc_fail(err, "%s: cannot open the airport file", path) : -1;
+  const int rc = tsc_airport_parse(path, buf, n, o, pv, err);
   ts_free(buf);
-  fclose(f);
   return rc;
 }

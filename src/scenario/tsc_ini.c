@@ -152,33 +152,56 @@ static int on_value(void *user, const char *section, const char *key, const char
   return 1;
 }
 
-static char *read_file(const char *path, size_t *len, tsc_error *err)
+char *tsc_read_file(const char *path, size_t max, const char *what, size_t *len, tsc_read_status *status, char *err,
+                    size_t cap)
 {
+  tsc_read_status ignored;
+  if (!status)
+    status = &ignored;
+  *status = TSC_READ_OK;
   FILE *f = fopen(path, "rb");
   if (!f) {
-    tsc_fail(err, "%s: cannot open: %s", path, strerror(errno));
+    *status = errno == ENOENT ? TSC_READ_MISSING : TSC_READ_UNREADABLE;
+    snprintf(err, cap, "%s: cannot open: %s", path, strerror(errno));
     return NULL;
   }
-  char *buf = ts_malloc(TSC_INI_MAX_BYTES + 1);
-  if (!buf) {
-    fclose(f);
-    tsc_fail(err, "%s: out of memory reading the file", path);
-    return NULL;
+  /* read in doubling steps (a FIFO or a device has no size to ask for), one byte past max to see it */
+  size_t n = 0, room = max < ((size_t)1 << 20) ? max + 1 : (size_t)1 << 20;
+  char *buf = ts_malloc(room + 1);
+  while (buf) {
+    n += fread(buf + n, 1, room - n, f);
+    if (n < room || room > max)
+      break;
+    const size_t next = 2 * room > max + 1 ? max + 1 : 2 * room;
+    char *grown = ts_realloc(buf, next + 1);
+    if (!grown) {
+      ts_free(buf);
+      buf = NULL;
+      break;
+    }
+    buf = grown;
+    room = next;
   }
-  size_t n = fread(buf, 1, TSC_INI_MAX_BYTES + 1, f);
-  int failed = ferror(f);
-  int saved = errno;
+  const int failed = ferror(f), saved = errno;
   fclose(f);
+  if (!buf) {
+    *status = TSC_READ_NOMEM;
+    snprintf(err, cap, "%s: out of memory reading the file", path);
+    return NULL;
+  }
   if (failed) {
     ts_free(buf);
-    tsc_fail(err, "%s: cannot read: %s", path, strerror(saved));
+    *status = TSC_READ_UNREADABLE;
+    snprintf(err, cap, "%s: cannot read: %s", path, strerror(saved));
     return NULL;
   }
-  if (n > TSC_INI_MAX_BYTES) {
+  if (n > max) {
     ts_free(buf);
-    tsc_fail(err, "%s: file larger than %d bytes; is this a scenario file?", path, TSC_INI_MAX_BYTES);
+    *status = TSC_READ_TOO_BIG;
+    snprintf(err, cap, "%s: file larger than %zu bytes; is this a %s?", path, max, what);
     return NULL;
   }
+  buf[n] = '\0';
   *len = n;
   return buf;
 }
@@ -234,7 +257,7 @@ int tsc_ini_load(tsc_ini *ini, const char *path, tsc_error *err)
   memset(ini, 0, sizeof *ini);
   ini->path = path;
   size_t len = 0;
-  char *buf = read_file(path, &len, err);
+  char *buf = tsc_read_file(path, TSC_INI_MAX_BYTES, "scenario file", &len, NULL, err->msg, sizeof err->msg);
   if (!buf)
     return -1;
   const int rc = tsc_ini_parse(ini, path, buf, len, err);

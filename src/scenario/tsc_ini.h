@@ -40,6 +40,18 @@ typedef struct tsc_ini {
   int last_line;
 } tsc_ini;
 
+/* Why tsc_read_file failed. */
+typedef enum tsc_read_status {
+  TSC_READ_OK, TSC_READ_MISSING, TSC_READ_UNREADABLE, TSC_READ_NOMEM, TSC_READ_TOO_BIG
+} tsc_read_status;
+
+/* The whole of a file, NUL-terminated (ts_free it), at most max bytes, read without asking its size
+ * (a FIFO works); *len gets its length. NULL on failure, with "PATH: cannot open: reason", "PATH:
+ * cannot read: reason", "PATH: out of memory reading the file" or "PATH: file larger than MAX
+ * bytes; is this a WHAT?" in err, and the reason in *status (may be NULL). */
+char *tsc_read_file(const char *path, size_t max, const char *what, size_t *len, tsc_read_status *status, char *err,
+                    size_t cap);
+
 /* Reads and parses path. On failure fills err (naming the file) and returns -1; free anyway. */
 int tsc_ini_load(tsc_ini *ini, const char *path, tsc_error *err);
 

@@ -25,3 +25,13 @@ update_golden() {
     cp "$1" "$2" && echo "$SUITE: wrote $2"
   fi
 }
+# check_golden WHAT NEW GOLDEN: NEW against GOLDEN through taxisim diff (at most 0.05 % of the
+# pixels differing), counted as "WHAT matches its golden"; with TAXISIM_UPDATE_GOLDENS=1 the
+# golden is rewritten first (update_golden)
+check_golden() {
+  if [ "${TAXISIM_UPDATE_GOLDENS:-0}" = 1 ]; then
+    update_golden "$2" "$3"
+  fi
+  "$bin" diff "$3" "$2" --max-diff-ratio 0.0005 --quiet >/dev/null
+  check "$1 matches its golden" $?
+}

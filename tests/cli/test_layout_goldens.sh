@@ -24,12 +24,7 @@ for size in 640x360 1280x720 1920x1080; do
     late=10; [ $view = compare ] && late=25
     for k in 0 $late; do
       f="$d/frame_0000$(printf %02d $k).png"
-      golden="$g/${view}_${size}_t$(printf %02d $k).png"
-      if [ "${TAXISIM_UPDATE_GOLDENS:-0}" = 1 ]; then
-        update_golden "$f" "$golden"
-      fi
-      "$bin" diff "$golden" "$f" --max-diff-ratio 0.0005 --quiet >/dev/null
-      check "$view $size t $k s matches its golden" $?
+      check_golden "$view $size t $k s" "$f" "$g/${view}_${size}_t$(printf %02d $k).png"
     done
   done
 done

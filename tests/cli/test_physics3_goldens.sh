@@ -22,12 +22,7 @@ for size in 640x360 1280x720 1920x1080; do
     esac
     check "$case $size: exit 0" $?
     f="$o/$name/frames/frame_000000.png"
-    golden="$g/${case}_${size}_t$(printf %02d $at).png"
-    if [ "${TAXISIM_UPDATE_GOLDENS:-0}" = 1 ]; then
-      update_golden "$f" "$golden"
-    fi
-    "$bin" diff "$golden" "$f" --max-diff-ratio 0.0005 --quiet >/dev/null
-    check "$case $size t $at s matches its golden" $?
+    check_golden "$case $size t $at s" "$f" "$g/${case}_${size}_t$(printf %02d $at).png"
   done
 done
 finish

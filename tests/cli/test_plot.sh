@@ -12,10 +12,7 @@ for f in vx vy r psi xy delta alpha_n alpha_l alpha_r; do
   [ -s "$tmp/p/$f.png" ] && pngcheck -q "$tmp/p/$f.png" >/dev/null && [ "$(size "$tmp/p/$f.png")" = 640x400 ]
   check "$f.png: a 640x400 PNG" $?
 done
-if [ "${TAXISIM_UPDATE_GOLDENS:-0}" = 1 ]; then
-  update_golden "$tmp/p/r.png" "$g/r_640x400.png"
-fi
-"$bin" diff "$g/r_640x400.png" "$tmp/p/r.png" --max-diff-ratio 0.0005 --quiet >/dev/null; check "r.png matches its golden" $?
+check_golden "r.png" "$tmp/p/r.png" "$g/r_640x400.png"
 "$bin" plot "$src/scenarios/takeoff_validation.ini" -o "$tmp/q" --width 100 2>/dev/null; [ $? -eq 2 ]; check "--width 100: exit 2" $?
 "$bin" plot "$src/scenarios/takeoff_validation.ini" 2>/dev/null; [ $? -eq 2 ]; check "no -o: exit 2" $?
 "$bin" plot "$src/tests/golden/metadata.json" -o "$tmp/q" 2>/dev/null; [ $? -eq 2 ] && [ ! -e "$tmp/q" ]; check "bad scenario: exit 2, nothing written" $?
@@ -35,10 +32,7 @@ check "plot --sweep heat map: exit 0" $?
 hm="$tmp/sw/peaks.abs_r_degps_by_environment.wind_speed_and_aircraft.cg.png"
 grep -q "(36 cases; 1 left out: an error" "$tmp/sw.out"; check "plot --sweep: says what it left out" $?
 pngcheck -q "$hm" >/dev/null && [ "$(size "$hm")" = 640x400 ]; check "plot --sweep: a 640x400 PNG beside results.csv" $?
-if [ "${TAXISIM_UPDATE_GOLDENS:-0}" = 1 ]; then
-  update_golden "$hm" "$g/sweep_heatmap_640x400.png"
-fi
-"$bin" diff "$g/sweep_heatmap_640x400.png" "$hm" --max-diff-ratio 0.0005 --quiet >/dev/null; check "heat map matches its golden" $?
+check_golden "heat map" "$hm" "$g/sweep_heatmap_640x400.png"
 "$bin" plot --sweep "$r" --x environment.wind_speed_mps --metric excursion -o "$tmp/swl" --width 640 --height 400 >/dev/null
 check "plot --sweep line (a flag: its probability): exit 0" $?
 pngcheck -q "$tmp/swl/excursion_by_environment.wind_speed_mps.png" >/dev/null; check "plot --sweep line: a PNG in -o" $?
