@@ -7,6 +7,8 @@
  *   scene  - building the scene lists (CPU, render thread)
  *   draw   - GL drawing up to glFinish;  read - resolve + glReadPixels
  *   core-ms - CPU time of the whole process (all threads) a frame, wall-clock independent
+ *   before - libpng's own zlib level 1 writer (taxisim's encoder before), 1 thread, and the
+ *            frame default's CPU time and bytes against it
  *   encode - the PNG encoder pool alone (all CPUs) on the frames rendered before, in memory
  *   run    - render + encode overlapped, as `taxisim run` does; ratio = run fps / encode fps
  * "encode alone" and "run" alternate REPEATS times (default 3); their medians are printed, and
@@ -23,11 +25,13 @@
 #include <unistd.h>
 
 #include <gsl/gsl_errno.h>
+#include <png.h>
 
 #include "ts_sim.h"
 #include "ts_trajectory.h"
 #include "tsc_scenario.h"
 #include "tso_frames.h"
+#include "tso_png.h"
 #include "tsp_render.h"
 #include "tsr_renderer.h"
 #include "tsv_frame.h"
@@ -87,11 +91,12 @@ static void clean(const char *dir)
 }
 
 /* A tso_frames pool with one PNG folder sink (the one `taxisim run` uses) of `threads` workers. */
-static tso_frames *png_pool(const tsc_scenario *sc, int w, int h, int threads, const char *dir, tso_sink **sink)
+static tso_frames *png_pool(const tsc_scenario *sc, int w, int h, int threads, int level, const char *dir,
+                            tso_sink **sink)
 {
   char err[600];
   tso_frames_options fo = { .width = w, .height = h, .threads = threads, .nsinks = 1 };
-  if (!(*sink = fo.sinks[0] = tso_sink_png_folder(dir, sc->name, w, h, 1, err, sizeof err)))
+  if (!(*sink = fo.sinks[0] = tso_sink_png_folder(dir, sc->name, w, h, level, err, sizeof err)))
     die("encoder", err);
   tso_frames *fp = tso_frames_start(&fo, err, sizeof err);
   if (!fp)
@@ -107,14 +112,14 @@ static void pool_finish(tso_frames *fp, tso_sink *sink, const char *what)
 }
 
 /* The encoder pool alone on the n frames held in `frames`; returns wall seconds, CPU in *cpu. */
-static double encode_alone(const tsc_scenario *sc, int w, int h, int threads, const uint8_t *frames, int n,
-                           const char *dir, double *cpu)
+static double encode_alone(const tsc_scenario *sc, int w, int h, int threads, int level, const uint8_t *frames,
+                           int n, const char *dir, double *cpu)
 {
   const size_t bytes = (size_t)w * h * 4;
   clean(dir);
   const double t0 = now_s(), c0 = cpu_s();
   tso_sink *sink;
-  tso_frames *fp = png_pool(sc, w, h, threads, dir, &sink);
+  tso_frames *fp = png_pool(sc, w, h, threads, level, dir, &sink);
   for (int k = 0; k < n; k++) {
     uint8_t *buf = tso_frames_acquire(fp);
     memcpy(buf, frames + bytes * (size_t)k, bytes);
@@ -123,6 +128,61 @@ static double encode_alone(const tsc_scenario *sc, int w, int h, int threads, co
   pool_finish(fp, sink, "encoder");
   *cpu = cpu_s() - c0;
   return now_s() - t0;
+}
+
+/* The bytes of frame_000000.png .. frame_(n-1).png in dir */
+static long frame_bytes(const char *dir, int n)
+{
+  long sum = 0;
+  for (int k = 0; k < n; k++) {
+    char path[600];
+    struct stat st;
+    snprintf(path, sizeof path, "%s/frame_%06d.png", dir, k);
+    if (stat(path, &st) != 0)
+      return -1;
+    sum += (long)st.st_size;
+  }
+  return sum;
+}
+
+/* The PNG encoder taxisim had before (libpng's own writer: zlib level 1, unfiltered rows, the
+ * alpha byte stripped by libpng) on the same frames, one thread; returns wall seconds, CPU in
+ * *cpu and the bytes of all the files in *bytes. */
+static double zlib_reference(int w, int h, const uint8_t *frames, int n, const char *dir, double *cpu, long *bytes)
+{
+  const size_t size = (size_t)w * h * 4;
+  png_bytep *rows = malloc((size_t)h * sizeof *rows);
+  if (!rows)
+    die("memory", "rows");
+  clean(dir);
+  const double t0 = now_s(), c0 = cpu_s();
+  for (int k = 0; k < n; k++) {
+    char path[600];
+    snprintf(path, sizeof path, "%s/frame_%06d.png", dir, k);
+    FILE *f = fopen(path, "wb");
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+    png_infop info = png ? png_create_info_struct(png) : NULL;
+    if (!f || !info || setjmp(png_jmpbuf(png)))
+      die("zlib reference", path);
+    for (int y = 0; y < h; y++) /* bottom-up GL rows */
+      rows[y] = (png_bytep)frames + size * (size_t)k + (size_t)(h - 1 - y) * (size_t)w * 4;
+    png_init_io(png, f);
+    png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_compression_level(png, 1);
+    png_set_filter(png, 0, PNG_FILTER_NONE);
+    png_write_info(png, info);
+    png_set_filler(png, 0, PNG_FILLER_AFTER);
+    png_write_image(png, rows);
+    png_write_end(png, NULL);
+    png_destroy_write_struct(&png, &info);
+    fclose(f);
+  }
+  *cpu = cpu_s() - c0;
+  const double t = now_s() - t0;
+  *bytes = frame_bytes(dir, n);
+  free(rows);
+  return t;
 }
 
 static void bench_size(tsc_scenario *sc, const ts_trajectory *tr, int w, int h, int n, int reps, const char *dir)
@@ -174,7 +234,14 @@ static void bench_size(tsc_scenario *sc, const ts_trajectory *tr, int w, int h, 
 
   /* 2. one encoder thread, for the per-core figure */
   double c_encode1;
-  const double t_encode1 = encode_alone(sc, w, h, 1, frames, n, dir, &c_encode1);
+  const double t_encode1 = encode_alone(sc, w, h, 1, TSO_PNG_FRAME_LEVEL, frames, n, dir, &c_encode1);
+  const long bytes1 = frame_bytes(dir, n);
+  double c_level2;
+  const double t_level2 = encode_alone(sc, w, h, 1, 2, frames, n, dir, &c_level2);
+  const long bytes2 = frame_bytes(dir, n);
+  double c_zlib;
+  long bytes_zlib;
+  const double t_zlib = zlib_reference(w, h, frames, n, dir, &c_zlib, &bytes_zlib);
 
   /* 3. the encoder pool alone (all CPUs) and 4. the pipeline `taxisim run` uses (tsp_render into
    * a PNG folder sink), rendering while the encoders run; alternated, so that both see the same
@@ -184,10 +251,10 @@ static void bench_size(tsc_scenario *sc, const ts_trajectory *tr, int w, int h, 
   if (reps > MAX_REPS)
     reps = MAX_REPS;
   for (int rep = 0; rep < reps; rep++) {
-    te[rep] = encode_alone(sc, w, h, 0, frames, n, dir, &ce[rep]);
+    te[rep] = encode_alone(sc, w, h, 0, TSO_PNG_FRAME_LEVEL, frames, n, dir, &ce[rep]);
     clean(dir);
     const double t0 = now_s(), c0 = cpu_s();
-    tso_sink *png = tso_sink_png_folder(dir, sc->name, w, h, 1, err, sizeof err);
+    tso_sink *png = tso_sink_png_folder(dir, sc->name, w, h, TSO_PNG_FRAME_LEVEL, err, sizeof err);
     const tsp_render_options o = { .backend = TSR_BACKEND_OSMESA };
     if (!png || tsp_render(&show, &o, &png, 1, err, sizeof err) != 0)
       die("pipeline", err);
@@ -201,20 +268,21 @@ static void bench_size(tsc_scenario *sc, const ts_trajectory *tr, int w, int h, 
   const double t_encode = median(te, reps), t_run = median(tr_, reps), c_enc = median(ce, reps),
                c_run = median(cr, reps), ratio_med = median(ratio, reps);
 
-  /* a frame is identical whether it went through the pipeline or not */
-  char path[600];
-  snprintf(path, sizeof path, "%s/frame_%06d.png", dir, n - 1);
-  struct stat stt;
-  const long png_bytes = stat(path, &stt) == 0 ? (long)stt.st_size : -1;
-
   printf("%dx%d, %d frames (%s)\n", w, h, n, tsr_renderer_info(r));
   printf("  scene build          %7.2f ms/frame  %7.1f frames/s\n", 1e3 * t_scene / n, n / t_scene);
   printf("  draw (to glFinish)   %7.2f ms/frame  %7.1f frames/s\n", 1e3 * t_draw / n, n / t_draw);
   printf("  readback             %7.2f ms/frame  %7.1f frames/s\n", 1e3 * t_read / n, n / t_read);
   printf("  scene+draw+readback  %7.2f ms/frame  %7.1f frames/s  %6.2f core-ms/frame\n",
          1e3 * (t_scene + t_draw + t_read) / n, n / (t_scene + t_draw + t_read), 1e3 * c_render / n);
-  printf("  PNG encode, 1 thread %7.2f ms/frame  %7.1f frames/s  %6.2f core-ms/frame (level 1, %ld bytes/frame)\n",
-         1e3 * t_encode1 / n, n / t_encode1, 1e3 * c_encode1 / n, png_bytes);
+  printf("  PNG before: zlib 1   %7.2f ms/frame  %7.1f frames/s  %6.2f core-ms/frame (%.0f bytes/frame)\n",
+         1e3 * t_zlib / n, n / t_zlib, 1e3 * c_zlib / n, (double)bytes_zlib / n);
+  printf("  PNG encode, 1 thread %7.2f ms/frame  %7.1f frames/s  %6.2f core-ms/frame (level %d, %.0f bytes/frame)\n",
+         1e3 * t_encode1 / n, n / t_encode1, 1e3 * c_encode1 / n, TSO_PNG_FRAME_LEVEL, (double)bytes1 / n);
+  printf("  PNG level 2, 1 thread%7.2f ms/frame  %7.1f frames/s  %6.2f core-ms/frame (%.0f bytes/frame)\n",
+         1e3 * t_level2 / n, n / t_level2, 1e3 * c_level2 / n, (double)bytes2 / n);
+  printf("  against before (target <= 0.5 of the CPU time, no larger files): level %d %.2f, files %+.1f %%;"
+         " level 2 %.2f, files %+.1f %%\n", TSO_PNG_FRAME_LEVEL, c_encode1 / c_zlib, 100.0 * bytes1 / bytes_zlib - 100,
+         c_level2 / c_zlib, 100.0 * bytes2 / bytes_zlib - 100);
   printf("  PNG encode alone     %7.2f ms/frame  %7.1f frames/s  %6.2f core-ms/frame (%ld threads)\n",
          1e3 * t_encode / n, n / t_encode, 1e3 * c_enc / n, sysconf(_SC_NPROCESSORS_ONLN));
   printf("  run (overlapped)     %7.2f ms/frame  %7.1f frames/s  %6.2f core-ms/frame\n", 1e3 * t_run / n,

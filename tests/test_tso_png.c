@@ -4,6 +4,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <zlib.h>
+
 #include "tso_png.h"
 
 static uint8_t img[7 * 5 * 4];
@@ -235,7 +237,7 @@ static void high_levels_keep_the_smaller_stream(void **st)
 }
 
 
-/* Noise does not compress: igzip (level 1) may not fit it in the buffer, libdeflate then does. */
+/* Noise does not compress: every level still writes it (stored blocks within the bound). */
 static void noise_round_trips_at_every_level(void **st)
 {
   (void)st;
@@ -367,6 +369,57 @@ static void errors_name_the_file(void **st)
   assert_non_null(strstr(err, "not.png"));
 }
 
+/* Level 2 against the encoder taxisim had before (libpng's zlib at level 1, unfiltered rows), for
+ * users who need files no larger than before: no larger on real rendered frames, the layout goldens at 640x360, 1280x720 and 1920x1080 in
+ * three views. Both streams are of the same unfiltered scanlines, so the sizes compare the two
+ * deflaters alone; the PNG's own chunks are the same either way. */
+static void level_2_no_larger_than_zlib_on_rendered_frames(void **st)
+{
+  (void)st;
+  static const char *const views[] = { "follow", "overview", "compare" };
+  static const char *const sizes[] = { "640x360", "1280x720", "1920x1080" };
+  static const char *const times[] = { "t00", "t10", "t25" };
+  int frames = 0;
+  for (int v = 0; v < 3; v++)
+    for (int s = 0; s < 3; s++)
+      for (int t = 0; t < 3; t++) {
+        char rel[200], err[600], out[600];
+        snprintf(rel, sizeof rel, "tests/golden/layout/%s_%s_%s.png", views[v], sizes[s], times[t]);
+        uint8_t *rgba;
+        int w, h;
+        if (tso_png_read(tt_source(rel), &rgba, &w, &h, err, sizeof err) != 0)
+          continue; /* not every view has every time */
+        /* the bytes of level 2 */
+        snprintf(out, sizeof out, "%s/default.png", tt_tmpdir());
+        assert_int_equal(tso_png_write_topdown(out, rgba, w, h, 2, err, sizeof err), 0);
+        uint8_t *d;
+        const long ours = read_all(out, &d);
+        free(d);
+        /* zlib level 1 on the same unfiltered scanlines, plus the PNG's fixed bytes: signature 8,
+         * IHDR 25, IEND 12, and 12 per IDAT chunk of at most 1 MiB */
+        const size_t row = 3 * (size_t)w, n = (size_t)h * (row + 1);
+        uint8_t *raw = malloc(n);
+        for (int y = 0; y < h; y++) {
+          raw[(size_t)y * (row + 1)] = 0;
+          for (int x = 0; x < w; x++)
+            memcpy(raw + (size_t)y * (row + 1) + 1 + 3 * (size_t)x, rgba + ((size_t)y * (size_t)w + (size_t)x) * 4, 3);
+        }
+        uLongf zn = compressBound((uLong)n);
+        uint8_t *z = malloc(zn);
+        assert_int_equal(compress2(z, &zn, raw, (uLong)n, 1), Z_OK);
+        const long zlib_png = (long)zn + 8 + 25 + 12 + 12 * (long)((zn + (1u << 20) - 1) >> 20);
+        if (getenv("TT_PNG_SIZES"))
+          printf("%s %ld %ld %+.1f%%\n", rel, ours, zlib_png, 100.0 * ours / zlib_png - 100);
+        else if (ours > zlib_png)
+          fail_msg("%s: level %d writes %ld bytes, zlib's level 1 %ld", rel, 2, ours, zlib_png);
+        free(z);
+        free(raw);
+        free(rgba);
+        frames++;
+      }
+  assert_true(frames >= 12);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -379,6 +432,7 @@ int main(void)
     cmocka_unit_test(encoder_reuse_gives_the_same_bytes),
     cmocka_unit_test(levels_run_from_stored_to_small),
     cmocka_unit_test(errors_name_the_file),
+    cmocka_unit_test(level_2_no_larger_than_zlib_on_rendered_frames),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

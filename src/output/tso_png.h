@@ -14,6 +14,9 @@ typedef struct tso_png_text {
   const char *key, *value;
 } tso_png_text;
 
+/* The level of `taxisim run`'s frames, and of its --png-level default. */
+#define TSO_PNG_FRAME_LEVEL 1
+
 /* level 0..9, fast to small. 1 (the frame default): igzip's level 1, unfiltered rows. 0, 2-5:
  * libdeflate's level of the same number (0 = stored, no compression), unfiltered rows. 6-9: the
  * frame is compressed twice, unfiltered and with each row filtered adaptively (libpng's minimum-

@@ -15,6 +15,7 @@
 
 #include "tso_acmi.h"
 #include "tso_file.h"
+#include "tso_png.h"
 #include "tsp_simulate.h"
 
 static int join(char *buf, size_t cap, const char *dir, const char *name, char *err, size_t ecap)
@@ -57,7 +58,7 @@ int tsp_run_folder(const tsp_run_options *o, const char *name, char *buf, size_t
 
 tsp_run_options tsp_run_defaults(void)
 {
-  return (tsp_run_options){ .out_dir = "out", .png_level = 1, .start = 0, .end = NAN, .speed = 1,
+  return (tsp_run_options){ .out_dir = "out", .png_level = TSO_PNG_FRAME_LEVEL, .start = 0, .end = NAN, .speed = 1,
                             .look = { .title_card_s = 2 }, .codec = TSO_CODEC_H264, .crf = -1 };
 }
 
