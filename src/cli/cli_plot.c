@@ -117,6 +117,8 @@ int cli_plot(int argc, char **argv)
     fprintf(stderr, "taxisim plot: %s\n", err);
     return CLI_RUNTIME;
   }
-  printf("plot: %s/ (%s)\n", v.out, tsp_plot_names());
+  char names[400];
+  tsp_plot_names(&sc[0], names, sizeof names);
+  printf("plot: %s/ (%s)\n", v.out, names);
   return CLI_OK;
 }

@@ -30,7 +30,21 @@ static const figure figures[] = {
   { "alpha_r", "Slip angle, right main gear", "alpha R [deg]", "alpha_r" },
 };
 
-const char *tsp_plot_names(void) { return "vx, vy, r, psi, xy, delta, alpha_n, alpha_l, alpha_r (and swept with an [airport]) .png"; }
+void tsp_plot_names(const tsc_scenario *sc, char *buf, size_t cap)
+{
+  size_t len = 0;
+  if (cap == 0)
+    return;
+  buf[0] = 0;
+  const size_t nf = sizeof figures / sizeof figures[0];
+  for (size_t f = 0; f <= nf && len < cap; f++) {
+    const char *name = f < nf ? figures[f].file : sc->model.pavement ? "swept" : NULL;
+    if (name) {
+      const int k = snprintf(buf + len, cap - len, "%s%s.png", f ? ", " : "", name);
+      len += k > 0 ? (size_t)k : 0;
+    }
+  }
+}
 
 int tsp_plot_figures(const tsc_scenario *sc, int n, const char *dir, int w, int h, tsr_backend backend, char *err,
                      size_t cap)

@@ -14,7 +14,8 @@
 int tsp_plot_figures(const tsc_scenario *sc, int n, const char *dir, int w, int h, tsr_backend backend, char *err,
                      size_t cap);
 
-/* The file names written, for messages: "vx, vy, r, ... .png". */
-const char *tsp_plot_names(void);
+/* The files tsp_plot_figures writes for these scenarios, for messages: "vx.png, vy.png, ...", with
+ * swept.png when the first has an [airport]. Cut short (never overrun) when cap is too small. */
+void tsp_plot_names(const tsc_scenario *sc, char *buf, size_t cap);
 
 #endif

@@ -32,8 +32,8 @@ grep -q '"left_pavement":	true' "$tmp/lc.json" && grep -q '"gear":	"nose"' "$tmp
   && grep -q '"clearance_min_m":	null' "$tmp/lc.json" && grep -q '"path":	null' "$tmp/lc.json"
 check "no [airport]: margins against the generated runway (the lane change leaves it), no clearances, path null" $?
 
-"$bin" plot "$src/scenarios/taxiway_90_fillet.ini" -o "$tmp/plots" --width 400 --height 300 >/dev/null 2>"$tmp/err"
-[ $? -eq 0 ] && [ -s "$tmp/plots/swept.png" ]; check "plot: swept.png" $?
-"$bin" plot "$src/scenarios/lane_change_heavy_fwd.ini" -o "$tmp/plots2" --width 400 --height 300 >/dev/null 2>"$tmp/err"
-[ ! -e "$tmp/plots2/swept.png" ]; check "plot without [airport]: no swept.png" $?
+"$bin" plot "$src/scenarios/taxiway_90_fillet.ini" -o "$tmp/plots" --width 400 --height 300 >"$tmp/out" 2>"$tmp/err"
+[ $? -eq 0 ] && [ -s "$tmp/plots/swept.png" ] && grep -q 'alpha_r.png, swept.png)$' "$tmp/out"; check "plot: swept.png, and the message says so" $?
+"$bin" plot "$src/scenarios/lane_change_heavy_fwd.ini" -o "$tmp/plots2" --width 400 --height 300 >"$tmp/out" 2>"$tmp/err"
+[ ! -e "$tmp/plots2/swept.png" ] && [ "$(grep -c swept "$tmp/out")" -eq 0 ]; check "plot without [airport]: no swept.png, none in the message" $?
 finish

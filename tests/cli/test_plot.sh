@@ -6,8 +6,14 @@ SUITE=plot
 . "$(dirname "$0")/common.sh" "$@"
 g="$src/tests/golden/plot"
 size() { od -An -tu1 -j16 -N8 "$1" | awk '{ printf "%dx%d", $3 * 256 + $4, $7 * 256 + $8 }'; }
-"$bin" plot "$src"/scenarios/lane_change_*.ini -o "$tmp/p" --width 640 --height 400 >/dev/null
+"$bin" plot "$src"/scenarios/lane_change_*.ini -o "$tmp/p" --width 640 --height 400 >"$tmp/p.out"
 check "plot: exit 0" $?
+# the message names the files written, each of which exists, and no others
+names=$(sed -n 's/^plot: [^ ]* (\(.*\))$/\1/p' "$tmp/p.out" | tr -d ' ' | tr ',' ' ')
+ok=0; [ -n "$names" ] || ok=1
+for f in $names; do [ -s "$tmp/p/$f" ] || ok=1; done
+[ "$(echo $names | wc -w)" -eq "$(ls "$tmp/p" | wc -l)" ] || ok=1
+check "plot: the message lists exactly the files written ($names)" $ok
 for f in vx vy r psi xy delta alpha_n alpha_l alpha_r; do
   [ -s "$tmp/p/$f.png" ] && pngcheck -q "$tmp/p/$f.png" >/dev/null && [ "$(size "$tmp/p/$f.png")" = 640x400 ]
   check "$f.png: a 640x400 PNG" $?
