@@ -75,6 +75,8 @@ static int merge(int argc, char **argv)
   }
   if (rc > 0)
     fprintf(stderr, "taxisim sweep merge: %s/results.csv: %ld rows; %s\n", argv[1], rows, err);
+  else /* the report line, as the sweep's own, on stderr: stdout stays empty */
+    fprintf(stderr, "taxisim sweep merge: %s/results.csv: %ld rows, every case\n", argv[1], rows);
   return rc == 0 ? CLI_OK : CLI_RUNTIME;
 }
 

@@ -36,7 +36,9 @@ sed -n 2p "$tmp/list" | grep -qx "case,scenario.duration_s,aircraft.mass_kg,airc
 "$bin" sweep "$tmp/p.ini" -o "$tmp/j2" -j 2 2>"$tmp/err"; check "-j 2: exit 0 with failed cases" $?
 nfail=$(awk -F, 'NR > 2 && $5 < 0 { k++ } END { print k + 0 }' "$tmp/list")
 [ "$nfail" -gt 0 ] && grep -q "12 cases: $((n - nfail)) ran, $nfail failed" "$tmp/err"; check "-j 2: $nfail cases failed (speed < 0)" $?
-"$bin" sweep merge "$tmp/j2/mc"; check "merge: exit 0" $?
+"$bin" sweep merge "$tmp/j2/mc" >"$tmp/merge.out" 2>"$tmp/err"; check "merge: exit 0" $?
+[ ! -s "$tmp/merge.out" ] && grep -qx "taxisim sweep merge: $tmp/j2/mc/results.csv: 12 rows, every case" "$tmp/err"
+check "merge: says where and how many rows, on stderr" $?
 r="$tmp/j2/mc/results.csv"
 head -1 "$r" | grep -qx "case,scenario.duration_s,aircraft.mass_kg,aircraft.cg_pct_mac,initial.vx_mps,final.y_m,peaks.abs_yaw_rate_degps,final.at_rest,stop.distance_m,error"
 check "results.csv: header" $?
