@@ -73,8 +73,14 @@ static void hud_shows_values_with_units(void **st)
   assert_string_equal(tsv_hud_runway_text(buf, sizeof buf, &m), "runway ice  RWYCC 1");
   m.env.friction = 0.3;
   assert_string_equal(tsv_hud_runway_text(buf, sizeof buf, &m), "runway ice  mu 0.30 (set)");
-  assert_near(tsv_hud_text_px(720), 17.0, 0.0);
-  assert_near(tsv_hud_text_px(180), 7.0, 0.0);
+  assert_near(tsv_hud_text_px(1280, 720), 17.0, 0.0);
+  assert_near(tsv_hud_text_px(320, 180), 7.0, 0.0);
+  assert_near(tsv_hud_text_px(3840, 2160), 51.0, 0.0);
+  assert_near(tsv_hud_text_px(1600, 1000), 24.0, 0.0); /* 16:10: by the height still */
+  /* portrait and square: the em of the 16:10 frame of that width (720x450, 1000x625) */
+  assert_near(tsv_hud_text_px(720, 1280), 11.0, 0.0);
+  assert_near(tsv_hud_text_px(1000, 1000), 15.0, 0.0);
+  assert_near(tsv_hud_text_px(1024, 768), 15.0, 0.0);
   tsv_scene_free(&sc);
 }
 

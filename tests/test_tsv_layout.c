@@ -140,13 +140,15 @@ static int count(const tsv_scene *sc, const char *what)
 
 static void run_views(const ts_model *m, const ts_trajectory *tr, const double *times, int nt, int stop)
 {
-  static const int sizes[3][2] = { { 640, 360 }, { 1280, 720 }, { 1920, 1080 } };
+  /* the three 16:9 sizes of the goldens, 4K, 16:10, 4:3, a portrait and a square frame */
+  static const int sizes[8][2] = { { 640, 360 }, { 1280, 720 }, { 1920, 1080 }, { 3840, 2160 }, { 1280, 800 },
+                                   { 1024, 768 }, { 720, 1280 }, { 1000, 1000 } };
   static const ts_camera_mode cams[3] = { TS_CAMERA_FOLLOW, TS_CAMERA_OVERVIEW, TS_CAMERA_FOLLOW_NORTH };
   const ts_trajectory *ctr[4] = { tr, tr, tr, tr };
   const ts_model *cm[4] = { m, m, m, m };
   const ts_outline *co[4] = { &o, &o, &o, &o };
   const char *cn[4] = { "case one", "case two", "case three with a long name", "case four" };
-  for (int z = 0; z < 3; z++)
+  for (int z = 0; z < 8; z++)
     for (int k = 0; k < 5; k++) { /* follow, overview, follow north, compare, compare grid */
       tsv_view v = { 0 };
       v.width = sizes[z][0];
@@ -312,7 +314,7 @@ static void grid_tiles_frame_each_path_at_one_scale(void **st)
       tsv_frames f;
       tsv_frames_init(&f, &lc, &o, &tr_lc, &v);
       assert_int_equal(f.ntiles, 4);
-      const double fs = tsv_hud_text_px(v.height), lh = tsv_frames_tile_label_px(fs);
+      const double fs = tsv_hud_text_px(v.width, v.height), lh = tsv_frames_tile_label_px(fs);
       for (int j = 0; j < 4; j++) {
         assert_true(f.tile_cam[j].mpp == f.tile_cam[0].mpp);
         assert_true(f.tile[j][0] >= f.free[0] && f.tile[j][2] <= f.free[2] && f.tile[j][1] >= f.free[1] &&

@@ -137,7 +137,7 @@ static void make_buffers(tsr_renderer *r)
 static int make_fonts(tsr_renderer *r, char *err, size_t cap)
 {
   tsr_gl *gl = &r->gl;
-  const int px[2] = { r->opt.text_px > 0 ? r->opt.text_px : (int)tsv_hud_text_px(r->opt.height), BIG_PX };
+  const int px[2] = { r->opt.text_px > 0 ? r->opt.text_px : (int)tsv_hud_text_px(r->opt.width, r->opt.height), BIG_PX };
   gl->GenTextures(2, r->tex);
   for (int i = 0; i < 2; i++) {
     if (tsr_font_load(&r->font[i], FONT_FAMILY, px[i], i == 0 ? TSR_COVER_TEXT : TSR_COVER_LATIN, err, cap) != 0)

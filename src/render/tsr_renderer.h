@@ -13,7 +13,7 @@ typedef struct tsr_options {
   int width, height;        /* [px], required */
   tsr_backend backend;      /* default osmesa */
   int msaa;                 /* samples: 0 (shader anti-aliasing only, the default) or up to GL_MAX_SAMPLES */
-  int text_px;              /* em size of screen text [px]; 0 = from the frame height */
+  int text_px;              /* em size of screen text [px]; 0 = from the frame size (tsv_hud_text_px) */
 } tsr_options;
 
 typedef struct tsr_renderer tsr_renderer;

@@ -155,7 +155,7 @@ void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, cons
     tsv_scene_clear_frame(&sc);
     /* measured, not drawn: the layers and texts refuse everything, so nothing is allocated */
     sc.ground.failed = sc.world.failed = sc.screen.failed = sc.text_failed = 1;
-    panels(f, tr->s[0].s.t, &tr->s[0], &sc, tsv_hud_text_px(v->height), longest);
+    panels(f, tr->s[0].s.t, &tr->s[0], &sc, tsv_hud_text_px(v->width, v->height), longest);
     if (v->ncompare > 0 && v->compare_grid)
       tsv_layout_free_tiles(&sc.layout, &f->free[0], &f->free[1], &f->free[2], &f->free[3]);
     else
@@ -164,7 +164,7 @@ void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, cons
     f->overview = overview_camera(f, f->free);
     view_m = v->camera == TS_CAMERA_OVERVIEW ? f->overview.mpp * v->width : v->view_width;
     if (v->ncompare > 0 && v->compare_grid)
-      view_m = grid_cameras(f, tsv_hud_text_px(v->height)) * v->width;
+      view_m = grid_cameras(f, tsv_hud_text_px(v->width, v->height)) * v->width;
   }
 }
 
@@ -449,7 +449,7 @@ int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
   sc->screen.unit_per_px = 1.0;
 
   tsv_ground_texts(sc, &f->runway);
-  const double fs = tsv_hud_text_px(f->view.height);
+  const double fs = tsv_hud_text_px(f->view.width, f->view.height);
   panels(f, t, &s, sc, fs, NULL);
   const tsv_view *v = &f->view;
   if (f->ntiles > 0)

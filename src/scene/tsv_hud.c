@@ -16,9 +16,10 @@
 #define DIM 0xaab4bfffu
 #define WIND 0x82aaffffu
 
-double tsv_hud_text_px(int h)
+double tsv_hud_text_px(int w, int h)
 {
-  double px = floor(h / 42.0 + 0.5);
+  const double hw = h < 0.625 * w ? h : 0.625 * w;
+  double px = floor(hw / 42.0 + 0.5);
   return px < 7.0 ? 7.0 : px;
 }
 
@@ -280,14 +281,14 @@ static void wind_panel(tsv_scene *sc, const tsv_hud_info *in, double fs)
 
 void tsv_hud_compass(tsv_scene *sc, double grid, int aviation_units, double x_true_bearing)
 {
-  const double fs = tsv_hud_text_px(sc->cam.h);
+  const double fs = tsv_hud_text_px(sc->cam.w, sc->cam.h);
   north_arrow(sc, fs, x_true_bearing);
   scale_bar(sc, grid, aviation_units, fs);
 }
 
 void tsv_hud_draw(tsv_scene *sc, const tsv_hud_info *in)
 {
-  const double fs = tsv_hud_text_px(sc->cam.h);
+  const double fs = tsv_hud_text_px(sc->cam.w, sc->cam.h);
   telemetry(sc, in, fs);
   north_arrow(sc, fs, in->x_true_bearing);
   wind_panel(sc, in, fs);
@@ -297,7 +298,7 @@ void tsv_hud_draw(tsv_scene *sc, const tsv_hud_info *in)
 
 void tsv_hud_caption(tsv_scene *sc, const char *text, int bottom)
 {
-  const double fs = 1.25 * tsv_hud_text_px(sc->cam.h), pad = 0.5 * fs;
+  const double fs = 1.25 * tsv_hud_text_px(sc->cam.w, sc->cam.h), pad = 0.5 * fs;
   double fx0, fy0, fx1, fy1;
   tsv_layout_free(lay(sc), &fx0, &fy0, &fx1, &fy1);
   /* a caption wider than the free area ends with an ellipsis */
@@ -318,7 +319,7 @@ int tsv_hud_card(tsv_scene *sc, const char (*lines)[TSV_TEXT_BYTES], int n)
     return 0;
   double fx0, fy0, fx1, fy1;
   tsv_layout_free(lay(sc), &fx0, &fy0, &fx1, &fy1);
-  const double base = tsv_hud_text_px(sc->cam.h), gap = 0.5 * base;
+  const double base = tsv_hud_text_px(sc->cam.w, sc->cam.h), gap = 0.5 * base;
   fx0 += gap; fx1 -= gap; fy0 += gap; fy1 -= gap;
   for (int tries = 0; tries < 6; tries++) {
     const double fs = fmax(fmin(base, 7.0), base * pow(0.85, tries < 3 ? tries : 2)); /* never below 7 px */

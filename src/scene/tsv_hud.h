@@ -23,8 +23,10 @@ typedef struct tsv_hud_info {
   double x_true_bearing;                  /* [rad] true bearing of the sim's X axis; 0: X is north */
 } tsv_hud_info;
 
-/* Text em size [px] for a frame of height h. */
-double tsv_hud_text_px(int h);
+/* Text em size [px] for a w x h frame: a 42nd of the height, but of no more than 10/16 of the
+ * width (a 16:10 frame's height), so that a portrait or square frame gets the panels of the
+ * landscape frame of its width, not ones as wide as itself. At least 7. */
+double tsv_hud_text_px(int w, int h);
 
 /* Telemetry (top left), legend (bottom left), scale bar (bottom right), north arrow (top right)
  * and, when the model has wind, the wind panel under it. The telemetry shows the rudder [deg]
