@@ -136,6 +136,35 @@ static void failing_encoder_leaves_nothing(void **st)
   close(canary);
 }
 
+/* ffmpeg 5.1 exits 0 after "Error writing trailer ...: No space left on device", leaving a video
+ * without its index: an error in the log (it runs with -loglevel error) is a failure whatever the
+ * exit status. The stand-in writes its output (the last argument), logs that error, exits 0. */
+static void error_logged_with_exit_status_0_is_a_failure(void **st)
+{
+  (void)st;
+  const char *fake = script("trailer-ffmpeg", "#!/bin/sh\nfor a in \"$@\"; do last=$a; done\n"
+                                              "cat > \"$last\"\n"
+                                              "echo \"[mp4 @ 0x1] Error writing trailer of $last: No space left on device\" >&2\n"
+                                              "exit 0\n");
+  char err[1200], out[600], log[600];
+  snprintf(out, sizeof out, "%s/trailer.mp4", tt_tmpdir());
+  snprintf(log, sizeof log, "%s/trailer.log", tt_tmpdir());
+  tso_video_options o = { fake, out, log, W, H, 10, TSO_CODEC_H264, -1, NULL, 0 };
+  tso_video *v = tso_video_start(&o, err, sizeof err);
+  assert_non_null(v);
+  for (int k = 0; k < 5; k++)
+    assert_int_equal(tso_video_write(v, frame), 0);
+  assert_int_equal(tso_video_finish(v, err, sizeof err), -1);
+  assert_non_null(strstr(err, "ffmpeg reported an error (though it exited with status 0); no video written"));
+  assert_non_null(strstr(err, "No space left on device"));
+  assert_false(exists(out));                   /* neither the video nor its partial file */
+  char partial[700];
+  snprintf(partial, sizeof partial, "%s/.trailer.mp4.partial", tt_tmpdir());
+  assert_false(exists(partial));
+  assert_true(exists(log));
+  no_children_left();
+}
+
 static void stopping_removes_the_partial_video(void **st)
 {
   (void)st;
@@ -161,6 +190,7 @@ int main(void)
     cmocka_unit_test(lookup),
     cmocka_unit_test(encodes_and_renames),
     cmocka_unit_test(failing_encoder_leaves_nothing),
+    cmocka_unit_test(error_logged_with_exit_status_0_is_a_failure),
     cmocka_unit_test(stopping_removes_the_partial_video),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -5,6 +5,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <pthread.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,6 +14,18 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+/* ffmpeg's stderr is read into memory by a thread of its own and written to the log file at the
+ * end, only when there is something in it: a log on the disk that the video fills could not hold
+ * the error that says so. */
+#define LOG_KEEP ((size_t)64 << 10)
+
+typedef struct log_reader {
+  int fd;                    /* read end of ffmpeg's stderr */
+  char *text;                /* the first LOG_KEEP bytes, NUL-terminated at the end */
+  size_t n;
+  size_t dropped;            /* bytes past LOG_KEEP, read and not kept */
+} log_reader;
+
 struct tso_video {
   tso_video_options opt;
   pid_t pid;
@@ -20,10 +33,32 @@ struct tso_video {
   int broken;                /* ffmpeg went away (seen by the writer) */
   int killed;                /* tso_video_kill was called (by the controlling thread) */
   size_t frame_bytes;
+  log_reader lr;
+  pthread_t reader;
   char tmp[4096];
   char path[4096];
   char log[4096];
 };
+
+static void *read_log(void *arg)
+{
+  log_reader *lr = arg;
+  char buf[4096];
+  for (;;) {
+    const ssize_t k = read(lr->fd, buf, sizeof buf);
+    if (k < 0 && errno == EINTR)
+      continue;
+    if (k <= 0)
+      break;
+    const size_t keep = (size_t)k < LOG_KEEP - lr->n ? (size_t)k : LOG_KEEP - lr->n;
+    memcpy(lr->text + lr->n, buf, keep);
+    lr->n += keep;
+    lr->dropped += (size_t)k - keep;
+  }
+  lr->text[lr->n] = '\0';
+  close(lr->fd);
+  return NULL;
+}
 
 int tso_video_find_ffmpeg(char *out, size_t cap, char *err, size_t ecap)
 {
@@ -105,16 +140,23 @@ tso_video *tso_video_start(const tso_video_options *o, char *err, size_t cap)
   /* keep the extension last: ffmpeg's +faststart reopens the file by name */
   snprintf(v->tmp, sizeof v->tmp, "%.*s.%s.partial", (int)dir, o->path, o->path + dir);
 
-  int pipefd[2] = { -1, -1 };
-  int logfd = open(v->log, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (logfd < 0) {
-    snprintf(err, cap, "%s: cannot create: %s", v->log, strerror(errno));
+  int pipefd[2] = { -1, -1 }, errfd[2] = { -1, -1 };
+  v->lr.text = ts_malloc(LOG_KEEP + 1); /* + its terminating NUL */
+  if (!v->lr.text) {
+    snprintf(err, cap, "out of memory");
     ts_free(v);
     return NULL;
   }
-  if (pipe(pipefd) != 0 || fcntl(pipefd[1], F_SETFD, FD_CLOEXEC) != 0 || fcntl(pipefd[0], F_SETFD, FD_CLOEXEC) != 0) {
+  if (pipe(pipefd) != 0 || fcntl(pipefd[1], F_SETFD, FD_CLOEXEC) != 0 || fcntl(pipefd[0], F_SETFD, FD_CLOEXEC) != 0 ||
+      pipe(errfd) != 0 || fcntl(errfd[0], F_SETFD, FD_CLOEXEC) != 0 || fcntl(errfd[1], F_SETFD, FD_CLOEXEC) != 0) {
     snprintf(err, cap, "cannot create a pipe to ffmpeg: %s", strerror(errno));
-    close(logfd);
+    for (int i = 0; i < 2; i++) {
+      if (pipefd[i] >= 0)
+        close(pipefd[i]);
+      if (errfd[i] >= 0)
+        close(errfd[i]);
+    }
+    ts_free(v->lr.text);
     ts_free(v);
     return NULL;
   }
@@ -122,18 +164,31 @@ tso_video *tso_video_start(const tso_video_options *o, char *err, size_t cap)
   char *argv[64];
   if (tso_video_args(o, v->tmp, buf, sizeof buf, argv) < 0) {
     snprintf(err, cap, "ffmpeg arguments too long");
-    close(logfd);
     close(pipefd[0]);
     close(pipefd[1]);
+    close(errfd[0]);
+    close(errfd[1]);
+    ts_free(v->lr.text);
     ts_free(v);
     return NULL;
   }
-  v->pid = tso_spawn(argv, pipefd[0], -1, logfd, err, cap);
+  v->pid = tso_spawn(argv, pipefd[0], -1, errfd[1], err, cap);
   close(pipefd[0]);
-  close(logfd);
+  close(errfd[1]);
+  v->lr.fd = errfd[0];
   if (v->pid < 0) {
     close(pipefd[1]);
-    unlink(v->log);
+    close(errfd[0]);
+    ts_free(v->lr.text);
+    ts_free(v);
+    return NULL;
+  }
+  if (pthread_create(&v->reader, NULL, read_log, &v->lr) != 0) {
+    snprintf(err, cap, "cannot start a thread to read ffmpeg's messages");
+    close(pipefd[1]); /* ffmpeg sees the end of its input and exits */
+    close(errfd[0]);
+    tso_spawn_wait(v->pid);
+    ts_free(v->lr.text);
     ts_free(v);
     return NULL;
   }
@@ -172,27 +227,52 @@ void tso_video_kill(tso_video *v)
     kill(v->pid, SIGTERM);
 }
 
-/* The last `lines` lines of the log, joined by " | ". */
-static void log_tail(const char *path, char *out, size_t cap, int lines)
+/* The last `lines` non-empty lines of text[0..n), joined by " | ". */
+static void log_tail(const char *text, size_t n, char *out, size_t cap, int lines)
 {
   out[0] = '\0';
-  FILE *f = fopen(path, "r");
+  size_t end = n;
+  const char *first = text + n;
+  for (int found = 0; found < lines && end > 0;) {
+    while (end > 0 && (text[end - 1] == '\n' || text[end - 1] == '\r'))
+      end--;
+    size_t start = end;
+    while (start > 0 && text[start - 1] != '\n' && text[start - 1] != '\r')
+      start--;
+    if (end > start) {
+      first = text + start;
+      found++;
+    }
+    end = start;
+  }
+  for (const char *p = first; p < text + n;) {
+    size_t len = strcspn(p, "\r\n");
+    if (p + len > text + n)
+      len = (size_t)(text + n - p);
+    if (len > 0) {
+      const size_t k = strlen(out);
+      snprintf(out + k, cap - k, "%s%.*s", k ? " | " : "", (int)(len < 240 ? len : 240), p);
+    }
+    p += len;
+    while (p < text + n && (*p == '\n' || *p == '\r'))
+      p++;
+  }
+}
+
+/* The log file, written only when ffmpeg said something. Returns 0, or errno. */
+static int write_log(const tso_video *v)
+{
+  FILE *f = fopen(v->log, "w");
   if (!f)
-    return;
-  char ring[8][256];
-  int n = 0;
-  char line[256];
-  while (fgets(line, sizeof line, f)) {
-    line[strcspn(line, "\r\n")] = '\0';
-    if (line[0])
-      snprintf(ring[n++ % 8], sizeof ring[0], "%s", line);
-  }
-  fclose(f);
-  const int first = n > lines ? n - lines : 0;
-  for (int i = first; i < n; i++) {
-    const size_t k = strlen(out);
-    snprintf(out + k, cap - k, "%s%s", k ? " | " : "", ring[i % 8]);
-  }
+    return errno ? errno : EIO;
+  size_t w = fwrite(v->lr.text, 1, v->lr.n, f);
+  if (w == v->lr.n && v->lr.dropped)
+    fprintf(f, "[taxisim: %zu more bytes of ffmpeg's messages not kept]\n", v->lr.dropped);
+  const int bad = w != v->lr.n || ferror(f);
+  const int e = errno;
+  if (fclose(f) != 0 || bad)
+    return e ? e : EIO;
+  return 0;
 }
 
 int tso_video_finish(tso_video *v, char *err, size_t cap)
@@ -200,21 +280,25 @@ int tso_video_finish(tso_video *v, char *err, size_t cap)
   if (v->fd >= 0)
     close(v->fd);
   const int status = tso_spawn_wait(v->pid);
-  const int ok = !v->broken && !v->killed && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  pthread_join(v->reader, NULL); /* ffmpeg has exited: its stderr is at its end */
+  const int exited0 = !v->broken && !v->killed && WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  /* ffmpeg runs with -loglevel error, so whatever it printed is an error, and some it survives
+   * with exit status 0: ffmpeg 5.1 exits 0 after "Error writing trailer ...: No space left on
+   * device", leaving a video without its index. A clean run prints nothing. */
+  const int logged = v->lr.n > 0 || v->lr.dropped > 0;
+  const int ok = exited0 && !logged;
   int rc = 0;
   if (ok) {
+    unlink(v->log); /* an earlier run's log says nothing of this one */
     if (rename(v->tmp, v->path) != 0) {
       snprintf(err, cap, "%s: rename failed: %s", v->path, strerror(errno));
       unlink(v->tmp);
       rc = -1;
     }
-    struct stat st;
-    if (rc == 0 && stat(v->log, &st) == 0 && st.st_size == 0)
-      unlink(v->log);
   } else {
     unlink(v->tmp);
     char tail[1024];
-    log_tail(v->log, tail, sizeof tail, 3);
+    log_tail(v->lr.text, v->lr.n, tail, sizeof tail, 3);
     char how[64];
     if (v->killed)
       snprintf(how, sizeof how, "was stopped");
@@ -222,17 +306,25 @@ int tso_video_finish(tso_video *v, char *err, size_t cap)
       snprintf(how, sizeof how, "was killed by signal %d", WTERMSIG(status));
     else if (WIFEXITED(status) && WEXITSTATUS(status) != 0)
       snprintf(how, sizeof how, "exited with status %d", WEXITSTATUS(status));
+    else if (exited0)
+      snprintf(how, sizeof how, "reported an error (though it exited with status 0)");
     else
       snprintf(how, sizeof how, "stopped reading frames");
-    struct stat st;
-    if (stat(v->log, &st) == 0 && st.st_size == 0) {
-      unlink(v->log); /* an empty log says nothing */
+    if (!logged) {
+      unlink(v->log);
       snprintf(err, cap, "ffmpeg %s; no video written (it printed nothing)", how);
     } else {
-      snprintf(err, cap, "ffmpeg %s; no video written%s%s (full log: %s)", how, tail[0] ? ": " : "", tail, v->log);
+      const int e = write_log(v);
+      char where[4200];
+      if (e == 0)
+        snprintf(where, sizeof where, "full log: %s", v->log);
+      else
+        snprintf(where, sizeof where, "its log could not be written to %s: %s", v->log, strerror(e));
+      snprintf(err, cap, "ffmpeg %s; no video written%s%s (%s)", how, tail[0] ? ": " : "", tail, where);
     }
     rc = v->killed ? -2 : -1;
   }
+  ts_free(v->lr.text);
   ts_free(v);
   return rc;
 }

@@ -43,7 +43,8 @@ int tso_video_write(tso_video *v, const uint8_t *rgba);
  * from the controlling thread once no writer is running (after tso_frames_finish). */
 void tso_video_kill(tso_video *v);
 
-/* Closes the pipe, waits for ffmpeg and, if it succeeded, renames the video into place. Otherwise
+/* Closes the pipe, waits for ffmpeg and, if it succeeded (exit status 0 and nothing in its log:
+ * it runs with -loglevel error), renames the video into place. Otherwise
  * removes the partial video and returns -1 when ffmpeg failed (its last stderr lines in err), or
  * -2 when it was stopped by tso_video_kill. Frees v. */
 int tso_video_finish(tso_video *v, char *err, size_t cap);

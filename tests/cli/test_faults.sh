@@ -6,19 +6,21 @@
 SUITE=faults
 . "$(dirname "$0")/common.sh" "$@"
 cleanup() {
-  umount "$tmp/full" 2>/dev/null; umount "$tmp/full2" 2>/dev/null; umount "$tmp/ro" 2>/dev/null
+  umount "$tmp/full" 2>/dev/null; umount "$tmp/full2" 2>/dev/null; umount "$tmp/full3" 2>/dev/null
+  umount "$tmp/ro" 2>/dev/null
   rm -rf "$tmp"
 }
 trap cleanup EXIT
 lc="$src/scenarios/lane_change_heavy_fwd.ini"
 leftovers() { find "$1" -name '*.tmp.*' -o -name '*.partial' | wc -l; }
 
-mkdir "$tmp/full" "$tmp/full2" "$tmp/ro"
+mkdir "$tmp/full" "$tmp/full2" "$tmp/full3" "$tmp/ro"
 if ! mount -t tmpfs -o size=200k tmpfs "$tmp/full" 2>/dev/null; then
   echo "faults: cannot mount a tmpfs here (not root?): skipped"
   exit 77
 fi
 mount -t tmpfs -o size=1200k tmpfs "$tmp/full2"
+mount -t tmpfs -o size=1000k tmpfs "$tmp/full3"
 mount -t tmpfs -o size=1m tmpfs "$tmp/ro"
 
 # CSV (415 kB) onto 200 kB: exit 1, path and OS error, no file under the final name
@@ -43,6 +45,16 @@ d="$tmp/full2/lane_change_heavy_fwd"
 [ -z "$(ls "$d" | grep -E '\.mp4$')" ] && [ "$(leftovers "$tmp/full2")" -eq 0 ]; check "full disk: no partial video, no temporary file" $?
 n=$(ls "$d/frames" | wc -l)
 [ "$n" -gt 0 ] && pngcheck -q "$d/frames/"*.png >/dev/null; check "full disk: the $n frames written are whole" $?
+
+# the video onto a disk that fills under it (--no-frames: the CSV and summary fit, 753 kB of
+# 1000 kB; the 413 kB video does not): ffmpeg 5.1 exits 0 after "Error writing trailer ...: No
+# space left on device", which must still be a failure with no video left
+"$bin" run "$lc" -o "$tmp/full3" --width 320 --height 180 --fps 10 --no-frames --quiet 2>"$tmp/err"
+[ $? -eq 1 ]; check "full disk under the video: exit 1" $?
+grep -q "No space left on device" "$tmp/err"; check "full disk under the video: OS error shown" $?
+d="$tmp/full3/lane_change_heavy_fwd"
+[ -z "$(ls -A "$d" | grep -E '\.(mp4|partial)$')" ] && [ "$(leftovers "$tmp/full3")" -eq 0 ]
+check "full disk under the video: no video, no partial file" $?
 
 # a read-only file system
 echo keep >"$tmp/ro/old.csv"
