@@ -163,6 +163,18 @@ static void error_logged_with_exit_status_0_is_a_failure(void **st)
   assert_false(exists(partial));
   assert_true(exists(log));
   no_children_left();
+  /* a log that cannot be written (the disk the video filled, here a missing folder): ffmpeg's
+   * words are still in the message, and it says where the log could not go */
+  snprintf(log, sizeof log, "%s/no/such/folder/trailer.log", tt_tmpdir());
+  o.log_path = log;
+  v = tso_video_start(&o, err, sizeof err);
+  assert_non_null(v);
+  assert_int_equal(tso_video_write(v, frame), 0);
+  assert_int_equal(tso_video_finish(v, err, sizeof err), -1);
+  assert_non_null(strstr(err, "No space left on device"));
+  assert_non_null(strstr(err, "its log could not be written to"));
+  assert_false(exists(out));
+  no_children_left();
 }
 
 static void stopping_removes_the_partial_video(void **st)
