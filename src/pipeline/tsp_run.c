@@ -1,12 +1,14 @@
 #include "tsp_run.h"
 
 #include <dirent.h>
+#include <fcntl.h>
 #include <math.h>
 #include <errno.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -49,6 +51,36 @@ int tsp_make_dir(const char *path, char *err, size_t cap)
       *p = '/';
     }
   }
+}
+
+/* Two runs writing one folder at once would mix their frames and write one temporary video
+ * (found: a video ffprobe rejects beside the other run's frames). The folder itself is locked
+ * (flock on its descriptor: no lock file left behind, released when the process ends however it
+ * ends). Returns the descriptor to close when done, or -1 with the reason in err. */
+static int lock_folder(const char *dir, char *err, size_t cap)
+{
+  const int fd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) {
+    snprintf(err, cap, "%s: cannot open the folder: %s", dir, strerror(errno));
+    return -1;
+  }
+  if (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    const int e = errno;
+    close(fd);
+    if (e == EWOULDBLOCK)
+      snprintf(err, cap, "%s: another taxisim run is writing this folder; wait for it to end, or give "
+                         "this run another -o folder", dir);
+    else
+      snprintf(err, cap, "%s: cannot lock the folder: %s", dir, strerror(e));
+    return -1;
+  }
+  return fd;
+}
+
+static void unlock_folder(int fd)
+{
+  if (fd >= 0)
+    close(fd);
 }
 
 int tsp_run_folder(const tsp_run_options *o, const char *name, char *buf, size_t cap, char *err, size_t ecap)
@@ -122,14 +154,16 @@ static void remove_earlier_results(const char *dir)
   unlink(path);
 }
 
-/* Prepares DIR/NAME and simulates into it. */
+/* Prepares DIR/NAME, locks it (*lock: the descriptor to unlock_folder when done) and simulates
+ * into it. */
 static int simulate_into(const tsc_scenario *sc, const tsp_run_options *o, char *dir, size_t dcap,
-                         ts_trajectory *tr, ts_stats *st, char *err, size_t cap)
+                         ts_trajectory *tr, ts_stats *st, int *lock, char *err, size_t cap)
 {
   char csv[4400], sum[4400];
+  *lock = -1;
   if (tsp_run_folder(o, sc->name, dir, dcap, err, cap) != 0 || tsp_make_dir(dir, err, cap) != 0
       || join(csv, sizeof csv, dir, "trajectory.csv", err, cap) != 0
-      || join(sum, sizeof sum, dir, "summary.json", err, cap) != 0)
+      || join(sum, sizeof sum, dir, "summary.json", err, cap) != 0 || (*lock = lock_folder(dir, err, cap)) < 0)
     return -1;
   remove_earlier_outputs(dir, sc->name);
   const tsp_sim_files files = { csv, sum };
@@ -218,7 +252,8 @@ int tsp_run_one(const tsc_scenario *sc, const tsp_run_options *o, char *err, siz
   char dir[4200];
   ts_trajectory tr = { 0 };
   ts_stats st;
-  int r = simulate_into(sc, o, dir, sizeof dir, &tr, &st, err, cap);
+  int lock;
+  int r = simulate_into(sc, o, dir, sizeof dir, &tr, &st, &lock, err, cap);
   tsp_show show = tsp_show_one(sc, &tr, &st);
   show.timeline = tsp_run_timeline(sc, o);
   show.look = o->look;
@@ -226,6 +261,7 @@ int tsp_run_one(const tsc_scenario *sc, const tsp_run_options *o, char *err, siz
     r = render_into(&show, o, dir, err, cap);
   if (r == 0 && o->acmi)
     r = write_acmi(sc, &show.timeline, &tr, dir, err, cap);
+  unlock_folder(lock);
   ts_trajectory_free(&tr);
   return r;
 }
@@ -241,8 +277,11 @@ int tsp_run_compare(const tsc_scenario *sc, int n, const tsp_run_options *o, cha
   char dir[4200];
   int r = 0;
   double longest = 0;
+  int lock = -1;
   for (int i = 0; i < n && r == 0; i++) {
-    r = simulate_into(&sc[i], o, dir, sizeof dir, &tr[i], NULL, err, cap);
+    r = simulate_into(&sc[i], o, dir, sizeof dir, &tr[i], NULL, &lock, err, cap);
+    unlock_folder(lock); /* each case's folder while it is written; then the compare folder's */
+    lock = -1;
     show.cases[i] = (tsp_case){ &sc[i], &tr[i], NULL };
     longest = fmax(longest, sc[i].model.duration);
   }
@@ -252,10 +291,13 @@ int tsp_run_compare(const tsc_scenario *sc, int n, const tsp_run_options *o, cha
     r = tsp_run_folder(o, "compare", dir, sizeof dir, err, cap);
   if (r == 0)
     r = tsp_make_dir(dir, err, cap);
+  if (r == 0 && (lock = lock_folder(dir, err, cap)) < 0)
+    r = -1;
   if (r == 0) {
     remove_earlier_outputs(dir, "compare");
     r = render_into(&show, o, dir, err, cap);
   }
+  unlock_folder(lock);
   for (int i = 0; i < n; i++)
     ts_trajectory_free(&tr[i]);
   return r;

@@ -200,6 +200,30 @@ minimal 0.01 >"$tmp/short.ini"
 "$bin" simulate "$tmp/short.ini" -o "$tmp/short.csv"
 [ "$(wc -l <"$tmp/short.csv")" -eq 3 ]; check "a duration under one sample period: two samples (0 and the duration)" $?
 
+# ---- two runs into one folder at once: the second is refused while the first writes -----------
+# (before: both wrote the same temporary video; one exited 1 "rename failed", the other 0 beside
+# a video ffprobe rejected and the first run's frames). The first run's stand-in ffmpeg reads
+# nothing for 2 s, so the run holds its folder that long.
+cat >"$tmp/slow-ffmpeg" <<'SH'
+#!/bin/sh
+for a in "$@"; do last=$a; done
+sleep 2
+cat >"$last"
+SH
+chmod +x "$tmp/slow-ffmpeg"
+TAXISIM_FFMPEG="$tmp/slow-ffmpeg" "$bin" run "$lc" -o "$tmp/two" $small 2>"$tmp/err1" &
+first=$!
+for i in $(seq 1 100); do [ -e "$tmp/two/lane_change_heavy_fwd/trajectory.csv" ] && break; sleep 0.05; done
+[ "$(st "$bin" run "$lc" -o "$tmp/two" $small --no-video)" -eq 1 ] \
+  && has "$tmp/two/lane_change_heavy_fwd: another taxisim run is writing this folder; wait for it to end"
+check "two runs into one folder: the second exits 1 and says why" $?
+wait "$first"
+[ $? -eq 0 ] && [ -s "$tmp/two/lane_change_heavy_fwd/lane_change_heavy_fwd.mp4" ] \
+  && [ "$(ls "$tmp/two/lane_change_heavy_fwd/frames" | wc -l)" -eq 151 ]
+check "two runs into one folder: the first finishes whole (its 151 frames, its video)" $?
+[ "$(st "$bin" run "$lc" -o "$tmp/two" $small --no-video)" -eq 0 ] && [ -z "$(ls -A "$tmp/two/lane_change_heavy_fwd" | grep -i lock)" ]
+check "two runs into one folder: once the first has ended the folder is free, no lock file left" $?
+
 # ---- regenerating goldens removes the stale alternates (<tag>_N.png) ---------------------------------
 mkdir -p "$tmp/golden/case"
 for f in follow_t07 follow_t07_1 follow_t07_2 title_t0.5 orphan_3; do : >"$tmp/golden/case/$f.png"; done
