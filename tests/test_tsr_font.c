@@ -3,6 +3,7 @@
 #include <string.h>
 
 #include "tsr_font.h"
+#include "tsv_scene.h"
 
 static void dejavu_mono_atlas(void **st)
 {
@@ -35,6 +36,26 @@ static void dejavu_mono_atlas(void **st)
   tsr_font_free(&f);
 }
 
+/* the scene measures a line as TSV_MONO_ADVANCE em a character: the atlas's advance must be that at
+ * every em size a frame uses (9, 17, 26, 51 px at 640x360 .. 3840x2160), not rounded to whole pixels
+ * (16 px at 26, 2 % more: the compare legend's values ran past its panel at 1920x1080) */
+static void advance_is_the_scene_measure_at_every_size(void **st)
+{
+  (void)st;
+  for (int px = 7; px <= 64; px++) {
+    tsr_font f;
+    char err[300];
+    if (tsr_font_load(&f, "DejaVu Sans Mono", px, TSR_COVER_LATIN, err, sizeof err) != 0)
+      fail_msg("%s", err);
+    for (unsigned c = 32; c < 127; c++) {
+      const double a = tsr_font_glyph(&f, c)->advance;
+      if (a > TSV_MONO_ADVANCE * px + 1e-3 || a < TSV_MONO_ADVANCE * px - 0.01)
+        fail_msg("'%c' at %d px advances %.3f px, the scene measures %.3f", (int)c, px, a, TSV_MONO_ADVANCE * px);
+    }
+    tsr_font_free(&f);
+  }
+}
+
 static void missing_family_says_what_to_install(void **st)
 {
   (void)st;
@@ -48,6 +69,7 @@ int main(void)
 {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(dejavu_mono_atlas),
+    cmocka_unit_test(advance_is_the_scene_measure_at_every_size),
     cmocka_unit_test(missing_family_says_what_to_install),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

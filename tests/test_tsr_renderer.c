@@ -160,6 +160,45 @@ static void thin_glyphs_never_vanish(void **st)
   tsv_scene_free(&sc);
 }
 
+/* a line of text ends where the scene measures its end (tsv_text_width_of), at the em sizes of the
+ * frames from 640x360 to 3840x2160: the scene sizes panels by it (at 26 px the glyphs advanced
+ * 16 px instead of 15.65 and the compare legend's last digits ran past its panel's edge) */
+static void text_ends_where_the_scene_measures_it(void **st)
+{
+  (void)st;
+  enum { TW = 2000, TH = 80 };
+  static const int sizes[4] = { 9, 17, 26, 51 };
+  const char *line = "62200 kg CG 41.0 %  Vx 53.76  r  -5.25  psi  -43.0  MWil0";
+  for (int k = 0; k < 4; k++) {
+    tsv_scene sc;
+    tsv_scene_init(&sc);
+    sc.cam = (tsv_camera){ 0, 0, 0, 1.0, TW, TH };
+    sc.clear = 0x000000ffu;
+    sc.screen.unit_per_px = 1;
+    tsv_text_add(&sc, TSV_SCREEN, 10, 20, sizes[k], TSV_LEFT, 0xffffffffu, "%s", line);
+    char err[600];
+    tsr_options o = { TW, TH, TSR_BACKEND_OSMESA, 0, sizes[k] };
+    tsr_renderer *r = tsr_renderer_create(&o, err, sizeof err);
+    if (!r)
+      fail_msg("%s", err);
+    uint8_t *px = malloc((size_t)TW * TH * 4);
+    if (tsr_renderer_draw(r, &sc, px, err, sizeof err) != 0)
+      fail_msg("%s", err);
+    int last = -1;
+    for (int y = 0; y < TH; y++)
+      for (int x = 0; x < TW; x++)
+        if (px[4 * (y * TW + x)] > 32 && x > last)
+          last = x;
+    const double end = 10 + tsv_text_width_of(line, sizes[k]);
+    /* the last glyph ("0") stops short of its advance; it ends no further than the scene measured */
+    if (last < 0 || last > end || last < end - 0.3 * sizes[k])
+      fail_msg("at %d px the line ends at x %d, the scene measures %.1f", sizes[k], last, end);
+    free(px);
+    tsr_renderer_destroy(r);
+    tsv_scene_free(&sc);
+  }
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -168,6 +207,7 @@ int main(void)
     cmocka_unit_test(same_frame_twice_and_on_both_backends),
     cmocka_unit_test(msaa_is_clamped_to_the_limit),
     cmocka_unit_test(thin_glyphs_never_vanish),
+    cmocka_unit_test(text_ends_where_the_scene_measures_it),
     cmocka_unit_test(context_failure_names_the_backend),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);

@@ -139,7 +139,10 @@ int tsr_font_load(tsr_font *f, const char *family, int px, tsr_coverage coverage
       g->h = h;
       g->left = gs->bitmap_left;
       g->top = gs->bitmap_top;
-      g->advance = (float)gs->advance.x / 64.0f;
+      /* the unhinted advance: the hinted one is rounded to whole pixels at the atlas size (16 px, not
+       * 15.65, at 26), so a line at 1920 x 1080 came out 2 % wider than the scene measured it
+       * (TSV_MONO_ADVANCE em a character) and ran past its panel's edge */
+      g->advance = (float)((double)gs->linearHoriAdvance / 65536.0);
       g->u0 = (float)x;
       g->v0 = (float)y;
       g->u1 = (float)(x + w);

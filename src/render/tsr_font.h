@@ -13,7 +13,7 @@ typedef struct tsr_glyph {
   float u0, v0, u1, v1;   /* atlas coordinates */
   int w, h;               /* bitmap size [px] */
   int left, top;          /* bearing: bitmap offset from the pen position, y up [px] */
-  float advance;          /* [px] */
+  float advance;          /* [px] unhinted (fractional): the em size times the font's own advance */
 } tsr_glyph;
 
 typedef enum tsr_coverage {
