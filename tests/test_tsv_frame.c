@@ -2,9 +2,12 @@
 #include "tt.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
+#include "ts_utf8.h"
 #include "tsv_frame.h"
+#include "tsv_hud.h"
 
 static ts_model m;
 static ts_outline o;
@@ -146,6 +149,91 @@ static void the_stop_point_is_marked(void **st)
   tsv_scene_free(&sc);
 }
 
+static const tsv_box *box_named(const tsv_scene *sc, const char *what)
+{
+  for (int i = 0; i < sc->layout.n; i++)
+    if (strcmp(sc->layout.box[i].what, what) == 0)
+      return &sc->layout.box[i];
+  return NULL;
+}
+
+/* the screen texts whose anchor lies in box b: each inside it with the box's left margin on its
+ * right too (measured as the renderer lays it out: TSV_MONO_ADVANCE em a character); their count */
+static int texts_inside(const tsv_scene *sc, const tsv_box *b, double margin, const char *what, int w, int h)
+{
+  int n = 0;
+  for (size_t i = 0; i < sc->ntexts; i++) {
+    const tsv_text *t = &sc->texts[i];
+    if (t->space != TSV_SCREEN || t->x < b->x0 || t->x > b->x1 || t->y < b->y0 || t->y > b->y1)
+      continue;
+    const double tw = tsv_text_width_of(t->s, t->size);
+    const double x0 = t->align == TSV_LEFT ? t->x : t->align == TSV_CENTER ? t->x - 0.5 * tw : t->x - tw;
+    if (x0 < b->x0 || x0 + tw > b->x1 - margin + 1e-9)
+      fail_msg("%dx%d %s: \"%s\" spans %.1f .. %.1f, the box %.1f .. %.1f (margin %.1f)", w, h, what, t->s, x0,
+               x0 + tw, b->x0, b->x1, margin);
+    n++;
+  }
+  return n;
+}
+
+/* the compare legend at every size: as wide as its widest line plus its margins; names sharing a
+ * prefix cut in the middle, so that they still differ; the grid's tile names too */
+static void compare_names_fit_and_differ(void **st)
+{
+  (void)st;
+  static const int sizes[6][2] = { { 640, 360 }, { 1280, 720 }, { 1920, 1080 }, { 3840, 2160 }, { 1000, 1000 },
+                                   { 720, 1280 } };
+  const ts_trajectory *ctr[4] = { &tr, &tr, &tr, &tr };
+  const ts_model *cm[4] = { &m, &m, &m, &m };
+  const ts_outline *co[4] = { &o, &o, &o, &o };
+  const char *cn[4] = { "engine_failure_takeoff_no_rudder", "engine_failure_takeoff_no_rudder_wet",
+                        "engine_failure_takeoff_no_rudder_ice", "engine_failure_takeoff" };
+  for (int z = 0; z < 6; z++)
+    for (int grid = 0; grid < 2; grid++) {
+      tsv_view v = { 0 };
+      v.width = sizes[z][0];
+      v.height = sizes[z][1];
+      v.ncharts = 3;
+      v.charts[0] = TS_F_vy;
+      v.charts[1] = TS_F_r;
+      v.charts[2] = TS_F_psi;
+      v.ncompare = 4;
+      v.compare_grid = grid;
+      v.compare_traj = ctr;
+      v.compare_model = cm;
+      v.compare_outline = co;
+      v.compare_name = cn;
+      tsv_frames f;
+      tsv_frames_init(&f, &m, &o, &tr, &v);
+      tsv_scene sc;
+      tsv_scene_init(&sc);
+      assert_int_equal(tsv_frames_build(&f, 8.0, &sc), 0);
+      const double fs = tsv_hud_text_px(v.width, v.height);
+      /* each case's name: the text that starts it (the legend's line, the tile's first line) */
+      char names[4][TSV_TEXT_BYTES];
+      int found = 0;
+      if (!grid) {
+        const tsv_box *b = box_named(&sc, "compare legend");
+        assert_non_null(b);
+        assert_int_equal(texts_inside(&sc, b, 0.6 * fs, "compare legend", v.width, v.height), 5);
+        for (size_t i = 0; i < sc.ntexts && found < 4; i++)
+          if (sc.texts[i].s[0] == 'e')
+            sscanf(sc.texts[i].s, "%255s", names[found++]);
+      } else {
+        for (size_t i = 0; i < sc.ntexts && found < 4; i++)
+          if (sc.texts[i].s[0] == 'e')
+            snprintf(names[found++], sizeof names[0], "%s", sc.texts[i].s);
+      }
+      assert_int_equal(found, 4);
+      for (int a = 0; a < 4; a++)
+        for (int b = 0; b < a; b++)
+          if (strcmp(names[a], names[b]) == 0)
+            fail_msg("%dx%d %s: cases %d and %d both read \"%s\"", v.width, v.height, grid ? "grid" : "legend", b, a,
+                     names[a]);
+      tsv_scene_free(&sc);
+    }
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -154,6 +242,7 @@ int main(void)
     cmocka_unit_test(a_frame_has_every_layer),
     cmocka_unit_test(captions_show_for_their_window),
     cmocka_unit_test(the_stop_point_is_marked),
+    cmocka_unit_test(compare_names_fit_and_differ),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

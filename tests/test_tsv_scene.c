@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ts_utf8.h"
 #include "tsv_scene.h"
 
 static void stroke_is_two_triangles_with_a_faded_rim(void **st)
@@ -102,6 +103,31 @@ static void text_is_measured_and_cut_by_characters(void **st)
   tsv_scene_free(&sc);
 }
 
+/* a name cut in the middle keeps its end: two names with a common prefix still differ */
+static void names_are_cut_in_the_middle(void **st)
+{
+  (void)st;
+  char a[TSV_TEXT_BYTES], b[TSV_TEXT_BYTES];
+  const char *n1 = "engine_failure_takeoff", *n2 = "engine_failure_takeoff_no_rudder";
+  assert_string_equal(tsv_text_fit_middle(a, sizeof a, n1, 22), n1);   /* it fits: whole */
+  assert_string_equal(tsv_text_fit_middle(b, sizeof b, n2, 19), "engine_fa\xe2\x80\xa6no_rudder");
+  assert_int_equal(ts_utf8_chars(b), 19);
+  for (size_t k = 4; k <= 21; k++) {   /* at every length the legend and tiles use, the two differ */
+    tsv_text_fit_middle(a, sizeof a, n1, k);
+    tsv_text_fit_middle(b, sizeof b, n2, k);
+    assert_int_equal(ts_utf8_chars(a), k);
+    assert_int_equal(ts_utf8_chars(b), k);
+    assert_string_not_equal(a, b);
+  }
+  assert_string_equal(tsv_text_fit_middle(a, sizeof a, n2, 6), "en\xe2\x80\xa6" "der");
+  /* UTF-8: by characters, never inside one */
+  assert_string_equal(tsv_text_fit_middle(a, sizeof a, "\xce\xb1\xce\xb2\xce\xb3\xce\xb4\xce\xb5", 4),
+                      "\xce\xb1\xe2\x80\xa6\xce\xb4\xce\xb5");
+  assert_string_equal(tsv_text_fit_middle(a, sizeof a, n2, 2), "e\xe2\x80\xa6");   /* too short: the plain cut */
+  char small[8];   /* a buffer too small for the middle cut: the plain one, whole characters */
+  assert_string_equal(tsv_text_fit_middle(small, sizeof small, n2, 12), "engi\xe2\x80\xa6");
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -110,6 +136,7 @@ int main(void)
     cmocka_unit_test(arc_runs_between_its_bearings),
     cmocka_unit_test(text_items),
     cmocka_unit_test(text_is_measured_and_cut_by_characters),
+    cmocka_unit_test(names_are_cut_in_the_middle),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -226,7 +226,8 @@ static void compare_legend(tsv_frames *f, double t, tsv_scene *sc, double fs0)
       ts_trajectory_at(v->compare_traj[j], t, &s);
       ended[j] = t > v->compare_traj[j]->s[v->compare_traj[j]->n - 1].s.t + 1e-9;
       char name[TSV_TEXT_BYTES];
-      tsv_text_fit(name, sizeof name, v->compare_name[j], (size_t)name_chars);
+      /* cut in the middle: cases are often one name with a suffix ("..._no_rudder") */
+      tsv_text_fit_middle(name, sizeof name, v->compare_name[j], (size_t)name_chars);
       for (size_t k = ts_utf8_chars(name); k < (size_t)name_chars && strlen(name) + 1 < sizeof name; k++)
         strcat(name, " "); /* pad by characters, not bytes */
       snprintf(line[j], sizeof line[j], "%s %6.0f kg CG %4.1f %%  Vx %5.2f  r %+6.2f  psi %+6.1f%s", name,
@@ -236,7 +237,8 @@ static void compare_legend(tsv_frames *f, double t, tsv_scene *sc, double fs0)
         wmax = ts_utf8_chars(line[j]);
     }
     const double lh = 1.35 * fs, pad = 0.6 * fs0;
-    const double w = tsv_text_width(wmax, fs) + 3.0 * fs, h = (v->ncompare + 1) * lh + 2 * pad;
+    /* the swatch, the widest line, and the left margin again on the right */
+    const double w = 2.2 * fs + tsv_text_width(wmax, fs) + 2 * pad, h = (v->ncompare + 1) * lh + 2 * pad;
     const double top = v->height - pad;
     if (w > room && tries < 11)
       continue;
@@ -299,7 +301,7 @@ static void grid_tile(tsv_frames *f, int j, double t, tsv_scene *sc, double fs)
     ts_sample s;
     ts_trajectory_at(tj, t, &s);
     char name[TSV_TEXT_BYTES], vals[160], fit[160];
-    tsv_text_fit(name, sizeof name, v->compare_name[j], (size_t)(ended ? fmax(1.0, chars - 7) : chars));
+    tsv_text_fit_middle(name, sizeof name, v->compare_name[j], (size_t)(ended ? fmax(1.0, chars - 7) : chars));
     snprintf(vals, sizeof vals, "%.0f kg %.1f %%  Vx %.2f r %+.2f psi %+.1f", v->compare_model[j]->mass,
              100 * v->compare_model[j]->cg, av ? s.s.vx / TSV_KT : s.s.vx, fabs(s.s.r) < 5e-5 ? 0.0 : s.s.r * 180 / TS_PI,
              s.s.psi * 180 / TS_PI);

@@ -258,3 +258,26 @@ const char *tsv_text_fit(char *buf, size_t cap, const char *s, size_t max_chars)
   buf[used] = '\0';
   return buf;
 }
+
+const char *tsv_text_fit_middle(char *buf, size_t cap, const char *s, size_t max_chars)
+{
+  static const char ellipsis[] = "\xe2\x80\xa6"; /* U+2026 */
+  const size_t total = ts_utf8_chars(s);
+  if (cap == 0 || total <= max_chars || max_chars < 3)
+    return tsv_text_fit(buf, cap, s, max_chars);
+  /* the end gets the odd character: names that share a prefix differ at their end */
+  const size_t head = (max_chars - 1) / 2, tail = max_chars - 1 - head;
+  const char *p = s;
+  for (size_t i = 0; i < head; i++)
+    ts_utf8_next(&p, NULL);
+  const char *q = p;
+  for (size_t i = head; i < total - tail; i++)
+    ts_utf8_next(&q, NULL);
+  const size_t hb = (size_t)(p - s), tb = strlen(q);
+  if (hb + sizeof ellipsis - 1 + tb + 1 > cap)
+    return tsv_text_fit(buf, cap, s, max_chars); /* too small a buffer: the plain cut, whole characters */
+  memcpy(buf, s, hb);
+  memcpy(buf + hb, ellipsis, sizeof ellipsis - 1);
+  memcpy(buf + hb + sizeof ellipsis - 1, q, tb + 1);
+  return buf;
+}

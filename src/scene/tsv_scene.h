@@ -111,4 +111,9 @@ double tsv_text_width_of(const char *s, double size);
  * cut; never in the middle of a character. Returns buf. */
 const char *tsv_text_fit(char *buf, size_t cap, const char *s, size_t max_chars);
 
+/* As tsv_text_fit, but cut in the middle ("engine_fa…no_rudder"): the start and the end stay, the
+ * end with the odd character, so that names sharing a prefix still differ (scenario names in the
+ * compare legend and tiles). Under 3 characters, or a buffer too small, the plain cut. */
+const char *tsv_text_fit_middle(char *buf, size_t cap, const char *s, size_t max_chars);
+
 #endif
