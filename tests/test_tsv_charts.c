@@ -1,8 +1,10 @@
 #include "tt.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
+#include "ts_sim.h"
 #include "tsv_charts.h"
 
 static ts_trajectory tr;
@@ -97,12 +99,83 @@ static void curves_fit_their_boxes(void **st)
   ts_trajectory_free(&tr);
 }
 
+/* the ticks of any range: two at least, 1-2-5 steps, inside the range, evenly spaced */
+static void every_axis_gets_two_ticks(void **st)
+{
+  (void)st;
+  double ticks[TSV_CHART_TICKS], step;
+  /* the slip angle of the 90 deg fillet, padded: the 3.5th of its span rounds up to 5, and only the
+   * 0 was a multiple of 5 inside it */
+  assert_int_equal(tsv_chart_ticks(-2.6, 4.5, &step, ticks), 4);
+  assert_near(step, 2.0, 0);
+  assert_near(ticks[0], -2.0, 1e-12);
+  assert_near(ticks[3], 4.0, 1e-12);
+  for (int e = -3; e <= 4; e++)
+    for (int i = 0; i < 400; i++) {
+      const double span = pow(10.0, e) * (1.0 + 9.0 * (i % 40) / 40.0), lo = span * (-1.2 + 0.06 * (i / 40) - 0.013 * i);
+      const double hi = lo + span;
+      const int n = tsv_chart_ticks(lo, hi, &step, ticks);
+      if (n < 2 || n > 6)
+        fail_msg("%g .. %g: %d ticks", lo, hi, n);
+      const double m = step / pow(10.0, floor(log10(step) + 1e-9));
+      assert_true(fabs(m - 1) < 1e-9 || fabs(m - 2) < 1e-9 || fabs(m - 5) < 1e-9);
+      for (int k = 0; k < n; k++) {
+        assert_true(ticks[k] >= lo - 1e-9 * span && ticks[k] <= hi + 1e-9 * span);
+        assert_near(ticks[k] / step, round(ticks[k] / step), 1e-6);
+        if (k > 0)
+          assert_near(ticks[k] - ticks[k - 1], step, 1e-9 * span);
+      }
+    }
+}
+
+/* each chart of real runs' slip angles (the 90 deg fillet, the lane changes) and the other channels
+ * drawn with two labelled ticks at least */
+static void slip_charts_show_two_labelled_ticks(void **st)
+{
+  (void)st;
+  static const char *const runs[3] = { "scenarios/taxiway_90_fillet.ini", "scenarios/lane_change_heavy_fwd.ini",
+                                        "scenarios/lane_change_light_rwd.ini" };
+  const tsv_channel ch[7] = { TS_F_alpha_n, TS_F_alpha_l, TS_F_alpha_r, TS_F_delta, TS_F_r, TS_F_vx, TS_F_vy };
+  for (int k = 0; k < 3; k++) {
+    ts_model m;
+    tt_scenario_model(runs[k], &m);
+    ts_sim sim;
+    assert_int_equal(ts_sim_init(&sim, &m), 0);
+    ts_trajectory run = { 0 };
+    ts_sample s;
+    while (ts_sim_next(&sim, &s) == TS_SIM_SAMPLE)
+      ts_trajectory_push(&run, &s);
+    ts_sim_free(&sim);
+    const ts_trajectory *one[1] = { &run };
+    for (int i = 0; i < 7; i++) {
+      tsv_charts c;
+      tsv_charts_init(&c, &ch[i], 1, one, 1, NULL, run.s[0].s.t, run.s[run.n - 1].s.t, 0);
+      tsv_scene sc;
+      tsv_scene_init(&sc);
+      tsv_charts_draw(&sc, &c, &run, run.s[run.n / 2].s.t, 900, 100, 1260, 250, 14);
+      int labels = 0;
+      for (size_t j = 0; j < sc.ntexts; j++) {
+        double v;
+        labels += sc.texts[j].align == TSV_RIGHT && sscanf(sc.texts[j].s, "%lf", &v) == 1;
+      }
+      char name[32];
+      ts_field_chart_name(ch[i], name, sizeof name);
+      if (labels < 2)
+        fail_msg("%s: the %s chart (%.2f .. %.2f) has %d tick labels", runs[k], name, c.lo[0], c.hi[0], labels);
+      tsv_scene_free(&sc);
+    }
+    ts_trajectory_free(&run);
+  }
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(channels),
     cmocka_unit_test(curves_fit_their_boxes),
     cmocka_unit_test(axes_never_below_their_minimum_span),
+    cmocka_unit_test(every_axis_gets_two_ticks),
+    cmocka_unit_test(slip_charts_show_two_labelled_ticks),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -77,6 +77,35 @@ void tsv_charts_init(tsv_charts *c, const tsv_channel *ch, int n, const ts_traje
   }
 }
 
+/* the 1-2-5 step below `step` */
+static double smaller_step(double step)
+{
+  const double e = pow(10.0, floor(log10(step) + 1e-9)), f = step / e;
+  return f > 4.999 ? 2.0 * e : f > 1.999 ? e : 0.5 * e;
+}
+
+int tsv_chart_ticks(double lo, double hi, double *step, double *ticks)
+{
+  /* about 3.5 steps across; a step rounded up to the next 1-2-5 value can leave only one multiple
+   * inside the range (span 7.4 from -2.5: step 5, only the 0): then the next smaller step, until
+   * two (a step of at most half the span always holds two multiples) */
+  double st = hi > lo ? tsv_nice_step((hi - lo) / 3.5) : 1.0, first = 0.0, n = 1.0;
+  for (int tries = 0;; tries++) {
+    first = ceil(lo / st - 1e-9);
+    n = floor(hi / st + 1e-9) - first + 1.0;
+    if (n >= 2.0 || tries == 8)   /* 8: no range at all (lo == hi), which the axes never have */
+      break;
+    st = smaller_step(st);
+  }
+  int k = 0;
+  for (; k < n && k < TSV_CHART_TICKS; k++) {
+    const double v = (first + k) * st;
+    ticks[k] = fabs(v) < 1e-9 * st ? 0.0 : v;
+  }
+  *step = st;
+  return k;
+}
+
 /* a tick value with the decimals its step needs, never "-0" */
 static void tick_text(char *buf, size_t cap, double v, double step)
 {
@@ -98,13 +127,10 @@ void tsv_charts_draw(tsv_scene *sc, const tsv_charts *c, const ts_trajectory *tr
   for (int i = 0; i < c->n; i++) {
     const double top = y1 - i * (h + gap), bottom = top - h;
     const double lo = c->lo[i], hi = c->hi[i];
-    /* ticks: 1-2-5 steps inside the range, two to four of them; their labels set the left margin */
-    const double step = tsv_nice_step((hi - lo) / 3.5);
-    double ticks[6];
-    int nt = 0;
-    for (double v = ceil(lo / step) * step; v <= hi + 1e-9 * step && nt < 6; v += step)
-      ticks[nt++] = fabs(v) < 1e-9 * step ? 0.0 : v;
-    char lab[6][32];
+    /* ticks: 1-2-5 steps inside the range, two to five of them; their labels set the left margin */
+    double ticks[TSV_CHART_TICKS], step;
+    const int nt = tsv_chart_ticks(lo, hi, &step, ticks);
+    char lab[TSV_CHART_TICKS][32];
     double lw = 0;
     for (int k = 0; k < nt; k++) {
       tick_text(lab[k], sizeof lab[k], ticks[k], step);

@@ -41,6 +41,12 @@ double tsv_channel_min_span(tsv_channel c, int aviation_units);
 void tsv_charts_init(tsv_charts *c, const tsv_channel *ch, int n, const ts_trajectory *const *tr, int ntr,
                      const tsv_rgba *colors, double t0, double t1, int aviation_units);
 
+/* The ticks of an axis from lo to hi (lo < hi): multiples of a 1-2-5 step (about a 3.5th of the
+ * span, smaller when that leaves fewer than two inside the range) from lo to hi, at most
+ * TSV_CHART_TICKS; their count (at least 2), the step in *step. */
+#define TSV_CHART_TICKS 8
+int tsv_chart_ticks(double lo, double hi, double *step, double *ticks);
+
 /* Draws the charts into the screen box x0..x1, y0..y1 [px] with the cursor at time t; the current
  * value (of the first trajectory, when there is only one) is printed in each title. */
 void tsv_charts_draw(tsv_scene *sc, const tsv_charts *c, const ts_trajectory *tr, double t, double x0, double y0,
