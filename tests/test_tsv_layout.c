@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "ts_sim.h"
+#include "ts_stats.h"
 #include "tsv_frame.h"
 #include "tsv_hud.h"
 
@@ -358,6 +359,111 @@ static void grid_tiles_frame_each_path_at_one_scale(void **st)
     }
 }
 
+/* 1 if the rectangle b comes within d pixels of the segment (x0, y0) .. (x1, y1) */
+static int near_segment(const tsv_box *b, double x0, double y0, double x1, double y1, double d)
+{
+  for (int i = 0; i <= 200; i++) {
+    const double x = x0 + (x1 - x0) * i / 200.0, y = y0 + (y1 - y0) * i / 200.0;
+    const double dx = fmax(fmax(b->x0 - x, x - b->x1), 0.0), dy = fmax(fmax(b->y0 - y, y - b->y1), 0.0);
+    if (hypot(dx, dy) < d)
+      return 1;
+  }
+  return 0;
+}
+
+/* the stop label of a braking run and of the 90 deg fillet: beside its bar, never on it, on a gear's
+ * friction ring or arrow, or on the aircraft, at every size, in the follow and overview cameras,
+ * before, at and after the stop (the aircraft at rest on the bar) */
+static void stop_label_keeps_off_its_bar_and_the_marks(void **st)
+{
+  (void)st;
+  static const int sizes[4][2] = { { 640, 360 }, { 1280, 720 }, { 1920, 1080 }, { 3840, 2160 } };
+  static const ts_camera_mode cams[2] = { TS_CAMERA_FOLLOW, TS_CAMERA_OVERVIEW };
+  ts_model fil;
+  ts_trajectory tr_fil;
+  tt_scenario_model("scenarios/taxiway_90_fillet.ini", &fil);
+  simulate(&fil, &tr_fil);
+  const ts_model *ms[2] = { &rto, &fil };
+  const ts_trajectory *trs[2] = { &tr_rto, &tr_fil };
+  for (int r = 0; r < 2; r++) {
+    ts_stats stt;
+    ts_stats_init(&stt);
+    for (size_t i = 0; i < trs[r]->n; i++)
+      ts_stats_add(&stt, &trs[r]->s[i]);
+    assert_true(stt.t_stop > 0);
+    const double times[5] = { 0.6 * stt.t_stop, stt.t_stop - 2.0, stt.t_stop - 0.5, stt.t_stop,
+                              trs[r]->s[trs[r]->n - 1].s.t };
+    for (int z = 0; z < 4; z++)
+      for (int k = 0; k < 2; k++) {
+        tsv_view v = { 0 };
+        v.width = sizes[z][0];
+        v.height = sizes[z][1];
+        v.camera = cams[k];
+        v.title = "stop";
+        v.ncharts = 4;
+        v.charts[0] = TS_F_delta;
+        v.charts[1] = TS_F_r;
+        v.charts[2] = TS_F_alpha_n;
+        v.charts[3] = TS_F_vx;
+        v.stop = 1;
+        v.stop_t = stt.t_stop;
+        v.stop_distance = stt.stop_distance;
+        tsv_frames f;
+        tsv_frames_init(&f, ms[r], &o, trs[r], &v);
+        tsv_scene sc;
+        tsv_scene_init(&sc);
+        const double fs = tsv_hud_text_px(v.width, v.height), ring = 1.1 * 0.9 * fs;
+        for (int i = 0; i < 5; i++) {
+          assert_int_equal(tsv_frames_build(&f, times[i], &sc), 0);
+          const tsv_box *lab = NULL;
+          for (int j = 0; j < sc.layout.n; j++)
+            if (strcmp(sc.layout.box[j].what, "stop label") == 0)
+              lab = &sc.layout.box[j];
+          char what[96];
+          snprintf(what, sizeof what, "%s %dx%d camera %d t %.1f", r ? "fillet" : "rto", v.width, v.height,
+                   (int)v.camera, times[i]);
+          /* its bar, as drawn: across the path at the stop, the runway's width, 4 px wide */
+          ts_sample s;
+          ts_trajectory_at(trs[r], stt.t_stop, &s);
+          const double half = 0.5 * TSV_RUNWAY_WIDTH, cs = cos(s.s.psi), sn = sin(s.s.psi);
+          double x0, y0, x1, y1;
+          tsv_camera_to_px(&sc.cam, s.s.x + half * sn, s.s.y - half * cs, &x0, &y0);
+          tsv_camera_to_px(&sc.cam, s.s.x - half * sn, s.s.y + half * cs, &x1, &y1);
+          const double xm = 0.5 * (x0 + x1), ym = 0.5 * (y0 + y1);
+          const int in_view = xm > 0.1 * v.width && xm < 0.9 * v.width && ym > 0.1 * v.height && ym < 0.9 * v.height;
+          if (!lab && in_view)
+            fail_msg("%s: no stop label", what);
+          if (!lab)
+            continue;
+          if (near_segment(lab, x0, y0, x1, y1, 2.5))
+            fail_msg("%s: the stop label (%.0f %.0f %.0f %.0f) is on its bar", what, lab->x0, lab->y0, lab->x1,
+                     lab->y1);
+          /* the gear's friction rings now, and the arrows and the aircraft */
+          ts_sample now;
+          ts_trajectory_at(trs[r], times[i], &now);
+          for (int g = 0; g < TS_GEAR_COUNT && now.airborne < 0.5; g++) {
+            tsv_gear_geom q;
+            tsv_gear_geometry(ms[r], &now, (ts_gear_id)g, &f.scales, &q);
+            double gx, gy;
+            tsv_camera_to_px(&sc.cam, q.north, q.east, &gx, &gy);
+            const double dx = fmax(fmax(lab->x0 - gx, gx - lab->x1), 0.0), dy = fmax(fmax(lab->y0 - gy, gy - lab->y1), 0.0);
+            if (hypot(dx, dy) < ring + 1.5)
+              fail_msg("%s: the stop label (%.0f %.0f %.0f %.0f) is on gear %d's ring", what, lab->x0, lab->y0,
+                       lab->x1, lab->y1, g);
+          }
+          for (int j = 0; j < sc.layout.n; j++) {
+            const tsv_box *b = &sc.layout.box[j];
+            if ((b->kind & (TSV_BOX_MARK | TSV_BOX_AIRCRAFT)) && tsv_box_overlap(lab, b, 0.0))
+              fail_msg("%s: the stop label overlaps %s", what, b->what);
+          }
+          check_frame(&sc, what, times[i]);
+        }
+        tsv_scene_free(&sc);
+      }
+  }
+  ts_trajectory_free(&tr_fil);
+}
+
 int main(void)
 {
   (void)cap_t;
@@ -369,6 +475,7 @@ int main(void)
     cmocka_unit_test(overview_keeps_the_path_in_the_free_area),
     cmocka_unit_test(grid_tiles_are_equal_and_apart),
     cmocka_unit_test(grid_tiles_frame_each_path_at_one_scale),
+    cmocka_unit_test(stop_label_keeps_off_its_bar_and_the_marks),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

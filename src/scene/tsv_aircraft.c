@@ -221,6 +221,10 @@ void tsv_gear_vectors_draw(tsv_scene *sc, tsv_layer *l, const ts_model *m, const
     /* friction use: a faint full ring, and the used fraction of it from the top, clockwise */
     const double u = s->use[g];
     tsv_arc(l, q[g].east, q[g].north, ring, 0.0, 2 * TS_PI, 1.5, 0xffffff50u);
+    double rx, ry; /* the ring: a mark, like the arrows (the stop label sat on one) */
+    tsv_camera_to_px(&sc->cam, q[g].north, q[g].east, &rx, &ry);
+    tsv_layout_reserve(&sc->layout, TSV_BOX_MARK, "ring", rx - ring / upp - 2.0, ry - ring / upp - 2.0,
+                       rx + ring / upp + 2.0, ry + ring / upp + 2.0);
     if (u > 0.005)
       tsv_arc(l, q[g].east, q[g].north, ring, sc->cam.up, sc->cam.up + 2 * TS_PI * fmin(u, 1.0), 3.0, tsv_use_color(u));
   }

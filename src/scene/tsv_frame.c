@@ -375,31 +375,79 @@ static void overlays(tsv_frames *f, double t, double t_card, tsv_scene *sc)
     tsv_hud_card(sc, f->view.end_lines, f->view.nend);
 }
 
-/* the stop point: a bar across the path where the aircraft comes to rest, labelled */
-static void stop_mark(tsv_frames *f, tsv_scene *sc, double fs)
+/* the stop point: a bar across the path where the aircraft comes to rest, reserved as a mark so
+ * that labels keep off it (the label itself is placed by stop_label, once the gear's marks are in) */
+static void stop_bar(tsv_frames *f, tsv_scene *sc, double b[4])
 {
-  if (!f->view.stop)
-    return;
   ts_sample s;
   ts_trajectory_at(f->traj, f->view.stop_t, &s);
   const double half = 0.5 * TSV_RUNWAY_WIDTH, cs = cos(s.s.psi), sn = sin(s.s.psi);
   const double n0 = s.s.x + half * sn, e0 = s.s.y - half * cs, n1 = s.s.x - half * sn, e1 = s.s.y + half * cs;
   tsv_stroke(&sc->world, e0, n0, e1, n1, 4.0, TSV_COLOR_STOP);
   tsv_stroke(&sc->world, s.s.y, s.s.x, s.s.y + 6.0 * f->mpp * sn, s.s.x + 6.0 * f->mpp * cs, 2.0, TSV_COLOR_STOP);
-  double x, y;
-  tsv_camera_to_px(&sc->cam, n1, e1, &x, &y);
+  /* b: the bar's ends on the screen */
+  tsv_camera_to_px(&sc->cam, n0, e0, &b[0], &b[1]);
+  tsv_camera_to_px(&sc->cam, n1, e1, &b[2], &b[3]);
+  tsv_layout_reserve(&sc->layout, TSV_BOX_MARK, "stop bar", fmin(b[0], b[2]) - 2.5, fmin(b[1], b[3]) - 2.5,
+                     fmax(b[0], b[2]) + 2.5, fmax(b[1], b[3]) + 2.5);
+}
+
+/* a candidate lower-left corner for a bw x bh box whose side faces (px, py) from gap pixels away
+ * in the direction (ux, uy) */
+static void beside(double px, double py, double ux, double uy, double gap, double bw, double bh, double *x, double *y)
+{
+  const double ext = 0.5 * (bw * fabs(ux) + bh * fabs(uy)); /* the box's half size along u */
+  *x = px + (gap + ext) * ux - 0.5 * bw;
+  *y = py + (gap + ext) * uy - 0.5 * bh;
+}
+
+/* "stop" on a dark backing (red text on the runway or grass reads poorly), through the layout: beyond
+ * either end of the bar, then beside it from its ends inwards (between the bar's end and the wing
+ * tip), then in rings about its middle, each a label height further out: the first place clear of
+ * the bar, the gear's rings and arrows and the aircraft */
+static void stop_label(tsv_frames *f, tsv_scene *sc, const double b[4], double fs)
+{
+  ts_sample s;
+  ts_trajectory_at(f->traj, f->view.stop_t, &s);
   const char *txt = "stop"; /* its distance and time are in the telemetry panel */
-  const double ls = 0.9 * fs, tw = tsv_text_width_of(txt, ls), th = 1.05 * ls;
-  double x2, y2;
-  tsv_camera_to_px(&sc->cam, n0, e0, &x2, &y2);
-  /* beside either end of the bar, then above or below them */
-  const double xs[8] = { x + 4, x2 - 4 - tw, x - 4 - tw, x2 + 4, x - 0.5 * tw, x2 - 0.5 * tw, x - 0.5 * tw,
-                         x2 - 0.5 * tw };
-  const double ys[8] = { y - 0.5 * th, y2 - 0.5 * th, y - 0.5 * th, y2 - 0.5 * th, y + 6, y2 + 6, y - 6 - th,
-                         y2 - 6 - th };
-  const int at = tsv_layout_place(&sc->layout, "stop label", xs, ys, 8, tw, th);
-  if (at >= 0)
-    tsv_text_add(sc, TSV_SCREEN, xs[at], ys[at] + 0.3 * ls, ls, TSV_LEFT, TSV_COLOR_STOP, "%s", txt);
+  const double ls = 0.9 * fs, tw = tsv_text_width_of(txt, ls), bw = tw + 0.5 * ls, bh = 1.3 * ls;
+  const double xc = 0.5 * (b[0] + b[2]), yc = 0.5 * (b[1] + b[3]);
+  double fx, fy; /* the direction of travel on the screen, and the bar's, its right end first */
+  tsv_camera_to_px(&sc->cam, s.s.x + cos(s.s.psi), s.s.y + sin(s.s.psi), &fx, &fy);
+  fx -= xc;
+  fy -= yc;
+  const double fl = hypot(fx, fy);
+  fx = fl > 0 ? fx / fl : 1.0;
+  fy = fl > 0 ? fy / fl : 0.0;
+  double bx = fy, by = -fx;
+  if (bx < 0 || (bx == 0 && by < 0)) {
+    bx = -bx;
+    by = -by;
+  }
+  const double hb = 0.5 * hypot(b[2] - b[0], b[3] - b[1]), gap = 5.0;
+  enum { ALONG = 6, RINGS = 6, NC = 2 + 4 * ALONG + 8 * RINGS };
+  double xs[NC], ys[NC];
+  int nc = 0;
+  for (int e = 1; e >= -1; e -= 2) /* beyond the ends */
+    beside(xc + e * hb * bx, yc + e * hb * by, e * bx, e * by, gap, bw, bh, &xs[nc], &ys[nc]), nc++;
+  for (int k = 0; k < ALONG; k++) /* beside the bar, ahead of it then behind, from its ends inwards */
+    for (int e = 1; e >= -1; e -= 2)
+      for (int side = 1; side >= -1; side -= 2) {
+        const double a = e * (hb - 0.5 * bw * fabs(bx) - 0.5 * bh * fabs(by) - k * 0.12 * hb);
+        beside(xc + a * bx, yc + a * by, side * fx, side * fy, 4.0, bw, bh, &xs[nc], &ys[nc]);
+        nc++;
+      }
+  static const double dir[8][2] = { { 1, 0 }, { -1, 0 }, { 0, 1 }, { 0.7071, 0.7071 }, { -0.7071, 0.7071 },
+                                    { 0.7071, -0.7071 }, { -0.7071, -0.7071 }, { 0, -1 } };
+  for (int k = 0; k < RINGS; k++) /* rings: along the bar, along the travel (dir[][1]) */
+    for (int d = 0; d < 8; d++)
+      beside(xc, yc, dir[d][0] * bx + dir[d][1] * fx, dir[d][0] * by + dir[d][1] * fy,
+             (d < 2 ? hb : 0.0) + gap + (k + 1) * 1.2 * bh, bw, bh, &xs[nc], &ys[nc]), nc++;
+  const int at = tsv_layout_place(&sc->layout, "stop label", xs, ys, nc, bw, bh);
+  if (at < 0)
+    return;
+  tsv_rect(&sc->screen, xs[at], ys[at], xs[at] + bw, ys[at] + bh, 0x0d1117c8u);
+  tsv_text_add(sc, TSV_SCREEN, xs[at] + 0.25 * ls, ys[at] + 0.38 * ls, ls, TSV_LEFT, TSV_COLOR_STOP, "%s", txt);
 }
 
 /* the compare grid's frame after the panels: the tiles (labels, aircraft boxes), captions and cards,
@@ -482,11 +530,15 @@ int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
     }
     return tsv_scene_failed(sc) ? -1 : 0;
   }
-  stop_mark(f, sc, fs);
+  double bar[4];
+  if (v->stop)
+    stop_bar(f, sc, bar);
   tsv_trail_draw(&sc->world, f->model, f->traj, &s);
   tsv_aircraft_draw(&sc->world, f->model, f->outline, &s);
   tsv_gear_vectors_draw(sc, &sc->world, f->model, &s, &f->scales, 0.9 * fs);
   tsv_excursion_min_draw(sc, f->model, f->traj, s.s.t, fs);   /* the least margin so far, on an [airport] */
+  if (v->stop)
+    stop_label(f, sc, bar, fs);
   tsv_excursion_draw(sc, f->model, f->traj, &s, fs);   /* a gear off the pavement */
   return tsv_scene_failed(sc) ? -1 : 0;
 }
