@@ -234,6 +234,44 @@ static void compare_names_fit_and_differ(void **st)
     }
 }
 
+static int one_two_five(double v)
+{
+  const double mant = v / pow(10.0, floor(log10(v) + 1e-9));
+  return fabs(mant - 1) < 1e-9 || fabs(mant - 2) < 1e-9 || fabs(mant - 5) < 1e-9;
+}
+
+/* --units aviation: the force arrows' scale in the legend per ft, a round number of it, as the scale
+ * bar and grid; SI: per m */
+static void the_force_scale_follows_the_units(void **st)
+{
+  (void)st;
+  static const int sizes[4][2] = { { 640, 360 }, { 1280, 720 }, { 1920, 1080 }, { 3840, 2160 } };
+  for (int z = 0; z < 4; z++)
+    for (int av = 0; av < 2; av++)
+      for (int cam = 0; cam < 2; cam++) {
+        tsv_view v = { 0 };
+        v.width = sizes[z][0];
+        v.height = sizes[z][1];
+        v.aviation_units = av;
+        v.camera = cam ? TS_CAMERA_OVERVIEW : TS_CAMERA_FOLLOW;
+        tsv_frames f;
+        tsv_frames_init(&f, &m, &o, &tr, &v);
+        const double per = f.scales.n_per_m * (av ? TSV_FT : 1.0); /* N per display unit of arrow */
+        assert_true(one_two_five(per));
+        tsv_scene sc;
+        tsv_scene_init(&sc);
+        assert_int_equal(tsv_frames_build(&f, 5.0, &sc), 0);
+        char want[64];
+        if (per >= 1000)
+          snprintf(want, sizeof want, "lateral tyre force (%g kN per %s)", per / 1e3, av ? "ft" : "m");
+        else
+          snprintf(want, sizeof want, "lateral tyre force (%g N per %s)", per, av ? "ft" : "m");
+        if (!has_text(&sc, want))
+          fail_msg("%dx%d units %d: no legend line '%s'", v.width, v.height, av, want);
+        tsv_scene_free(&sc);
+      }
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -243,6 +281,7 @@ int main(void)
     cmocka_unit_test(captions_show_for_their_window),
     cmocka_unit_test(the_stop_point_is_marked),
     cmocka_unit_test(compare_names_fit_and_differ),
+    cmocka_unit_test(the_force_scale_follows_the_units),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

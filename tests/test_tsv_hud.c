@@ -39,12 +39,15 @@ static void hud_shows_values_with_units(void **st)
   tsv_scene_clear_frame(&sc);
   in.aviation_units = 1;
   in.grid = 3.048;
+  in.scales.n_per_m = 2000.0 / TSV_FT; /* as tsv_frames_init sets it: a round number of N per ft */
   tsv_hud_draw(&sc, &in);
-  const char *aviation[] = { "23.56 kt", "-0.484 kt", "50 ft", "grid 10 ft" };
+  const char *aviation[] = { "23.56 kt", "-0.484 kt", "50 ft", "grid 10 ft", "lateral tyre force (2 kN per ft)" };
   for (size_t i = 0; i < sizeof aviation / sizeof aviation[0]; i++)
     if (!has_text(&sc, aviation[i]))
       fail_msg("no aviation HUD text '%s'", aviation[i]);
   assert_false(has_text(&sc, "m/s"));
+  assert_false(has_text(&sc, "per m)"));
+  in.scales.n_per_m = 10e3;
   /* brakes: per main gear, force and slip; the autobrake and reverse; the friction use of each gear */
   tsv_scene_clear_frame(&sc);
   in.aviation_units = 0;

@@ -11,7 +11,8 @@
 
 typedef struct tsv_vector_scales {
   double travel_s;     /* [s] velocity arrows show the distance travelled in this time */
-  double n_per_m;      /* [N/m] lateral-force arrows: this many newtons per metre of arrow */
+  double n_per_m;      /* [N/m] lateral-force arrows: this many newtons per metre of arrow (with
+                          aviation units a round number of N per foot, as the legend says) */
 } tsv_vector_scales;
 
 /* Geometry of gear g at sample s, in earth axes. All angles are bearings (clockwise from north). */

@@ -142,7 +142,8 @@ void tsv_frames_init(tsv_frames *f, const ts_model *m, const ts_outline *o, cons
     const double unit = v->aviation_units ? TSV_FT : 1.0;
     f->grid = tsv_nice_step(view_m / 14.0 / unit) * unit;
     f->scales.travel_s = tsv_nice_floor(0.12 * view_m / vmax);
-    f->scales.n_per_m = tsv_nice_step(fmax_n / (0.12 * view_m));
+    /* a round force per display unit of arrow: "2 kN per ft" against the grid in ft, not 5 kN per m */
+    f->scales.n_per_m = tsv_nice_step(fmax_n * unit / (0.12 * view_m)) / unit;
     if (pass == 1)
       break;
     const char *longest = NULL;

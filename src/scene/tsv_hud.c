@@ -150,10 +150,13 @@ static void legend(tsv_scene *sc, const tsv_hud_info *in, double fs)
   snprintf(lines[n++], 64, "wheel heading");
   snprintf(lines[n++], 64, "gear velocity (travel in %g s)", in->scales.travel_s);
   snprintf(lines[n++], 64, "slip angle, deg");
-  if (in->scales.n_per_m >= 1000.0)
-    snprintf(lines[n++], 64, "lateral tyre force (%g kN per m)", in->scales.n_per_m / 1e3);
+  /* per metre or per foot of arrow, as the scale bar and grid (forces stay in N and kN) */
+  const double per = in->scales.n_per_m * (in->aviation_units ? TSV_FT : 1.0);
+  const char *len = in->aviation_units ? "ft" : "m";
+  if (per >= 1000.0)
+    snprintf(lines[n++], 64, "lateral tyre force (%g kN per %s)", per / 1e3, len);
   else
-    snprintf(lines[n++], 64, "lateral tyre force (%g N per m)", in->scales.n_per_m);
+    snprintf(lines[n++], 64, "lateral tyre force (%g N per %s)", per, len);
   snprintf(lines[n++], 64, "friction use |F|/(mu Fz), ring");
   if (in->brakes)
     snprintf(lines[n++], 64, "brake force, aft (4 radii = load)");
