@@ -222,6 +222,49 @@ typedef struct fifo_reader {
   char got[64];
 } fifo_reader;
 
+/* files committed together: one that fails (a device written through) and none is renamed */
+static void commit_all_renames_none_after_a_failure(void **st)
+{
+  (void)st;
+  if (access("/dev/full", W_OK) != 0)
+    skip();
+  char err[600], buf[64], dir[600];
+  snprintf(dir, sizeof dir, "%s/together", tt_tmpdir());
+  mkdir(dir, 0755);
+  char a_path[700], b_path[700];
+  snprintf(a_path, sizeof a_path, "%s/a.csv", dir);
+  snprintf(b_path, sizeof b_path, "%s/b.json", dir);
+  FILE *f = fopen(a_path, "w");
+  fputs("old a\n", f);
+  fclose(f);
+  tso_file a, full, b;
+  assert_int_equal(tso_file_open(&a, a_path, err, sizeof err), 0);
+  assert_int_equal(tso_file_open(&full, "/dev/full", err, sizeof err), 0);
+  assert_int_equal(tso_file_open(&b, b_path, err, sizeof err), 0);
+  fputs("new a\n", a.f);
+  fputs("lost\n", full.f);
+  fputs("new b\n", b.f);
+  tso_file *const all[] = { &a, &full, &b };
+  assert_int_equal(tso_file_commit_all(all, 3, err, sizeof err), -1);
+  assert_non_null(strstr(err, "/dev/full: write failed: No space left on device"));
+  slurp(a_path, buf, sizeof buf);
+  assert_string_equal(buf, "old a\n");
+  assert_int_not_equal(access(b_path, F_OK), 0);
+  assert_int_equal(count_entries(dir), 1); /* a.csv alone: no temporary left */
+  /* and when every one can be written, every one is */
+  assert_int_equal(tso_file_open(&a, a_path, err, sizeof err), 0);
+  assert_int_equal(tso_file_open(&b, b_path, err, sizeof err), 0);
+  fputs("new a\n", a.f);
+  fputs("new b\n", b.f);
+  tso_file *const two[] = { &a, &b };
+  assert_int_equal(tso_file_commit_all(two, 2, err, sizeof err), 0);
+  slurp(a_path, buf, sizeof buf);
+  assert_string_equal(buf, "new a\n");
+  slurp(b_path, buf, sizeof buf);
+  assert_string_equal(buf, "new b\n");
+  assert_int_equal(count_entries(dir), 2);
+}
+
 static void *read_fifo(void *arg)
 {
   fifo_reader *r = arg;
@@ -341,6 +384,7 @@ int main(void)
     cmocka_unit_test(named_descriptors_are_written_through),
     cmocka_unit_test(broken_pipe_is_told_apart),
     cmocka_unit_test(folder_is_refused),
+    cmocka_unit_test(commit_all_renames_none_after_a_failure),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -71,11 +71,48 @@ static void interrupt_writes_nothing(void **st)
   assert_non_null(strstr(err, "/nonexistent-dir/x.csv: cannot create"));
 }
 
+static void slurp(const char *path, char *buf, size_t cap)
+{
+  buf[0] = '\0';
+  FILE *f = fopen(path, "r");
+  if (!f)
+    return;
+  buf[fread(buf, 1, cap - 1, f)] = '\0';
+  fclose(f);
+}
+
+/* the CSV and the summary together or neither: a summary that cannot be written (/dev/full,
+ * written through) leaves the old CSV as it was, and the other way round */
+static void one_failing_output_changes_no_file(void **st)
+{
+  (void)st;
+  char err[600], buf[64];
+  const char *csv = tt_write("keep.csv", "old csv\n");
+  const tsp_sim_files to_full = { csv, "/dev/full" };
+  assert_int_equal(tsp_simulate(&sc, &to_full, NULL, NULL, NULL, NULL, err, sizeof err), -1);
+  assert_non_null(strstr(err, "/dev/full: write failed: No space left on device"));
+  slurp(csv, buf, sizeof buf);
+  assert_string_equal(buf, "old csv\n");
+  const char *sum = tt_write("keep.json", "old json\n");
+  const tsp_sim_files csv_full = { "/dev/full", sum };
+  assert_int_equal(tsp_simulate(&sc, &csv_full, NULL, NULL, NULL, NULL, err, sizeof err), -1);
+  slurp(sum, buf, sizeof buf);
+  assert_string_equal(buf, "old json\n");
+  char cmd[700];
+  snprintf(cmd, sizeof cmd, "ls -A '%s' | grep -c '\\.tmp\\.'", tt_tmpdir());
+  FILE *p = popen(cmd, "r");
+  int temporaries = -1;
+  assert_int_equal(fscanf(p, "%d", &temporaries), 1);
+  pclose(p);
+  assert_int_equal(temporaries, 0);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(files_and_samples),
     cmocka_unit_test(interrupt_writes_nothing),
+    cmocka_unit_test(one_failing_output_changes_no_file),
   };
   return cmocka_run_group_tests(tests, setup, NULL);
 }

@@ -40,6 +40,8 @@ const cli_command cli_plot_command = {
   "every case is a flag: its probability is shown, in percent (with a 95 % Wilson interval on a\n"
   "line). Cases with an error are left out and counted.",
   options, (int)(sizeof options / sizeof options[0]),
+  "The figures are written under temporary names and renamed together when every one is complete:\n"
+  "on any error no figure is created or changed.\n"
   "Exit status: 0 ok, 1 runtime failure, 2 bad usage or input."
 };
 

@@ -186,7 +186,7 @@ int tso_file_open(tso_file *o, const char *path, char *err, size_t cap)
   return 0;
 }
 
-int tso_file_commit(tso_file *o, char *err, size_t cap)
+int tso_file_finish(tso_file *o, char *err, size_t cap)
 {
   const char *step = "write";
   errno = 0;
@@ -205,20 +205,47 @@ int tso_file_commit(tso_file *o, char *err, size_t cap)
       ok = 0;
     }
     o->f = NULL;
-    if (ok && !o->through && rename(o->tmp, o->final) != 0) {
-      saved = errno;
-      step = "rename";
-      ok = 0;
-    }
   }
   if (!ok) {
     o->error = saved;
     snprintf(err, cap, "%s: %s failed: %s", tso_file_name(o), step, strerror(saved));
     if (o->tmp[0])
       unlink(o->tmp);
+    o->tmp[0] = '\0';
+  }
+  return ok ? 0 : -1;
+}
+
+int tso_file_publish(tso_file *o, char *err, size_t cap)
+{
+  int rc = 0;
+  if (o->tmp[0] && rename(o->tmp, o->final) != 0) {
+    o->error = errno;
+    snprintf(err, cap, "%s: rename failed: %s", tso_file_name(o), strerror(o->error));
+    unlink(o->tmp);
+    rc = -1;
   }
   o->tmp[0] = '\0';
-  return ok ? 0 : -1;
+  return rc;
+}
+
+int tso_file_commit(tso_file *o, char *err, size_t cap)
+{
+  if (tso_file_finish(o, err, cap) != 0)
+    return -1;
+  return tso_file_publish(o, err, cap);
+}
+
+int tso_file_commit_all(tso_file *const *files, int n, char *err, size_t cap)
+{
+  int rc = 0;
+  for (int i = 0; i < n && rc == 0; i++)
+    rc = tso_file_finish(files[i], err, cap);
+  for (int i = 0; i < n && rc == 0; i++)
+    rc = tso_file_publish(files[i], err, cap);
+  for (int i = 0; i < n; i++)
+    tso_file_abort(files[i]); /* after a failure: the temporaries not yet renamed; else nothing */
+  return rc;
 }
 
 void tso_file_abort(tso_file *o)

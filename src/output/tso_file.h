@@ -31,8 +31,22 @@ int tso_file_open(tso_file *o, const char *path, char *err, size_t cap);
 
 /* Flushes and closes; a temporary is synced and renamed into place. Returns 0, or -1 with
  * "PATH: write failed: reason" in err, o->error set and the temporary removed. A reader that
- * went away (a pipe) gives o->error == EPIPE. */
+ * went away (a pipe) gives o->error == EPIPE. tso_file_finish then tso_file_publish. */
 int tso_file_commit(tso_file *o, char *err, size_t cap);
+
+/* The two halves of tso_file_commit, for outputs that must appear together (a command's CSV and
+ * its summary): finish flushes, syncs and closes, so that a written-through file is complete and
+ * a temporary is whole but still under its temporary name (tso_file_abort removes it); publish
+ * renames it into place. Each returns 0, or -1 as tso_file_commit does. */
+int tso_file_finish(tso_file *o, char *err, size_t cap);
+int tso_file_publish(tso_file *o, char *err, size_t cap);
+
+/* Commits n open files all or nothing: every one finished before any is renamed, so that a
+ * failure on one (a full disk, a /dev/full written through) leaves every final name untouched
+ * and every temporary removed. Only a rename failing after others succeeded (rename(2) within
+ * one folder; it does not run out of space) could leave some renamed. Returns 0, or -1 with the
+ * first failure in err. Each file is closed either way. */
+int tso_file_commit_all(tso_file *const *files, int n, char *err, size_t cap);
 
 /* Closes; a temporary is removed and the final name untouched. Safe to call twice. */
 void tso_file_abort(tso_file *o);

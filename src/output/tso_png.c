@@ -254,8 +254,10 @@ static size_t compress_plain(tso_png_encoder *e, size_t n)
   return libdeflate_zlib_compress(e->z, e->raw, n, e->out, e->out_cap);
 }
 
-static int write_png(tso_png_encoder *e, const char *path, const uint8_t *rgba, int w, int h, int top_down,
-                     const tso_png_text *text, int ntext, char *err, size_t cap)
+/* into: an open output the caller commits (and aborts on failure), or NULL: path opened and
+ * committed here */
+static int write_png(tso_png_encoder *e, const char *path, tso_file *into, const uint8_t *rgba, int w, int h,
+                     int top_down, const tso_png_text *text, int ntext, char *err, size_t cap)
 {
   if (reserve(e, w, h) != 0) {
     snprintf(err, cap, "%s: out of memory", path);
@@ -278,8 +280,8 @@ static int write_png(tso_png_encoder *e, const char *path, const uint8_t *rgba, 
     return -1;
   }
 
-  tso_file out;
-  if (tso_file_open(&out, path, err, cap) != 0)
+  tso_file own, *out = into ? into : &own;
+  if (!into && tso_file_open(out, path, err, cap) != 0)
     return -1;
   png_text *txt = ts_calloc((size_t)(ntext > 0 ? ntext : 1), sizeof *txt);
   png_err pe = { .msg = "" };
@@ -294,7 +296,7 @@ static int write_png(tso_png_encoder *e, const char *path, const uint8_t *rgba, 
     snprintf(err, cap, "%s: PNG write failed: %s", path, pe.msg);
     goto fail;
   }
-  pe.out = out.f;
+  pe.out = out->f;
   png_set_write_fn(png, NULL, write_data, flush_data);
   png_set_IHDR(png, info, (png_uint_32)w, (png_uint_32)h, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
@@ -314,23 +316,24 @@ static int write_png(tso_png_encoder *e, const char *path, const uint8_t *rgba, 
   png_write_chunk(png, (png_const_bytep) "IEND", NULL, 0);
   png_destroy_write_struct(&png, &info);
   ts_free(txt);
-  return tso_file_commit(&out, err, cap);
+  return into ? 0 : tso_file_commit(out, err, cap);
 
 fail:
   if (png)
     png_destroy_write_struct(&png, info ? &info : NULL);
   ts_free(txt);
-  tso_file_abort(&out);
+  if (!into)
+    tso_file_abort(out);
   return -1;
 }
 
 int tso_png_encode(tso_png_encoder *e, const char *path, const uint8_t *rgba_bottom_up, int w, int h,
                    const tso_png_text *text, int ntext, char *err, size_t cap)
 {
-  return write_png(e, path, rgba_bottom_up, w, h, 0, text, ntext, err, cap);
+  return write_png(e, path, NULL, rgba_bottom_up, w, h, 0, text, ntext, err, cap);
 }
 
-static int write_once(const char *path, const uint8_t *rgba, int w, int h, int level, int top_down,
+static int write_once(const char *path, tso_file *into, const uint8_t *rgba, int w, int h, int level, int top_down,
                       const tso_png_text *text, int ntext, char *err, size_t cap)
 {
   tso_png_encoder *e = tso_png_encoder_create(level);
@@ -338,7 +341,7 @@ static int write_once(const char *path, const uint8_t *rgba, int w, int h, int l
     snprintf(err, cap, "%s: out of memory", path);
     return -1;
   }
-  const int rc = write_png(e, path, rgba, w, h, top_down, text, ntext, err, cap);
+  const int rc = write_png(e, path, into, rgba, w, h, top_down, text, ntext, err, cap);
   tso_png_encoder_free(e);
   return rc;
 }
@@ -346,12 +349,17 @@ static int write_once(const char *path, const uint8_t *rgba, int w, int h, int l
 int tso_png_write(const char *path, const uint8_t *rgba, int w, int h, int level, const tso_png_text *text,
                   int ntext, char *err, size_t cap)
 {
-  return write_once(path, rgba, w, h, level, 0, text, ntext, err, cap);
+  return write_once(path, NULL, rgba, w, h, level, 0, text, ntext, err, cap);
+}
+
+int tso_png_write_to(tso_file *out, const uint8_t *rgba, int w, int h, int level, char *err, size_t cap)
+{
+  return write_once(tso_file_name(out), out, rgba, w, h, level, 0, NULL, 0, err, cap);
 }
 
 int tso_png_write_topdown(const char *path, const uint8_t *rgba, int w, int h, int level, char *err, size_t cap)
 {
-  return write_once(path, rgba, w, h, level, 1, NULL, 0, err, cap);
+  return write_once(path, NULL, rgba, w, h, level, 1, NULL, 0, err, cap);
 }
 
 /* A decoded frame is megabytes: ask for huge pages, so that it costs a few page faults rather than

@@ -10,6 +10,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "tso_file.h"
+
 typedef struct tso_png_text {
   const char *key, *value;
 } tso_png_text;
@@ -24,6 +26,10 @@ typedef struct tso_png_text {
  * 10 (near-optimal parsing) for the filtered pass. Returns 0, or -1 with "PATH: reason" in err. */
 int tso_png_write(const char *path, const uint8_t *rgba_bottom_up, int w, int h, int level,
                   const tso_png_text *text, int ntext, char *err, size_t cap);
+
+/* The same into an output the caller opened (tso_file_open) and commits, with the others that
+ * must appear together (tso_file_commit_all); on failure -1, and the caller aborts it. */
+int tso_png_write_to(tso_file *out, const uint8_t *rgba_bottom_up, int w, int h, int level, char *err, size_t cap);
 
 /* An encoder keeps its compressors and its frame-sized buffers from one frame to the
  * next: one per thread (not thread-safe), so a run's frames cost no allocation or page faults.

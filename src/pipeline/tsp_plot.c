@@ -5,6 +5,7 @@
 
 #include "ts_alloc.h"
 #include "ts_trajectory.h"
+#include "tso_file.h"
 #include "tso_png.h"
 #include "tsp_run.h"
 #include "tsr_renderer.h"
@@ -46,6 +47,19 @@ void tsp_plot_names(const tsc_scenario *sc, char *buf, size_t cap)
   }
 }
 
+/* One figure drawn and written to its temporary (files[*nfiles]), renamed later with the others. */
+static int write_figure(tsr_renderer *r, const tsv_scene *scene, uint8_t *rgba, int w, int h, const char *path,
+                        tso_file *files, tso_file **open_files, int *nfiles, char *err, size_t cap)
+{
+  if (tsr_renderer_draw(r, scene, rgba, err, cap) != 0)
+    return -1;
+  tso_file *f = &files[*nfiles];
+  if (tso_file_open(f, path, err, cap) != 0)
+    return -1;
+  open_files[(*nfiles)++] = f;
+  return tso_png_write_to(f, rgba, w, h, 9, err, cap);
+}
+
 int tsp_plot_figures(const tsc_scenario *sc, int n, const char *dir, int w, int h, tsr_backend backend, char *err,
                      size_t cap)
 {
@@ -56,11 +70,15 @@ int tsp_plot_figures(const tsc_scenario *sc, int n, const char *dir, int w, int 
   tsr_renderer *r = NULL;
   tsv_scene scene;
   tsv_scene_init(&scene);
+  /* the figures appear together or not at all: each under its temporary until every one is whole */
+  enum { NFILES = sizeof figures / sizeof figures[0] + 1 };
+  tso_file *files = ts_calloc(NFILES, sizeof *files), *open_files[NFILES];
+  int nfiles = 0;
   if (n < 1 || n > TSV_PLOT_SERIES) {
     snprintf(err, cap, "plot takes 1 to %d scenarios", TSV_PLOT_SERIES);
     rc = -1;
   }
-  if (rc == 0 && !rgba) {
+  if (rc == 0 && (!rgba || !files)) {
     snprintf(err, cap, "out of memory for a %dx%d figure", w, h);
     rc = -1;
   }
@@ -101,8 +119,7 @@ int tsp_plot_figures(const tsc_scenario *sc, int n, const char *dir, int w, int 
     tsv_plot_build(&scene, &p, w, h);
     char path[4400];
     snprintf(path, sizeof path, "%s/%s.png", dir, fg->file);
-    if (tsr_renderer_draw(r, &scene, rgba, err, cap) != 0 || tso_png_write(path, rgba, w, h, 9, NULL, 0, err, cap) != 0)
-      rc = -1;
+    rc = write_figure(r, &scene, rgba, w, h, path, files, open_files, &nfiles, err, cap);
   }
   if (rc == 0 && sc[0].model.pavement) { /* an [airport]: the swept-path plan of every run */
     tsv_swept_run runs[TSV_PLOT_SERIES];
@@ -111,9 +128,13 @@ int tsp_plot_figures(const tsc_scenario *sc, int n, const char *dir, int w, int 
     tsv_swept_build(&scene, runs, n, w, h, 1.0);
     char path[4400];
     snprintf(path, sizeof path, "%s/swept.png", dir);
-    if (tsr_renderer_draw(r, &scene, rgba, err, cap) != 0 || tso_png_write(path, rgba, w, h, 9, NULL, 0, err, cap) != 0)
-      rc = -1;
+    rc = write_figure(r, &scene, rgba, w, h, path, files, open_files, &nfiles, err, cap);
   }
+  if (rc == 0)
+    rc = tso_file_commit_all(open_files, nfiles, err, cap);
+  for (int i = 0; i < nfiles; i++)
+    tso_file_abort(open_files[i]); /* after a failure: no temporary left, no figure replaced */
+  ts_free(files);
   tsv_scene_free(&scene);
   tsr_renderer_destroy(r);
   ts_free(rgba);

@@ -84,16 +84,25 @@ int tsp_simulate(const tsc_scenario *sc, const tsp_sim_files *files, ts_trajecto
       goto done;
     }
   }
+  /* all or nothing: both finished (a summary on /dev/full fails here) before either is renamed */
+  if (have_csv && reader_gone) {
+    have_csv = 0;
+    tso_file_abort(&csv);
+  } else if (have_csv && tso_file_finish(&csv, err, cap) != 0) {
+    if (!(csv.through && csv.error == EPIPE))
+      goto done;
+    have_csv = 0;
+  }
+  if (have_sum && tso_file_finish(&sum, err, cap) != 0)
+    goto done;
   if (have_csv) {
     have_csv = 0;
-    if (reader_gone)
-      tso_file_abort(&csv);
-    else if (tso_file_commit(&csv, err, cap) != 0 && !(csv.through && csv.error == EPIPE))
+    if (tso_file_publish(&csv, err, cap) != 0)
       goto done;
   }
   if (have_sum) {
     have_sum = 0;
-    if (tso_file_commit(&sum, err, cap) != 0)
+    if (tso_file_publish(&sum, err, cap) != 0)
       goto done;
   }
   if (st_out)

@@ -1,6 +1,7 @@
 /* tsp_simulate.h: a scenario simulated to its files: the CSV of every sample and the JSON
- * summary, each written under a temporary name and renamed when whole, and optionally the samples
- * kept in memory for rendering. */
+ * summary, each written under a temporary name, both renamed only when both are whole (so a
+ * failure on one leaves the other's old file too), and optionally the samples kept in memory for
+ * rendering. */
 #ifndef TSP_SIMULATE_H
 #define TSP_SIMULATE_H
 

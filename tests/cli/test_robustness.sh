@@ -200,6 +200,18 @@ minimal 0.01 >"$tmp/short.ini"
 "$bin" simulate "$tmp/short.ini" -o "$tmp/short.csv"
 [ "$(wc -l <"$tmp/short.csv")" -eq 3 ]; check "a duration under one sample period: two samples (0 and the duration)" $?
 
+# ---- the outputs of one command appear together or not at all ----------------------------------
+echo old >"$tmp/both.csv"
+[ "$(st "$bin" simulate "$lc" -o "$tmp/both.csv" --summary /dev/full)" -eq 1 ] && [ "$(cat "$tmp/both.csv")" = old ] \
+  && [ -z "$(ls -A "$tmp" | grep '\.tmp\.')" ]
+check "simulate -o old.csv --summary /dev/full: exit 1, old.csv unchanged, no temporary" $?
+mkdir -p "$tmp/figs/psi.png"   # the fourth figure cannot be written
+for f in vx vy r; do echo old >"$tmp/figs/$f.png"; done
+[ "$(st "$bin" plot "$lc" -o "$tmp/figs" --width 320 --height 200)" -eq 1 ] && has "psi.png: is a folder" \
+  && [ "$(cat "$tmp/figs/vx.png" "$tmp/figs/vy.png" "$tmp/figs/r.png")" = "$(printf 'old\nold\nold')" ] \
+  && [ "$(ls -A "$tmp/figs" | wc -l)" -eq 4 ]
+check "plot with one figure unwritable: exit 1, the figures before it unchanged, none added" $?
+
 # ---- regenerating goldens removes the stale alternates (<tag>_N.png) ---------------------------------
 mkdir -p "$tmp/golden/case"
 for f in follow_t07 follow_t07_1 follow_t07_2 title_t0.5 orphan_3; do : >"$tmp/golden/case/$f.png"; done
