@@ -18,7 +18,7 @@ typedef struct vals {
 static const char *const codecs[] = { "h264", "vp9", NULL };
 #define V(m) offsetof(vals, m)
 static const cli_option opts[] = {
-  { "--output", 'o', CLI_TEXT, "DIR", V(out), 0, 0, NULL, NULL, "output folder" },
+  { "--output", 'o', CLI_PATH, "DIR", V(out), 0, 0, NULL, NULL, "output folder" },
   { "--fps", 0, CLI_NUMBER, "F", V(fps), 1, 240, NULL, "the frame rate", "frames per second" },
   { "--jobs", 'j', CLI_WHOLE, "N", V(n), 1, 16, NULL, "the job count", "parallel jobs\nsecond line" },
   { "--quiet", 'q', CLI_FLAG, NULL, V(quiet), 0, 0, NULL, NULL, "no progress" },
@@ -93,6 +93,11 @@ static void errors_say_what_is_wrong(void **st)
   assert_non_null(strstr(errbuf, "usage: taxisim demo FILE..."));
   assert_int_equal(parse(&v, ops, &n, "a", "b", "c", "d", (char *)NULL), -1);
   assert_non_null(strstr(errbuf, "'d' is extra"));
+  /* an empty path would name "/NAME" (a folder joined with a name) or nothing: refused, named */
+  assert_int_equal(parse(&v, ops, &n, "a", "-o", "", (char *)NULL), -1);
+  assert_non_null(strstr(errbuf, "demo: --output (-o) is empty; give a DIR"));
+  assert_int_equal(parse(&v, ops, &n, "a", "--output=", (char *)NULL), -1);
+  assert_non_null(strstr(errbuf, "--output (-o) is empty"));
 }
 
 static void help_comes_from_the_table(void **st)

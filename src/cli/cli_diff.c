@@ -21,7 +21,7 @@ static const cli_option options[] = {
   { "--ignore-aa", 0, CLI_FLAG, NULL, V(ignore_aa), 0, 0, NULL, NULL, "differences on anti-aliased edges do not count (shown yellow)" },
   { "--max-diff-pixels", 0, CLI_WHOLE, "N", V(max_pixels), 0, 1e15, NULL, "the pixel count", "a pair passes with at most N differing pixels (default 0)" },
   { "--max-diff-ratio", 0, CLI_NUMBER, "R", V(max_ratio), 0, 1, NULL, "the ratio", "a pair passes with at most this fraction of its pixels differing" },
-  { "--diff-out", 0, CLI_TEXT, "PATH", V(diff_out), 0, 0, NULL, NULL, "diff image: a file for two images, a folder for folders and videos\n(one image per differing pair); the reference in grey, differences\nred, anti-aliasing yellow, the bounding box outlined" },
+  { "--diff-out", 0, CLI_PATH, "PATH", V(diff_out), 0, 0, NULL, NULL, "diff image: a file for two images, a folder for folders and videos\n(one image per differing pair); the reference in grey, differences\nred, anti-aliasing yellow, the bounding box outlined" },
   { "--json", 0, CLI_FLAG, NULL, V(json), 0, 0, NULL, NULL, "the report as JSON on standard output" },
   { "--threads", 0, CLI_WHOLE, "N", V(threads), 1, 64, NULL, "the thread count", "worker threads for folders (default: the number of CPUs)" },
   { "--quiet", 'q', CLI_FLAG, NULL, V(quiet), 0, 0, NULL, NULL, "only the summary line" },

@@ -77,6 +77,15 @@ static int set_value(const cli_command *c, const cli_option *o, const char *v, v
   case CLI_FLAG:
     *(int *)(base + o->offset) = 1;
     return 0;
+  case CLI_PATH:
+    if (!v[0]) {
+      if (o->alias)
+        fprintf(stderr, "taxisim %s: %s (-%c) is empty; give a %s\n", c->name, o->name, o->alias, o->arg);
+      else
+        fprintf(stderr, "taxisim %s: %s is empty; give a %s\n", c->name, o->name, o->arg);
+      return -1;
+    }
+    /* fall through */
   case CLI_TEXT:
     *(const char **)(base + o->offset) = v;
     return 0;

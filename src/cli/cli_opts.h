@@ -11,6 +11,7 @@
 typedef enum cli_kind {
   CLI_FLAG,     /* int, set to 1 */
   CLI_TEXT,     /* const char *, the argument as given */
+  CLI_PATH,     /* const char *, a file or folder name: never empty (it would name "/NAME" or nothing) */
   CLI_NUMBER,   /* double within lo..hi */
   CLI_WHOLE,    /* double, a whole number within lo..hi */
   CLI_CHOICE    /* int, the index of the argument among choices */

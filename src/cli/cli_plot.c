@@ -15,12 +15,12 @@ typedef struct plot_values {
 
 #define V(m) offsetof(plot_values, m)
 static const cli_option options[] = {
-  { "--output", 'o', CLI_TEXT, "DIR", V(out), 0, 0, NULL, NULL, "the folder for the figures (required, but with --sweep: the results' folder)" },
+  { "--output", 'o', CLI_PATH, "DIR", V(out), 0, 0, NULL, NULL, "the folder for the figures (required, but with --sweep: the results' folder)" },
   { "--width", 0, CLI_WHOLE, "W", V(width), 160, 7680, NULL, "the figure width in pixels", "figure width in pixels, 160-7680 (default 1600)" },
   { "--height", 0, CLI_WHOLE, "H", V(height), 160, 7680, NULL, "the figure height in pixels", "figure height in pixels, 160-7680 (default 1000)" },
   { "--backend", 0, CLI_CHOICE, "NAME", V(backend), 0, 0, tsr_backend_names, "backend", "osmesa or egl (default osmesa, or $TAXISIM_GL_BACKEND)" },
-  { "--assets", 0, CLI_TEXT, "DIR", V(assets), 0, 0, NULL, NULL, "look for aircraft files in DIR/aircraft/ first" },
-  { "--sweep", 0, CLI_TEXT, "CSV", V(sweep), 0, 0, NULL, NULL, "plot a sweep's results.csv (taxisim sweep merge) instead of scenarios" },
+  { "--assets", 0, CLI_PATH, "DIR", V(assets), 0, 0, NULL, NULL, "look for aircraft files in DIR/aircraft/ first" },
+  { "--sweep", 0, CLI_PATH, "CSV", V(sweep), 0, 0, NULL, NULL, "plot a sweep's results.csv (taxisim sweep merge) instead of scenarios" },
   { "--x", 0, CLI_TEXT, "KEY", V(x), 0, 0, NULL, NULL, "--sweep: the column along x, e.g. environment.wind_speed (unit suffix optional)" },
   { "--y", 0, CLI_TEXT, "KEY", V(y), 0, 0, NULL, NULL, "--sweep: a second column: a heat map over x and y" },
   { "--metric", 0, CLI_TEXT, "NAME", V(metric), 0, 0, NULL, NULL, "--sweep: the column to show, e.g. peaks.abs_yaw_rate_degps" },

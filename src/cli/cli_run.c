@@ -30,7 +30,7 @@ static const char *const presets[] = { "ultrafast", "superfast", "veryfast", "fa
                                        "slow", "slower", "veryslow", NULL };
 
 static const cli_option options[] = {
-  { "--output", 'o', CLI_TEXT, "DIR", V(out), 0, 0, NULL, NULL, "output folder (default out)" },
+  { "--output", 'o', CLI_PATH, "DIR", V(out), 0, 0, NULL, NULL, "output folder (default out)" },
   { "--width", 0, CLI_TEXT, "W", V(set[TSC_R_WIDTH]), 0, 0, NULL, NULL, "frame width in pixels, 16-7680 ([render] width, default 1280)" },
   { "--height", 0, CLI_TEXT, "H", V(set[TSC_R_HEIGHT]), 0, 0, NULL, NULL, "frame height in pixels, 16-7680 (default 720)" },
   { "--fps", 0, CLI_TEXT, "F", V(set[TSC_R_FPS]), 0, 0, NULL, NULL, "frames per second, 1-240 (default 30)" },
@@ -56,7 +56,7 @@ static const cli_option options[] = {
   { "--compare", 0, CLI_FLAG, NULL, V(compare), 0, 0, NULL, NULL, "all the scenarios in one video, DIR/compare/compare.mp4, each aircraft\nin its colour (2 to 6 scenarios; the first one's [render] settings)" },
   { "--layout", 0, CLI_CHOICE, "NAME", V(layout), 0, 0, layouts, "layout", "with --compare: overlay (every case in one view, default) or grid (each case\nin its own tile, one clock and one scale; for cases that overlap)" },
   { "--acmi", 0, CLI_FLAG, NULL, V(acmi), 0, 0, NULL, NULL, "also write DIR/NAME/NAME.acmi for Tacview, at the frame times\n(needs the scenario's [location]: latitude, longitude, heading)" },
-  { "--assets", 0, CLI_TEXT, "DIR", V(assets), 0, 0, NULL, NULL, "look for aircraft files in DIR/aircraft/ first" },
+  { "--assets", 0, CLI_PATH, "DIR", V(assets), 0, 0, NULL, NULL, "look for aircraft files in DIR/aircraft/ first" },
   { "--quiet", 'q', CLI_FLAG, NULL, V(quiet), 0, 0, NULL, NULL, "no progress line" },
   { "--verbose", 'v', CLI_FLAG, NULL, V(verbose), 0, 0, NULL, NULL, "report the GL renderer and version" },
 };

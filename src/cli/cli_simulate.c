@@ -12,11 +12,11 @@ typedef struct sim_values {
 
 #define V(m) offsetof(sim_values, m)
 static const cli_option options[] = {
-  { "--output", 'o', CLI_TEXT, "FILE", V(csv), 0, 0, NULL, NULL,
+  { "--output", 'o', CLI_PATH, "FILE", V(csv), 0, 0, NULL, NULL,
     "write the CSV to FILE instead of standard output (- is standard output)" },
-  { "--summary", 0, CLI_TEXT, "FILE", V(summary), 0, 0, NULL, NULL,
+  { "--summary", 0, CLI_PATH, "FILE", V(summary), 0, 0, NULL, NULL,
     "also write key figures and resolved model parameters as JSON" },
-  { "--assets", 0, CLI_TEXT, "DIR", V(assets), 0, 0, NULL, NULL,
+  { "--assets", 0, CLI_PATH, "DIR", V(assets), 0, 0, NULL, NULL,
     "look for aircraft files in DIR/aircraft/ first\n(then $TAXISIM_ASSETS, the install prefix, the source tree)" },
 };
 #undef V

@@ -18,14 +18,14 @@ typedef struct sweep_values {
 
 #define V(m) offsetof(sweep_values, m)
 static const cli_option options[] = {
-  { "--output", 'o', CLI_TEXT, "DIR", V(out), 0, 0, NULL, NULL, "output folder (default out): results in DIR/NAME/" },
+  { "--output", 'o', CLI_PATH, "DIR", V(out), 0, 0, NULL, NULL, "output folder (default out): results in DIR/NAME/" },
   { "--jobs", 'j', CLI_WHOLE, "N", V(jobs), 1, 256, NULL, "the number of threads", "run N cases at once on threads of this process (default 1)" },
   { "--list", 0, CLI_FLAG, NULL, V(list), 0, 0, NULL, NULL, "print the case count and each case's values (CSV); run nothing" },
   { "--index", 0, CLI_TEXT, "K|env", V(index), 0, 0, NULL, NULL,
     "run case K only (0-based); env: K from $SLURM_ARRAY_TASK_ID, else\n$JOB_COMPLETION_INDEX (Kubernetes), else $PARALLEL_SEQ - 1 (GNU parallel)" },
   { "--force", 0, CLI_FLAG, NULL, V(force), 0, 0, NULL, NULL, "run cases that have a result already (default: skip them)" },
   { "--csv", 0, CLI_FLAG, NULL, V(csv), 0, 0, NULL, NULL, "also write each case's samples: DIR/NAME/cases/K/trajectory.csv" },
-  { "--assets", 0, CLI_TEXT, "DIR", V(assets), 0, 0, NULL, NULL, "look for aircraft files in DIR/aircraft/ first" },
+  { "--assets", 0, CLI_PATH, "DIR", V(assets), 0, 0, NULL, NULL, "look for aircraft files in DIR/aircraft/ first" },
   { "--render", 0, CLI_TEXT, "K|worst", V(render), 0, 0, NULL, NULL,
     "render case K, or the worst finished case (the largest --metric), as `run`\ndoes: DIR/NAME/render/case_K/ (frames, video); runs no other case" },
   { "--metric", 0, CLI_TEXT, "NAME", V(metric), 0, 0, NULL, NULL, "with --render worst: the metric (default the plan's first)" },

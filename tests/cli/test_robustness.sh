@@ -212,6 +212,26 @@ for f in vx vy r; do echo old >"$tmp/figs/$f.png"; done
   && [ "$(ls -A "$tmp/figs" | wc -l)" -eq 4 ]
 check "plot with one figure unwritable: exit 1, the figures before it unchanged, none added" $?
 
+# ---- an empty path is a usage error naming the option (it would mean "/NAME", or nothing) ----------
+# scenario and sweep names of this run alone: the old code wrote /NAME/ (as root); never left there
+uniq="empty_path_check_$$"
+sed "s/^name = .*/name = $uniq/" "$lc" >"$tmp/uniq.ini"
+printf '[sweep]\nname = %s\nbase = %s\n[vary]\naircraft.mass = 60000\n' "$uniq" "$tmp/uniq.ini" >"$tmp/uniq_plan.ini"
+for cmdline in "simulate|$tmp/uniq.ini|-o|--output (-o)" "simulate|$tmp/uniq.ini|--summary|--summary" \
+               "simulate|$tmp/uniq.ini|--assets|--assets" "run|$tmp/uniq.ini|-o|--output (-o)" "run|$tmp/uniq.ini|--output=|--output (-o)" \
+               "plot|$tmp/uniq.ini|-o|--output (-o)" "plot|--x=aircraft.mass|--sweep|--sweep" "sweep|$tmp/uniq_plan.ini|-o|--output (-o)" \
+               "sweep|$tmp/uniq_plan.ini|--assets|--assets" "diff|$lc $lc|--diff-out|--diff-out"; do
+  IFS='|' read -r c operands opt named <<EOT
+$cmdline
+EOT
+  if [ "$opt" = "--output=" ]; then set -- "$opt"; else set -- "$opt" ""; fi
+  # shellcheck disable=SC2086
+  status=$(cd "$tmp" && st "$bin" $c $operands "$@")
+  [ "$status" -eq 2 ] && has "taxisim $c: $named is empty" && [ ! -e "/$uniq" ] && [ ! -e "$tmp/$uniq" ]
+  check "$c $opt\"\": exit 2 naming the option, nothing written" $?
+  rm -rf "/$uniq" 2>/dev/null
+done
+
 # ---- regenerating goldens removes the stale alternates (<tag>_N.png) ---------------------------------
 mkdir -p "$tmp/golden/case"
 for f in follow_t07 follow_t07_1 follow_t07_2 title_t0.5 orphan_3; do : >"$tmp/golden/case/$f.png"; done
