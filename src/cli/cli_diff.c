@@ -60,6 +60,12 @@ int cli_diff(int argc, char **argv)
   const int pr = cli_parse(&cli_diff_command, argc, argv, &v, ab, &n);
   if (pr != 0)
     return pr > 0 ? CLI_OK : CLI_USAGE;
+  /* a diff image (or folder of them) written over A or B would replace what is compared */
+  const cli_input in[] = { { ab[0], "A" }, { ab[1], "B" } };
+  char label[4200];
+  snprintf(label, sizeof label, "--diff-out %s", v.diff_out ? v.diff_out : "");
+  if (cli_check_output("diff", label, v.diff_out, in, 2) != 0)
+    return CLI_USAGE;
   tsd_set_options o = tsd_set_defaults();
   if (!isnan(v.threshold))
     o.cmp.threshold = v.threshold;

@@ -2,6 +2,7 @@
  * with --sweep, a sweep's results as a line with its spread or a heat map. */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "cli.h"
 #include "tsp_plot.h"
@@ -59,6 +60,11 @@ static int plot_sweep(const plot_values *v, int n, tsr_backend backend)
     fprintf(stderr, "taxisim plot: --assets does not apply to --sweep (nothing is simulated)\n");
     return CLI_USAGE;
   }
+  char label[4600];
+  snprintf(label, sizeof label, "-o %s", v->out ? v->out : "");
+  const cli_input in = { v->sweep, "the sweep's results (--sweep)" };
+  if (cli_check_output("plot", label, v->out, &in, 1) != 0)
+    return CLI_USAGE;
   tsp_sweep_plot_options o = { .results = v->sweep, .x = v->x, .y = v->y, .metric = v->metric, .out_dir = v->out,
                                .width = isnan(v->width) ? 0 : (int)v->width,
                                .height = isnan(v->height) ? 0 : (int)v->height, .backend = backend };
@@ -74,6 +80,34 @@ static int plot_sweep(const plot_values *v, int n, tsr_backend backend)
     printf("; %ld left out: an error, or no value of %s", n_cases.left_out, v->metric);
   printf(")\n");
   return CLI_OK;
+}
+
+/* no figure (nor the folder) may be a file being read: the scenarios, their aircraft and airports */
+static int check_outputs(const plot_values *v, const char *const *paths, const tsc_scenario *sc, int n)
+{
+  cli_input in[4 * TSV_PLOT_SERIES];
+  int nin = 0;
+  for (int i = 0; i < n; i++) {
+    in[nin++] = (cli_input){ paths[i], "a scenario" };
+    in[nin++] = (cli_input){ sc[i].aircraft_path, "an aircraft file" };
+    in[nin++] = (cli_input){ sc[i].outline_path, "an aircraft's outline" };
+    in[nin++] = (cli_input){ sc[i].airport_path[0] ? sc[i].airport_path : NULL, "an airport file" };
+  }
+  char label[4600], path[4400], names[400];
+  snprintf(label, sizeof label, "-o %s", v->out);
+  if (cli_check_output("plot", label, v->out, in, nin) != 0)
+    return -1;
+  tsp_plot_names(&sc[0], names, sizeof names);
+  for (const char *p = names; *p;) {
+    const size_t len = strcspn(p, ",");
+    snprintf(path, sizeof path, "%s/%.*s", v->out, (int)len, p);
+    snprintf(label, sizeof label, "-o %s: %s", v->out, path);
+    if (cli_check_output("plot", label, path, in, nin) != 0)
+      return -1;
+    p += len;
+    p += strspn(p, ", ");
+  }
+  return 0;
 }
 
 int cli_plot(int argc, char **argv)
@@ -114,6 +148,8 @@ int cli_plot(int argc, char **argv)
       return CLI_USAGE;
     }
   }
+  if (check_outputs(&v, paths, sc, n) != 0)
+    return CLI_USAGE;
   if (tsp_plot_figures(sc, n, v.out, isnan(v.width) ? 1600 : (int)v.width, isnan(v.height) ? 1000 : (int)v.height,
                        backend, err, sizeof err) != 0) {
     fprintf(stderr, "taxisim plot: %s\n", err);

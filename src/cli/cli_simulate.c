@@ -1,6 +1,8 @@
 /* taxisim simulate: scenario -> validated model -> samples -> CSV (+ JSON summary). */
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
 
 #include "cli.h"
 #include "ts_alloc.h"
@@ -37,6 +39,18 @@ static int interrupted(void *user)
   return cli_interrupted();
 }
 
+/* the CSV and the summary on one regular file (or one new name): the second would replace the first */
+static int one_file(const char *a, const char *b)
+{
+  if (!a || !b || strcmp(a, "-") == 0 || strcmp(b, "-") == 0)
+    return 0;
+  struct stat sa, sb;
+  const int ea = stat(a, &sa) == 0, eb = stat(b, &sb) == 0;
+  if (ea && eb)
+    return S_ISREG(sa.st_mode) && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
+  return !ea && !eb && strcmp(a, b) == 0;
+}
+
 int cli_simulate(int argc, char **argv)
 {
   sim_values v = { 0 };
@@ -55,6 +69,24 @@ int cli_simulate(int argc, char **argv)
   tsc_error err;
   if (tsc_scenario_load(scenario, v.assets, sc, &err) != 0) {
     fprintf(stderr, "taxisim: %s\n", err.msg);
+    ts_free(sc);
+    return CLI_USAGE;
+  }
+  /* an output that is an input would replace what was read; two outputs on one file, each other */
+  const cli_input in[] = { { scenario, "the scenario" }, { sc->aircraft_path, "the aircraft file" },
+                           { sc->outline_path, "the aircraft's outline" },
+                           { sc->airport_path[0] ? sc->airport_path : NULL, "the airport file" } };
+  const int nin = (int)(sizeof in / sizeof in[0]);
+  char label[4200];
+  snprintf(label, sizeof label, "-o %s", v.csv ? v.csv : "");
+  int bad = cli_check_output("simulate", label, v.csv, in, nin) != 0;
+  snprintf(label, sizeof label, "--summary %s", v.summary ? v.summary : "");
+  bad = bad || cli_check_output("simulate", label, v.summary, in, nin) != 0;
+  if (!bad && one_file(v.csv, v.summary)) {
+    fprintf(stderr, "taxisim simulate: -o %s and --summary %s are one file; give each its own\n", v.csv, v.summary);
+    bad = 1;
+  }
+  if (bad) {
     ts_free(sc);
     return CLI_USAGE;
   }

@@ -49,6 +49,22 @@ int cli_check_folder(const char *cmd, const char *option, const char *dir)
   return -1;
 }
 
+int cli_check_output(const char *cmd, const char *label, const char *path, const cli_input *in, int n)
+{
+  struct stat out, st;
+  if (!path || strcmp(path, "-") == 0 || stat(path, &out) != 0 || !(S_ISREG(out.st_mode) || S_ISDIR(out.st_mode)))
+    return 0;
+  for (int i = 0; i < n; i++) {
+    if (!in[i].path || stat(in[i].path, &st) != 0 || st.st_dev != out.st_dev || st.st_ino != out.st_ino)
+      continue;
+    const int same_name = strcmp(path, in[i].path) == 0;
+    fprintf(stderr, "taxisim %s: %s is %s being read%s%s%s; writing it would replace it: give another name\n", cmd,
+            label, in[i].what, same_name ? "" : " (", same_name ? "" : in[i].path, same_name ? "" : ")");
+    return -1;
+  }
+  return 0;
+}
+
 typedef struct command {
   const cli_command *spec;
   int (*run)(int argc, char **argv);

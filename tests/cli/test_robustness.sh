@@ -232,6 +232,35 @@ EOT
   rm -rf "/$uniq" 2>/dev/null
 done
 
+# ---- an output that is an input is refused before anything is written ---------------------------
+mkdir "$tmp/self"
+cp "$lc" "$tmp/self/self.ini"
+ln -s self.ini "$tmp/self/link.ini"
+for args in "-o $tmp/self/self.ini" "--summary $tmp/self/./self.ini" "-o $tmp/self/link.ini" "-o $tmp/self/out.csv --summary $tmp/self/self.ini"; do
+  # shellcheck disable=SC2086
+  [ "$(st "$bin" simulate "$tmp/self/self.ini" $args)" -eq 2 ] && has "is the scenario being read" && cmp -s "$lc" "$tmp/self/self.ini" \
+    && [ "$(ls -A "$tmp/self" | wc -l)" -eq 2 ]
+  check "simulate self.ini $args: exit 2, the scenario unchanged, nothing written" $?
+done
+[ "$(cd "$tmp/self" && st "$bin" simulate self.ini -o ./self.ini)" -eq 2 ] && has "-o ./self.ini is the scenario being read (self.ini)"
+check "simulate self.ini -o ./self.ini: exit 2, the message names both spellings" $?
+[ "$(st "$bin" simulate "$lc" -o "$tmp/self/one" --summary "$tmp/self/one")" -eq 2 ] && has "are one file" && [ ! -e "$tmp/self/one" ]
+check "simulate -o F --summary F: exit 2" $?
+[ "$(st "$bin" simulate "$lc" -o /dev/null --summary /dev/null)" -eq 0 ]; check "simulate -o /dev/null --summary /dev/null: still fine" $?
+mkdir "$tmp/self/figs" && cp "$lc" "$tmp/self/figs/vx.png"
+[ "$(st "$bin" plot "$tmp/self/figs/vx.png" -o "$tmp/self/figs" --width 320 --height 200)" -eq 2 ] \
+  && has "figs/vx.png is a scenario being read" && cmp -s "$lc" "$tmp/self/figs/vx.png" && [ "$(ls -A "$tmp/self/figs" | wc -l)" -eq 1 ]
+check "plot into the folder of a scenario named vx.png: exit 2, nothing written" $?
+mkdir "$tmp/self/a" "$tmp/self/b"
+gold="$src/tests/golden/lane_change_heavy_fwd"
+cp "$gold/follow_t07.png" "$tmp/self/a/f.png" && cp "$gold/follow_t14.png" "$tmp/self/b/f.png"
+[ "$(st "$bin" diff "$tmp/self/a/f.png" "$tmp/self/b/f.png" --diff-out "$tmp/self/a/f.png")" -eq 2 ] && has "is A being read" \
+  && cmp -s "$gold/follow_t07.png" "$tmp/self/a/f.png"
+check "diff A B --diff-out A: exit 2, A unchanged" $?
+[ "$(st "$bin" diff "$tmp/self/a" "$tmp/self/b" --diff-out "$tmp/self/b/")" -eq 2 ] && has "is B being read" \
+  && cmp -s "$gold/follow_t14.png" "$tmp/self/b/f.png"
+check "diff folders A B --diff-out B/: exit 2, B's frames unchanged" $?
+
 # ---- regenerating goldens removes the stale alternates (<tag>_N.png) ---------------------------------
 mkdir -p "$tmp/golden/case"
 for f in follow_t07 follow_t07_1 follow_t07_2 title_t0.5 orphan_3; do : >"$tmp/golden/case/$f.png"; done
