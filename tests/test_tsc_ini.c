@@ -159,6 +159,8 @@ static void set_overrides_with_their_own_line(void **st)
   assert_int_equal(ini.count, 2);
   const tsc_schema schema[] = { { "s", (const char *const[]){ "d", NULL }, NULL } };
   assert_int_equal(tsc_ini_check_schema(&ini, schema, 1, &err), -1);  /* [u] is unknown */
+  /* the override's file, line and key, not the file's path with the override's line */
+  assert_non_null(strstr(err.msg, "plan.ini:9: [u] k: unknown section [u]; allowed: [s]"));
   tsc_ini_set(&ini, &(tsc_override){ "s", "x", "1", "plan.ini", 11 }, &err);
   const tsc_schema schema2[] = { { "s", (const char *const[]){ "d", NULL }, NULL }, { "u", NULL, NULL } };
   assert_int_equal(tsc_ini_check_schema(&ini, schema2, 2, &err), -1);

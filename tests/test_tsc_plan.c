@@ -133,6 +133,12 @@ static void bad_plans_name_the_line(void **st)
   BAD("initial.vx = uniform(2, 1)", "uniform(a, b) needs a < b");
   BAD("initial.vx = triangular(0, 3, 2)", "triangular(a, mode, b) needs a <= mode <= b");
   BAD("initial.vx = lognormal(0, 1)", "unknown distribution");
+  /* a key the scenario cannot hold: the plan's file, line and key, with what is allowed (it was
+   * the base's path with the plan's line number, and a distribution on it failed every case) */
+  BAD("aircraf.cg = 15:5:40", "plan.ini:5: [vary] aircraf.cg = 15:5:40: unknown section [aircraf] (a typo?); "
+                              "allowed: [scenario], [aircraft], [initial]");
+  BAD("aircraft.cgg = normal(25, 2)", "plan.ini:5: [vary] aircraft.cgg = normal(25, 2): [aircraft] cgg: unknown key "
+                                      "(a typo?); keys of [aircraft]: type, mass, cg");
   /* a draw needs a seed */
   rejects("[sweep]\nname = x\nbase = base.ini\n[vary]\ninitial.vx = normal(1, 1)\n",
           "plan.ini:1: [sweep] seed: required key missing");

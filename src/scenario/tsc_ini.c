@@ -64,6 +64,7 @@ static void note_section(reader *rd, const char *p, size_t n)
   tsc_section *s = &ini->sections[ini->nsections++];
   memcpy(s->name, name, sizeof s->name);
   s->line = rd->line;
+  s->file = NULL;
 }
 
 /* fgets-like reader over the in-memory file that counts lines and spots over-long ones. */
@@ -324,6 +325,7 @@ int tsc_ini_set(tsc_ini *ini, const tsc_override *o, tsc_error *err)
     tsc_section *s = &ini->sections[ini->nsections++];
     copy_name(s->name, sizeof s->name, o->section, strlen(o->section));
     s->line = o->line;
+    s->file = o->file;
   }
   tsc_entry *e = tsc_ini_find(ini, o->section, o->key);
   if (!e) {
@@ -373,20 +375,53 @@ static const tsc_schema *schema_section(const tsc_schema *schema, int n, const c
   return NULL;
 }
 
-int tsc_ini_check_schema(const tsc_ini *ini, const tsc_schema *schema, int n, tsc_error *err)
+static void section_names(const tsc_schema *schema, int n, char *allowed, size_t cap)
 {
-  char allowed[768];
   const char *names[32];
   int k = 0;
   for (int i = 0; i < n && k < 31; i++)
     names[k++] = schema[i].section;
   names[k] = NULL;
-  for (int i = 0; i < ini->nsections; i++)
-    if (!schema_section(schema, n, ini->sections[i].name)) {
-      join(allowed, sizeof allowed, names, "[", "]");
-      return tsc_fail(err, "%s:%d: unknown section [%s]; allowed: %s", ini->path, ini->sections[i].line,
-                      ini->sections[i].name, allowed);
+  join(allowed, cap, names, "[", "]");
+}
+
+int tsc_schema_check_key(const tsc_schema *schema, int n, const char *section, const char *key, char *why,
+                         size_t cap)
+{
+  char allowed[768];
+  const tsc_schema *s = schema_section(schema, n, section);
+  if (!s) {
+    section_names(schema, n, allowed, sizeof allowed);
+    snprintf(why, cap, "unknown section [%s] (a typo?); allowed: %s", section, allowed);
+    return -1;
+  }
+  if (s->keys && !is_known(key, s->keys)) {
+    join(allowed, sizeof allowed, s->keys, "", "");
+    snprintf(why, cap, "[%s] %s: unknown key (a typo?); keys of [%s]: %s", section, key, section, allowed);
+    return -1;
+  }
+  return 0;
+}
+
+int tsc_ini_check_schema(const tsc_ini *ini, const tsc_schema *schema, int n, tsc_error *err)
+{
+  char allowed[768];
+  for (int i = 0; i < ini->nsections; i++) {
+    const tsc_section *sec = &ini->sections[i];
+    if (schema_section(schema, n, sec->name))
+      continue;
+    section_names(schema, n, allowed, sizeof allowed);
+    if (sec->file) { /* added by an override: its file, line and key */
+      for (int j = 0; j < ini->count; j++) {
+        const tsc_entry *e = &ini->entries[j];
+        if (strcmp(e->section, sec->name) == 0 && e->file == sec->file)
+          return tsc_fail(err, "%s:%d: [%s] %s: unknown section [%s]; allowed: %s", sec->file, e->line, e->section,
+                          e->key, sec->name, allowed);
+      }
+      return tsc_fail(err, "%s:%d: unknown section [%s]; allowed: %s", sec->file, sec->line, sec->name, allowed);
     }
+    return tsc_fail(err, "%s:%d: unknown section [%s]; allowed: %s", ini->path, sec->line, sec->name, allowed);
+  }
   for (int i = 0; i < ini->count; i++) {
     const tsc_entry *e = &ini->entries[i];
     const tsc_schema *s = schema_section(schema, n, e->section);

@@ -29,6 +29,7 @@ typedef struct tsc_entry {
 typedef struct tsc_section {
   char name[64];
   int line;
+  const char *file; /* the file of the override that added it when not ini->path, else NULL */
 } tsc_section;
 
 typedef struct tsc_ini {
@@ -90,6 +91,13 @@ typedef struct tsc_schema {
 /* Every section and key must appear in schema (n entries), and only multi-line keys may have an
  * indented continuation. Reports the first offender in file order, with the allowed names. */
 int tsc_ini_check_schema(const tsc_ini *ini, const tsc_schema *schema, int n, tsc_error *err);
+
+/* Whether a section and key are in the schema (n entries), for a key named outside the file (a
+ * sweep plan's [vary] line). Returns 0, or -1 with the reason and the allowed names in why:
+ * "unknown section [x] (a typo?); allowed: [a], [b]" or "[a] k: unknown key (a typo?); keys of
+ * [a]: ...". */
+int tsc_schema_check_key(const tsc_schema *schema, int n, const char *section, const char *key, char *why,
+                         size_t cap);
 
 /* Error for a value: "PATH:LINE: [section] key = value: " followed by the formatted problem. */
 int tsc_ini_fail(const tsc_ini *ini, const tsc_entry *e, tsc_error *err, const char *fmt, ...) TSC_PRINTF(4, 5);

@@ -9,6 +9,7 @@
 
 #include "ts_alloc.h"
 #include "ts_rng.h"
+#include "tsc_scenario.h"
 
 const char *const tsc_plan_default_metrics[] = {
   "peaks.abs_yaw_rate_degps", "peaks.abs_vy_mps", "peaks.abs_psi_deg", "peaks.decel_mps2",
@@ -100,6 +101,10 @@ static int read_axis(tsc_ini *ini, tsc_entry *e, tsc_axis *a, tsc_error *err)
     return tsc_ini_fail(ini, e, err, "a [vary] key is a scenario key written section.key, e.g. aircraft.mass");
   memcpy(a->section, e->key, (size_t)(dot - e->key));
   strcpy(a->key, dot + 1);
+  /* named here, at the plan's line, before any case: a draw would otherwise fail every case */
+  char unknown[1024];
+  if (tsc_scenario_check_key(a->section, a->key, unknown, sizeof unknown) != 0)
+    return tsc_ini_fail(ini, e, err, "%s", unknown);
   const char *unit = NULL;
   for (size_t i = 0; i < sizeof units / sizeof units[0]; i++)
     if (strcmp(units[i][0], e->key) == 0)

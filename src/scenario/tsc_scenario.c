@@ -342,6 +342,38 @@ static int read_environment(tsc_ini *ini, ts_model *m, tsc_error *err)
   return 0;
 }
 
+/* The sections of a scenario file and the keys of each. */
+static const char *const k_scenario[] = { "name", "description", "duration", "sample_rate", NULL };
+static const char *const k_aircraft[] = { "type", "mass", "cg", "flaps", "izz", "tyres", "load_transfer",
+                                          "lateral_aero", "drag", NULL };
+static const char *const k_initial[] = { "vx", "vy", "yaw_rate", "x", "y", "heading", NULL };
+static const char *const k_controls[] = { "thrust", "thrust_left", "thrust_right", "steering", "brake", "brake_left",
+                                          "brake_right", "autobrake", "autobrake_from", "reverse",
+                                          "rudder", "tiller", "pedals", "engine_failure_left", "engine_failure_right",
+                                          "nws", "rotate_speed", "pitch_rate", NULL };
+static const char *const k_environment[] = { "elevation", "isa_deviation", "rolling_resistance", "runway_condition",
+                                             "friction", "contaminant_depth", "wind_speed", "wind_from", "gust",
+                                             NULL };
+
+static const char *const k_location[] = { "latitude", "longitude", "heading", NULL };
+static const char *const k_airport[] = { "file", NULL };
+static const char *const m_scenario[] = { "description", NULL };
+static const char *const m_controls[] = { "thrust", "thrust_left", "thrust_right", "steering", "brake",
+                                          "brake_left", "brake_right", "reverse", "rudder", "tiller", "pedals",
+                                          NULL };
+static const char *const m_environment[] = { "gust", NULL };
+static const tsc_schema schema[] = { { "scenario", k_scenario, m_scenario }, { "aircraft", k_aircraft, NULL },
+                                     { "initial", k_initial, NULL }, { "controls", k_controls, m_controls },
+                                     { "environment", k_environment, m_environment }, { "render", tsc_render_keys, NULL },
+                                     { "location", k_location, NULL }, { "captions", NULL, NULL },
+                                     { "airport", k_airport, NULL }, { "pilot", tsc_pilot_keys, tsc_pilot_multiline } };
+#define NSCHEMA ((int)(sizeof schema / sizeof schema[0]))
+
+int tsc_scenario_check_key(const char *section, const char *key, char *why, size_t cap)
+{
+  return tsc_schema_check_key(schema, NSCHEMA, section, key, why, cap);
+}
+
 static int build(tsc_ini *ini, int rc, const char *path, const char *assets_dir, tsc_scenario *sc, tsc_error *err);
 
 int tsc_scenario_load(const char *path, const char *assets_dir, tsc_scenario *sc, tsc_error *err)
@@ -372,36 +404,12 @@ int tsc_scenario_parse_with(const char *name, const char *text, size_t len, cons
 /* Validates a parsed file into sc; frees ini. rc is the parse result. */
 static int build(tsc_ini *ini_p, int rc, const char *path, const char *assets_dir, tsc_scenario *sc, tsc_error *err)
 {
-  static const char *const k_scenario[] = { "name", "description", "duration", "sample_rate", NULL };
-  static const char *const k_aircraft[] = { "type", "mass", "cg", "flaps", "izz", "tyres", "load_transfer",
-                                            "lateral_aero", "drag", NULL };
-  static const char *const k_initial[] = { "vx", "vy", "yaw_rate", "x", "y", "heading", NULL };
-  static const char *const k_controls[] = { "thrust", "thrust_left", "thrust_right", "steering", "brake", "brake_left",
-                                            "brake_right", "autobrake", "autobrake_from", "reverse",
-                                            "rudder", "tiller", "pedals", "engine_failure_left", "engine_failure_right",
-                                            "nws", "rotate_speed", "pitch_rate", NULL };
-  static const char *const k_environment[] = { "elevation", "isa_deviation", "rolling_resistance", "runway_condition",
-                                               "friction", "contaminant_depth", "wind_speed", "wind_from", "gust",
-                                               NULL };
-
-  static const char *const k_location[] = { "latitude", "longitude", "heading", NULL };
-  static const char *const k_airport[] = { "file", NULL };
-  static const char *const m_scenario[] = { "description", NULL };
-  static const char *const m_controls[] = { "thrust", "thrust_left", "thrust_right", "steering", "brake",
-                                            "brake_left", "brake_right", "reverse", "rudder", "tiller", "pedals",
-                                            NULL };
-  static const char *const m_environment[] = { "gust", NULL };
-  static const tsc_schema schema[] = { { "scenario", k_scenario, m_scenario }, { "aircraft", k_aircraft, NULL },
-                                       { "initial", k_initial, NULL }, { "controls", k_controls, m_controls },
-                                       { "environment", k_environment, m_environment }, { "render", tsc_render_keys, NULL },
-                                       { "location", k_location, NULL }, { "captions", NULL, NULL },
-                                       { "airport", k_airport, NULL }, { "pilot", tsc_pilot_keys, tsc_pilot_multiline } };
   memset(sc, 0, sizeof *sc);
   ts_model *m = &sc->model;
   ts_model_defaults(m);
   tsc_ini ini = *ini_p;
   if (rc == 0)
-    rc = tsc_ini_check_schema(&ini, schema, (int)(sizeof schema / sizeof schema[0]), err);
+    rc = tsc_ini_check_schema(&ini, schema, NSCHEMA, err);
   if (rc == 0)
     rc = read_name(&ini, sc, err);
   if (rc == 0 && tsc_ini_number(&ini, "scenario", "duration", 1, (tsc_range){ 0, 3600, 1, "s", "duration" },

@@ -52,6 +52,11 @@ int tsc_scenario_load(const char *path, const char *assets_dir, tsc_scenario *sc
 int tsc_scenario_parse(const char *name, const char *text, size_t len, const char *assets_dir, tsc_scenario *sc,
                        tsc_error *err);
 
+/* 0 when [section] key is a key a scenario file may hold (any key of [captions]); else -1 with
+ * the reason and the allowed sections or keys in why (tsc_schema_check_key). For a key named
+ * outside a scenario: a sweep plan's [vary] line. */
+int tsc_scenario_check_key(const char *section, const char *key, char *why, size_t cap);
+
 /* The same with overrides (a sweep case): each section.key = value is set after parsing and before
  * validation (tsc_ini_set), so it is checked like a value of the file and its errors name the
  * override's file and line. */

@@ -132,7 +132,17 @@ plan "$tmp/bad.ini" bad 7 "aircraft.flaps = clean, 3"
 "$bin" sweep "$tmp/bad.ini" 2>"$tmp/err"; [ $? -eq 2 ]; check "bad: a list value the scenario refuses: exit 2" $?
 grep -q "bad.ini:12: \[aircraft\] flaps = 3: " "$tmp/err"; check "bad: the plan's file and line" $?
 plan "$tmp/bad.ini" bad 7 "aircraft.wingspan = 1"
-"$bin" sweep "$tmp/bad.ini" 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "bad.ini:12: \[aircraft\] wingspan: unknown key" "$tmp/err"; check "bad: unknown scenario key: exit 2" $?
+"$bin" sweep "$tmp/bad.ini" 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "bad.ini:12: \[vary\] aircraft.wingspan = 1: \[aircraft\] wingspan: unknown key" "$tmp/err"; check "bad: unknown scenario key: exit 2" $?
+# an unknown section or key is the plan's (its file and line, never the base's), before any case
+plan "$tmp/bad.ini" bad 7 "aircraf.cg = 15:5:40"
+"$bin" sweep "$tmp/bad.ini" 2>"$tmp/err"; [ $? -eq 2 ] \
+  && grep -qF "bad.ini:12: [vary] aircraf.cg = 15:5:40: unknown section [aircraf] (a typo?); allowed: [scenario], [aircraft]," "$tmp/err" \
+  && [ "$(grep -c lane_change_heavy_fwd "$tmp/err")" -eq 0 ]
+check "bad: unknown section in [vary]: exit 2, the plan's file and line, the allowed sections" $?
+plan "$tmp/bad.ini" bad 7 "aircraft.cgg = normal(25, 2)"
+"$bin" sweep "$tmp/bad.ini" -o "$tmp/cgg" 2>"$tmp/err"; [ $? -eq 2 ] && [ ! -e "$tmp/cgg" ] \
+  && grep -qF "bad.ini:12: [vary] aircraft.cgg = normal(25, 2): [aircraft] cgg: unknown key (a typo?); keys of [aircraft]: type, mass, cg," "$tmp/err"
+check "bad: a distribution on an unknown key: exit 2 before any case (was: every case failed, exit 0)" $?
 printf '[sweep]\nname = x\nbase = nothere.ini\n' >"$tmp/bad.ini"
 "$bin" sweep "$tmp/bad.ini" 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "bad.ini:3: \[sweep\] base = nothere.ini" "$tmp/err"; check "bad: missing base: exit 2" $?
 [ ! -e "$tmp/out" ]; check "bad plans write nothing" $?
