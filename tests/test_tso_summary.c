@@ -201,10 +201,34 @@ static void summary_reports_margins_and_excursions(void **st)
   free(txt);
 }
 
+/* a metric's path: a value any run can have passes (a stop distance, pavement margins, a
+ * rotation speed), a typo fails with the keys at that level, a group or a list names why */
+static void paths_checked_against_every_key(void **st)
+{
+  (void)st;
+  char why[1024];
+  static const char *const ok[] = { "final.y_m", "final.at_rest", "stop.distance_m", "stopped_at_s",
+                                    "peaks.abs_slip_deg.nose", "pavement.min_margin_m.left", "pavement.left_pavement",
+                                    "model.rotate_speed_mps", "model.friction_override", "model.flaps",
+                                    "path.max_cross_track_m.main_gear", "scenario", NULL };
+  for (int i = 0; ok[i]; i++)
+    if (tso_summary_check_path(ok[i], why, sizeof why) != 0)
+      fail_msg("%s refused: %s", ok[i], why);
+  assert_int_equal(tso_summary_check_path("final.nope", why, sizeof why), -1);
+  assert_non_null(strstr(why, "summary.json has no final.nope; final has t_s, x_m, y_m"));
+  assert_int_equal(tso_summary_check_path("nope", why, sizeof why), -1);
+  assert_non_null(strstr(why, "its top level has scenario, description"));
+  assert_int_equal(tso_summary_check_path("final.x_m.z", why, sizeof why), -1);
+  assert_int_equal(tso_summary_check_path("peaks.abs_slip_deg", why, sizeof why), -2);
+  assert_non_null(strstr(why, "give one of its members: nose, left, right"));
+  assert_int_equal(tso_summary_check_path("events", why, sizeof why), -2);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(summary_reports_engine_failure_and_lateral_peaks), cmocka_unit_test(summary_reports_peaks_and_resolved_model),
-    cmocka_unit_test(summary_reports_the_stop_and_events), cmocka_unit_test(summary_reports_margins_and_excursions) };
+    cmocka_unit_test(summary_reports_the_stop_and_events), cmocka_unit_test(summary_reports_margins_and_excursions),
+    cmocka_unit_test(paths_checked_against_every_key) };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

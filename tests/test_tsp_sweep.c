@@ -117,9 +117,34 @@ static void threads_give_the_same_files(void **st)
   assert_non_null(strstr(err, "2 of 6 cases missing: 1, 4"));
 }
 
+/* the default metrics are keys a case can have; a plan's misspelt one is refused at its line */
+static void metrics_are_checked(void **st)
+{
+  (void)st;
+  open_plan(tt_tmpdir());
+  char why[1400];
+  for (int i = 0; tsc_plan_default_metrics[i]; i++)
+    if (tsp_sweep_check_metric(&sw, tsc_plan_default_metrics[i], why, sizeof why) != 0)
+      fail_msg("default metric %s refused: %s", tsc_plan_default_metrics[i], why);
+  assert_int_equal(tsp_sweep_check_metric(&sw, "sweep.values.aircraft.cg_pct_mac", why, sizeof why), 0);
+  assert_int_equal(tsp_sweep_check_metric(&sw, "sweep.case", why, sizeof why), 0);
+  assert_int_equal(tsp_sweep_check_metric(&sw, "sweep.values.aircraft.cg", why, sizeof why), -1);
+  assert_non_null(strstr(why, "sweep.values.aircraft.mass_kg, sweep.values.aircraft.cg_pct_mac"));
+  tsp_sweep_close(&sw);
+  char text[1024];
+  snprintf(text, sizeof text, "[sweep]\nname = t\nbase = %s\nmetrics = final.y_m,\n  final.nope\n[vary]\naircraft.cg = 20, 30\n",
+           tt_source("scenarios/lane_change_heavy_fwd.ini"));
+  const char *plan = tt_write("nope.ini", text);
+  tsp_sweep_options o = { .out_dir = tt_tmpdir() };
+  assert_int_equal(tsp_sweep_open(&sw, plan, &o, why, sizeof why), -1);
+  assert_non_null(strstr(why, "nope.ini:4: [sweep] metrics: unknown metric final.nope: summary.json has no final.nope"));
+  tsp_sweep_close(&sw);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = { cmocka_unit_test(case_carries_its_values),
-                                      cmocka_unit_test(threads_give_the_same_files) };
+                                      cmocka_unit_test(threads_give_the_same_files),
+                                      cmocka_unit_test(metrics_are_checked) };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

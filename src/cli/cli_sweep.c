@@ -125,6 +125,10 @@ static int render_case(tsp_sweep *s, const sweep_values *v)
   if (strcmp(v->render, "worst") == 0) {
     const char *metric = v->metric ? v->metric : s->plan.metrics[0];
     double value = 0;
+    if (v->metric && tsp_sweep_check_metric(s, v->metric, err, sizeof err) != 0) {
+      fprintf(stderr, "taxisim sweep: --metric %s: %s\n", v->metric, err);
+      return CLI_USAGE;
+    }
     if (tsp_sweep_worst(s->dir, metric, &k, &value, err, sizeof err) != 0) {
       fprintf(stderr, "taxisim sweep: --render worst: %s\n", err);
       return CLI_RUNTIME;

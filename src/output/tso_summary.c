@@ -174,7 +174,7 @@ int tso_summary_warning(const ts_stats *st, char *buf, size_t cap)
   return 1;
 }
 
-char *tso_summary_json(const tso_summary_meta *meta, const ts_model *m, const ts_stats *st)
+static cJSON *summary_tree(const tso_summary_meta *meta, const ts_model *m, const ts_stats *st)
 {
   cJSON *root = cJSON_CreateObject();
   if (!root)
@@ -219,7 +219,14 @@ char *tso_summary_json(const tso_summary_meta *meta, const ts_model *m, const ts
   if (tso_summary_warning(st, line, sizeof line))
     cJSON_AddItemToArray(warn, cJSON_CreateString(line));
   cJSON_AddItemToObject(root, "model", model_json(m));
+  return root;
+}
 
+char *tso_summary_json(const tso_summary_meta *meta, const ts_model *m, const ts_stats *st)
+{
+  cJSON *root = summary_tree(meta, m, st);
+  if (!root)
+    return NULL;
   char *txt = cJSON_Print(root);
   cJSON_Delete(root);
   if (!txt)
@@ -233,4 +240,77 @@ char *tso_summary_json(const tso_summary_meta *meta, const ts_model *m, const ts
   }
   cJSON_free(txt);
   return out;
+}
+
+/* the members of an object, comma-separated, into buf */
+static void members(const cJSON *o, char *buf, size_t cap)
+{
+  size_t n = 0;
+  buf[0] = '\0';
+  for (const cJSON *it = o->child; it && n + 1 < cap; it = it->next) {
+    const int w = snprintf(buf + n, cap - n, "%s%s", n ? ", " : "", it->string);
+    if (w < 0 || (size_t)w >= cap - n) {
+      if (cap > 4)
+        snprintf(buf + cap - 4, 4, "...");
+      return;
+    }
+    n += (size_t)w;
+  }
+}
+
+int tso_summary_check_path(const char *path, char *why, size_t cap)
+{
+  /* a run that has every optional part: it stops, rotates, has an [airport] with obstacles and a
+   * [pilot] path, a friction override (the values are placeholders; only the keys matter) */
+  ts_model *m = ts_calloc(1, sizeof *m);
+  ts_stats *st = ts_calloc(1, sizeof *st);
+  cJSON *root = NULL;
+  if (m && st) {
+    m->ctl.rotate_speed = 1;
+    m->env.friction = 0.5;
+    st->t_stop = 1;
+    st->pavement.has_pavement = st->pavement.has_obstacles = st->pavement.has_path = 1;
+    const tso_summary_meta meta = { "", "", "", "", "" };
+    root = summary_tree(&meta, m, st);
+  }
+  ts_free(m);
+  ts_free(st);
+  if (!root) {
+    snprintf(why, cap, "out of memory");
+    return -1;
+  }
+  char part[128], have[1024], at[256] = "";
+  const cJSON *j = root;
+  int rc = 0;
+  for (const char *p = path; rc == 0 && *p;) {
+    const size_t len = strcspn(p, ".");
+    snprintf(part, sizeof part, "%.*s", (int)len, p);
+    const cJSON *next = cJSON_IsObject(j) ? cJSON_GetObjectItemCaseSensitive(j, part) : NULL;
+    if (!next) {
+      if (cJSON_IsObject(j)) {
+        members(j, have, sizeof have);
+        if (at[0])
+          snprintf(why, cap, "summary.json has no %s.%s; %s has %s", at, part, at, have);
+        else
+          snprintf(why, cap, "summary.json has no %s; its top level has %s", part, have);
+      } else {
+        snprintf(why, cap, "%s is a %s, it has no members", at, cJSON_IsArray(j) ? "list" : "value");
+      }
+      rc = -1;
+      break;
+    }
+    j = next;
+    snprintf(at + strlen(at), sizeof at - strlen(at), "%s%s", at[0] ? "." : "", part);
+    p += len + (p[len] == '.');
+  }
+  if (rc == 0 && cJSON_IsObject(j)) {
+    members(j, have, sizeof have);
+    snprintf(why, cap, "%s is a group of values; give one of its members: %s", path, have);
+    rc = -2;
+  } else if (rc == 0 && cJSON_IsArray(j)) {
+    snprintf(why, cap, "%s is a list; a metric is a number, a flag or a text", path);
+    rc = -2;
+  }
+  cJSON_Delete(root);
+  return rc;
 }

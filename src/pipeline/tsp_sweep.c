@@ -58,6 +58,46 @@ static int case_overrides(const tsp_sweep *s, char values[][TSC_PLAN_VALUE], cha
   return 0;
 }
 
+int tsp_sweep_check_metric(const tsp_sweep *s, const char *metric, char *why, size_t cap)
+{
+  /* a case's summary.json: the run's summary and "sweep": {case, values: {column: text}, error} */
+  if (strncmp(metric, "sweep.", 6) != 0 && strcmp(metric, "sweep") != 0)
+    return tso_summary_check_path(metric, why, cap);
+  const char *m = metric + 6;
+  if (strcmp(metric, "sweep") == 0 || strcmp(m, "values") == 0) {
+    snprintf(why, cap, "%s is a group of values; give one of its members", metric);
+    return -2;
+  }
+  if (strcmp(m, "case") == 0 || strcmp(m, "error") == 0)
+    return 0;
+  for (int i = 0; i < s->plan.naxes; i++)
+    if (strncmp(m, "values.", 7) == 0 && strcmp(m + 7, s->plan.axes[i].column) == 0)
+      return 0;
+  char cols[1024] = "";
+  for (int i = 0; i < s->plan.naxes; i++) {
+    const size_t n = strlen(cols);
+    snprintf(cols + n, sizeof cols - n, "%ssweep.values.%s", ", ", s->plan.axes[i].column);
+  }
+  snprintf(why, cap, "summary.json has no %s; sweep has sweep.case, sweep.error%s", metric, cols);
+  return -1;
+}
+
+/* every metric of the plan one that a case's summary can have (one absent from some runs, a stop
+ * distance say, is an empty cell: it does not apply; a typo would be an empty column) */
+static int check_metrics(const tsp_sweep *s, char *err, size_t cap)
+{
+  for (int i = 0; i < s->plan.nmetrics; i++) {
+    char why[1200];
+    const int rc = tsp_sweep_check_metric(s, s->plan.metrics[i], why, sizeof why);
+    if (rc != 0) {
+      snprintf(err, cap, "%s:%d: [sweep] metrics: %s %s: %s (docs/sweeps.md)", s->plan.path, s->plan.metrics_line,
+               rc == -1 ? "unknown metric" : "metric", s->plan.metrics[i], why);
+      return -1;
+    }
+  }
+  return 0;
+}
+
 int tsp_sweep_open(tsp_sweep *s, const char *plan_path, const tsp_sweep_options *o, char *err, size_t cap)
 {
   memset(s, 0, sizeof *s);
@@ -66,6 +106,8 @@ int tsp_sweep_open(tsp_sweep *s, const char *plan_path, const tsp_sweep_options 
     snprintf(err, cap, "%s", e.msg);
     return -1;
   }
+  if (check_metrics(s, err, cap) != 0)
+    return -1;
   s->base_text = tsc_read_file(s->plan.base, TSC_INI_MAX_BYTES, "scenario file", &s->base_len, NULL, err, cap);
   if (!s->base_text || check_one(s, o->assets, NULL, 0, err, cap) != 0)
     return -1;

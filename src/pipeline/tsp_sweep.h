@@ -52,6 +52,13 @@ typedef struct tsp_sweep_counts {
 int tsp_sweep_open(tsp_sweep *s, const char *plan_path, const tsp_sweep_options *o, char *err, size_t cap);
 void tsp_sweep_close(tsp_sweep *s);
 
+/* Whether metric (a dotted path) names a value that a case's summary.json can hold: a summary's
+ * (tso_summary_check_path: a value that applies to some runs only passes) or sweep.case,
+ * sweep.error, sweep.values.COLUMN of this plan. The plan's metrics are checked by
+ * tsp_sweep_open ("PLAN:LINE: [sweep] metrics: unknown metric ..."). Returns 0; -1 when no case
+ * can have it, -2 when it names a group or a list; with the reason and what is there in why. */
+int tsp_sweep_check_metric(const tsp_sweep *s, const char *metric, char *why, size_t cap);
+
 /* Makes DIR/NAME and writes sweep.json; a folder that holds another plan's sweep.json is refused
  * unless o->force. Returns 0, -1 runtime failure, -2 another sweep's folder. */
 int tsp_sweep_prepare(tsp_sweep *s, const tsp_sweep_options *o, char *err, size_t cap);

@@ -217,6 +217,7 @@ static int read_metrics(tsc_ini *ini, tsc_plan *p, tsc_error *err)
       strcpy(p->metrics[p->nmetrics++], tsc_plan_default_metrics[i]);
     return 0;
   }
+  p->metrics_line = e->line;
   const char *s = e->value;
   while (1) {
     const char *end = strchr(s, ',');

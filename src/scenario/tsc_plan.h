@@ -61,6 +61,7 @@ typedef struct tsc_plan {
   tsc_axis axes[TSC_PLAN_MAX_AXES];
   int nmetrics;
   char metrics[TSC_PLAN_MAX_METRICS][128];
+  int metrics_line;    /* of [sweep] metrics; 0: the default metrics */
 } tsc_plan;
 
 /* The metrics without a `metrics` key. */

@@ -143,6 +143,16 @@ plan "$tmp/bad.ini" bad 7 "aircraft.cgg = normal(25, 2)"
 "$bin" sweep "$tmp/bad.ini" -o "$tmp/cgg" 2>"$tmp/err"; [ $? -eq 2 ] && [ ! -e "$tmp/cgg" ] \
   && grep -qF "bad.ini:12: [vary] aircraft.cgg = normal(25, 2): [aircraft] cgg: unknown key (a typo?); keys of [aircraft]: type, mass, cg," "$tmp/err"
 check "bad: a distribution on an unknown key: exit 2 before any case (was: every case failed, exit 0)" $?
+# a misspelt metric is a plan error; one that only some runs have (a stop distance) is allowed
+sed 's/^metrics = .*/metrics = final.y_m,\n  final.nope/' "$tmp/p.ini" >"$tmp/bad.ini"
+"$bin" sweep "$tmp/bad.ini" -o "$tmp/nope" 2>"$tmp/err"; [ $? -eq 2 ] && [ ! -e "$tmp/nope" ] \
+  && grep -qF "bad.ini:6: [sweep] metrics: unknown metric final.nope: summary.json has no final.nope; final has t_s, x_m, y_m," "$tmp/err"
+check "bad: a misspelt metric: exit 2, the plan's line, the keys there (was: an empty column, exit 0)" $?
+sed 's/^metrics = .*/metrics = peaks.abs_slip_deg/' "$tmp/p.ini" >"$tmp/bad.ini"
+"$bin" sweep "$tmp/bad.ini" --list 2>"$tmp/err" >/dev/null; [ $? -eq 2 ] && grep -qF "give one of its members: nose, left, right" "$tmp/err"
+check "bad: a metric that is a group: exit 2, its members named" $?
+sed 's/^metrics = .*/metrics = stop.distance_m, pavement.min_margin_m.nose, sweep.values.aircraft.mass_kg, sweep.case/' "$tmp/p.ini" >"$tmp/ok.ini"
+"$bin" sweep "$tmp/ok.ini" --list >/dev/null 2>"$tmp/err"; check "metrics that apply to some runs only (a stop, an [airport]), sweep.*: accepted" $?
 printf '[sweep]\nname = x\nbase = nothere.ini\n' >"$tmp/bad.ini"
 "$bin" sweep "$tmp/bad.ini" 2>"$tmp/err"; [ $? -eq 2 ] && grep -q "bad.ini:3: \[sweep\] base = nothere.ini" "$tmp/err"; check "bad: missing base: exit 2" $?
 [ ! -e "$tmp/out" ]; check "bad plans write nothing" $?
@@ -186,7 +196,12 @@ grep -q "the worst case by final.y_m is $worst " "$tmp/err"; check "--render wor
 ls "$tmp/rd/rend/render/case_$worst/frames/"*.png >/dev/null 2>&1 && [ -s "$tmp/rd/rend/render/case_$worst/case_$worst.mp4" ]
 check "--render worst: frames and video in DIR/NAME/render/case_K/" $?
 "$bin" sweep "$tmp/r.ini" -o "$tmp/rd" --render 3 2>"$tmp/err"; [ $? -eq 2 ] && grep -q -- "--render 3: not a case" "$tmp/err"; check "--render 3 of 3: exit 2" $?
-"$bin" sweep "$tmp/r.ini" -o "$tmp/rd" --render worst --metric nothere.x 2>/dev/null; [ $? -eq 1 ]; check "--render worst by an absent metric: exit 1" $?
+"$bin" sweep "$tmp/r.ini" -o "$tmp/rd" --render worst --metric stop.distance_m 2>"$tmp/err"; [ $? -eq 1 ] \
+  && grep -q "no case that ran has a number at stop.distance_m" "$tmp/err"
+check "--render worst by a metric no case has (none stops): exit 1" $?
+"$bin" sweep "$tmp/r.ini" -o "$tmp/rd" --render worst --metric nothere.x 2>"$tmp/err"; [ $? -eq 2 ] \
+  && grep -qF -- "--metric nothere.x: summary.json has no nothere; its top level has scenario," "$tmp/err"
+check "--render worst by a metric no summary can have: exit 2" $?
 "$bin" sweep "$tmp/r.ini" --render 1 -j 2 2>/dev/null; [ $? -eq 2 ]; check "--render with -j: exit 2" $?
 
 # a schedule shifted in time: shift 0 is the base scenario itself, 2 s later is another run
