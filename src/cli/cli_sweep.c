@@ -29,7 +29,7 @@ static const cli_option options[] = {
   { "--render", 0, CLI_TEXT, "K|worst", V(render), 0, 0, NULL, NULL,
     "render case K, or the worst finished case (the largest --metric), as `run`\ndoes: DIR/NAME/render/case_K/ (frames, video); runs no other case" },
   { "--metric", 0, CLI_TEXT, "NAME", V(metric), 0, 0, NULL, NULL, "with --render worst: the metric (default the plan's first)" },
-  { "--quiet", 'q', CLI_FLAG, NULL, V(quiet), 0, 0, NULL, NULL, "no report line" },
+  { "--quiet", 'q', CLI_FLAG, NULL, V(quiet), 0, 0, NULL, NULL, "no report line (the one option of merge too)" },
 };
 #undef V
 
@@ -38,7 +38,7 @@ const cli_command cli_sweep_command = {
   "Runs the cases of a sweep plan (an INI file, docs/sweeps.md): a grid of scenario values and\n"
   "Monte Carlo draws over a base scenario, summary only:\n"
   "  DIR/NAME/sweep.json, DIR/NAME/cases/K/summary.json\n"
-  "`taxisim sweep merge DIR/NAME` gathers them into DIR/NAME/results.csv, one row per case:\n"
+  "`taxisim sweep merge DIR/NAME [-q]` gathers them into DIR/NAME/results.csv, one row per case:\n"
   "  case, each varied value (its unit in the name), each metric, error",
   options, (int)(sizeof options / sizeof options[0]),
   "Case K draws from the plan's seed and K alone: the same case on any machine, thread or order.\n"
@@ -54,29 +54,48 @@ static int interrupted(void *user)
   return cli_interrupted();
 }
 
+/* merge DIR/NAME [-q]: its own arguments (of the sweep's options only --quiet applies) */
 static int merge(int argc, char **argv)
 {
-  if (argc != 2 || argv[1][0] == '-') {
-    if (argc == 2 && (strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "--help") == 0)) {
-      printf("usage: taxisim sweep merge DIR/NAME\n\nWrites DIR/NAME/results.csv from DIR/NAME/sweep.json and the "
-             "case files; names the missing cases.\nExit status: 0 every case there, 1 cases missing or a failure, "
-             "2 bad usage.\n");
+  const char *dir = NULL;
+  int quiet = 0, options_done = 0;
+  for (int i = 1; i < argc; i++) {
+    const char *a = argv[i];
+    if (!options_done && (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0)) {
+      printf("usage: taxisim sweep merge DIR/NAME [-q]\n\nWrites DIR/NAME/results.csv from DIR/NAME/sweep.json and the "
+             "case files; names the missing cases.\n\noptions:\n  -q, --quiet            no report line\n\n"
+             "Exit status: 0 every case there, 1 cases missing or a failure, 2 bad usage.\n");
       return CLI_OK;
     }
+    if (!options_done && strcmp(a, "--") == 0) {
+      options_done = 1;
+    } else if (!options_done && (strcmp(a, "-q") == 0 || strcmp(a, "--quiet") == 0)) {
+      quiet = 1;
+    } else if (!options_done && a[0] == '-' && a[1]) {
+      fprintf(stderr, "taxisim sweep merge: %s does not apply to merge; it takes DIR/NAME and -q only\n", a);
+      return CLI_USAGE;
+    } else if (dir) {
+      fprintf(stderr, "taxisim sweep merge: one operand, the sweep's folder DIR/NAME ('%s' is extra)\n", a);
+      return CLI_USAGE;
+    } else {
+      dir = a;
+    }
+  }
+  if (!dir || !dir[0]) {
     fprintf(stderr, "taxisim sweep merge: one operand, the sweep's folder DIR/NAME\n");
     return CLI_USAGE;
   }
   char err[1400];
   long rows = 0;
-  const int rc = tsp_sweep_merge(argv[1], &rows, err, sizeof err);
+  const int rc = tsp_sweep_merge(dir, &rows, err, sizeof err);
   if (rc < 0) {
     fprintf(stderr, "taxisim sweep merge: %s\n", err);
     return CLI_RUNTIME;
   }
-  if (rc > 0)
-    fprintf(stderr, "taxisim sweep merge: %s/results.csv: %ld rows; %s\n", argv[1], rows, err);
-  else /* the report line, as the sweep's own, on stderr: stdout stays empty */
-    fprintf(stderr, "taxisim sweep merge: %s/results.csv: %ld rows, every case\n", argv[1], rows);
+  if (rc > 0) /* missing cases are said even with -q: the exit status alone would not say which */
+    fprintf(stderr, "taxisim sweep merge: %s/results.csv: %ld rows; %s\n", dir, rows, err);
+  else if (!quiet) /* the report line, as the sweep's own, on stderr: stdout stays empty */
+    fprintf(stderr, "taxisim sweep merge: %s/results.csv: %ld rows, every case\n", dir, rows);
   return rc == 0 ? CLI_OK : CLI_RUNTIME;
 }
 

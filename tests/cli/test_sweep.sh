@@ -39,6 +39,14 @@ nfail=$(awk -F, 'NR > 2 && $5 < 0 { k++ } END { print k + 0 }' "$tmp/list")
 "$bin" sweep merge "$tmp/j2/mc" >"$tmp/merge.out" 2>"$tmp/err"; check "merge: exit 0" $?
 [ ! -s "$tmp/merge.out" ] && grep -qx "taxisim sweep merge: $tmp/j2/mc/results.csv: 12 rows, every case" "$tmp/err"
 check "merge: says where and how many rows, on stderr" $?
+# `help sweep` lists -q: merge takes it (no report line), and refuses the options that are not its own
+cp -r "$tmp/j2/mc" "$tmp/mq" && rm "$tmp/mq/results.csv"
+"$bin" sweep merge "$tmp/mq" -q >"$tmp/merge.out" 2>"$tmp/err"; [ $? -eq 0 ] && [ ! -s "$tmp/err" ] && [ ! -s "$tmp/merge.out" ] \
+  && cmp -s "$tmp/j2/mc/results.csv" "$tmp/mq/results.csv"
+check "merge DIR -q: exit 0, results.csv, no report line" $?
+"$bin" sweep merge "$tmp/mq" -j 2 2>"$tmp/err"; [ $? -eq 2 ] && grep -qF -- "-j does not apply to merge; it takes DIR/NAME and -q only" "$tmp/err"
+check "merge DIR -j 2: exit 2, naming what merge takes" $?
+"$bin" help sweep | grep -qF "merge DIR/NAME [-q]"; check "help sweep: says merge takes -q" $?
 r="$tmp/j2/mc/results.csv"
 head -1 "$r" | grep -qx "case,scenario.duration_s,aircraft.mass_kg,aircraft.cg_pct_mac,initial.vx_mps,final.y_m,peaks.abs_yaw_rate_degps,final.at_rest,stop.distance_m,error"
 check "results.csv: header" $?
