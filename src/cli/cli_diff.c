@@ -21,7 +21,7 @@ static const cli_option options[] = {
   { "--ignore-aa", 0, CLI_FLAG, NULL, V(ignore_aa), 0, 0, NULL, NULL, "differences on anti-aliased edges do not count (shown yellow)" },
   { "--max-diff-pixels", 0, CLI_WHOLE, "N", V(max_pixels), 0, 1e15, NULL, "the pixel count", "a pair passes with at most N differing pixels (default 0)" },
   { "--max-diff-ratio", 0, CLI_NUMBER, "R", V(max_ratio), 0, 1, NULL, "the ratio", "a pair passes with at most this fraction of its pixels differing" },
-  { "--diff-out", 0, CLI_TEXT, "PATH", V(diff_out), 0, 0, NULL, NULL, "diff image: a file for two images, a folder for folders and videos\n(one image per differing pair); the reference in grey, differences\nred, anti-aliasing yellow, the bounding box outlined" },
+  { "--diff-out", 0, CLI_PATH, "PATH", V(diff_out), 0, 0, NULL, NULL, "diff image: a file for two images, a folder for folders and videos\n(one image per differing pair); the reference in grey, differences\nred, anti-aliasing yellow, the bounding box outlined" },
   { "--json", 0, CLI_FLAG, NULL, V(json), 0, 0, NULL, NULL, "the report as JSON on standard output" },
   { "--threads", 0, CLI_WHOLE, "N", V(threads), 1, 64, NULL, "the thread count", "worker threads for folders (default: the number of CPUs)" },
   { "--quiet", 'q', CLI_FLAG, NULL, V(quiet), 0, 0, NULL, NULL, "only the summary line" },
@@ -60,6 +60,12 @@ int cli_diff(int argc, char **argv)
   const int pr = cli_parse(&cli_diff_command, argc, argv, &v, ab, &n);
   if (pr != 0)
     return pr > 0 ? CLI_OK : CLI_USAGE;
+  /* a diff image (or folder of them) written over A or B would replace what is compared */
+  const cli_input in[] = { { ab[0], "A" }, { ab[1], "B" } };
+  char label[4200];
+  snprintf(label, sizeof label, "--diff-out %s", v.diff_out ? v.diff_out : "");
+  if (cli_check_output("diff", label, v.diff_out, in, 2) != 0)
+    return CLI_USAGE;
   tsd_set_options o = tsd_set_defaults();
   if (!isnan(v.threshold))
     o.cmp.threshold = v.threshold;

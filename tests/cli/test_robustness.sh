@@ -223,6 +223,66 @@ wait "$first"
 check "two runs into one folder: the first finishes whole (its 151 frames, its video)" $?
 [ "$(st "$bin" run "$lc" -o "$tmp/two" $small --no-video)" -eq 0 ] && [ -z "$(ls -A "$tmp/two/lane_change_heavy_fwd" | grep -i lock)" ]
 check "two runs into one folder: once the first has ended the folder is free, no lock file left" $?
+# ---- the outputs of one command appear together or not at all ----------------------------------
+echo old >"$tmp/both.csv"
+[ "$(st "$bin" simulate "$lc" -o "$tmp/both.csv" --summary /dev/full)" -eq 1 ] && [ "$(cat "$tmp/both.csv")" = old ] \
+  && [ -z "$(ls -A "$tmp" | grep '\.tmp\.')" ]
+check "simulate -o old.csv --summary /dev/full: exit 1, old.csv unchanged, no temporary" $?
+mkdir -p "$tmp/figs/psi.png"   # the fourth figure cannot be written
+for f in vx vy r; do echo old >"$tmp/figs/$f.png"; done
+[ "$(st "$bin" plot "$lc" -o "$tmp/figs" --width 320 --height 200)" -eq 1 ] && has "psi.png: is a folder" \
+  && [ "$(cat "$tmp/figs/vx.png" "$tmp/figs/vy.png" "$tmp/figs/r.png")" = "$(printf 'old\nold\nold')" ] \
+  && [ "$(ls -A "$tmp/figs" | wc -l)" -eq 4 ]
+check "plot with one figure unwritable: exit 1, the figures before it unchanged, none added" $?
+
+# ---- an empty path is a usage error naming the option (it would mean "/NAME", or nothing) ----------
+# scenario and sweep names of this run alone: the old code wrote /NAME/ (as root); never left there
+uniq="empty_path_check_$$"
+sed "s/^name = .*/name = $uniq/" "$lc" >"$tmp/uniq.ini"
+printf '[sweep]\nname = %s\nbase = %s\n[vary]\naircraft.mass = 60000\n' "$uniq" "$tmp/uniq.ini" >"$tmp/uniq_plan.ini"
+for cmdline in "simulate|$tmp/uniq.ini|-o|--output (-o)" "simulate|$tmp/uniq.ini|--summary|--summary" \
+               "simulate|$tmp/uniq.ini|--assets|--assets" "run|$tmp/uniq.ini|-o|--output (-o)" "run|$tmp/uniq.ini|--output=|--output (-o)" \
+               "plot|$tmp/uniq.ini|-o|--output (-o)" "plot|--x=aircraft.mass|--sweep|--sweep" "sweep|$tmp/uniq_plan.ini|-o|--output (-o)" \
+               "sweep|$tmp/uniq_plan.ini|--assets|--assets" "diff|$lc $lc|--diff-out|--diff-out"; do
+  IFS='|' read -r c operands opt named <<EOT
+$cmdline
+EOT
+  if [ "$opt" = "--output=" ]; then set -- "$opt"; else set -- "$opt" ""; fi
+  # shellcheck disable=SC2086
+  status=$(cd "$tmp" && st "$bin" $c $operands "$@")
+  [ "$status" -eq 2 ] && has "taxisim $c: $named is empty" && [ ! -e "/$uniq" ] && [ ! -e "$tmp/$uniq" ]
+  check "$c $opt\"\": exit 2 naming the option, nothing written" $?
+  rm -rf "/$uniq" 2>/dev/null
+done
+
+# ---- an output that is an input is refused before anything is written ---------------------------
+mkdir "$tmp/self"
+cp "$lc" "$tmp/self/self.ini"
+ln -s self.ini "$tmp/self/link.ini"
+for args in "-o $tmp/self/self.ini" "--summary $tmp/self/./self.ini" "-o $tmp/self/link.ini" "-o $tmp/self/out.csv --summary $tmp/self/self.ini"; do
+  # shellcheck disable=SC2086
+  [ "$(st "$bin" simulate "$tmp/self/self.ini" $args)" -eq 2 ] && has "is the scenario being read" && cmp -s "$lc" "$tmp/self/self.ini" \
+    && [ "$(ls -A "$tmp/self" | wc -l)" -eq 2 ]
+  check "simulate self.ini $args: exit 2, the scenario unchanged, nothing written" $?
+done
+[ "$(cd "$tmp/self" && st "$bin" simulate self.ini -o ./self.ini)" -eq 2 ] && has "-o ./self.ini is the scenario being read (self.ini)"
+check "simulate self.ini -o ./self.ini: exit 2, the message names both spellings" $?
+[ "$(st "$bin" simulate "$lc" -o "$tmp/self/one" --summary "$tmp/self/one")" -eq 2 ] && has "are one file" && [ ! -e "$tmp/self/one" ]
+check "simulate -o F --summary F: exit 2" $?
+[ "$(st "$bin" simulate "$lc" -o /dev/null --summary /dev/null)" -eq 0 ]; check "simulate -o /dev/null --summary /dev/null: still fine" $?
+mkdir "$tmp/self/figs" && cp "$lc" "$tmp/self/figs/vx.png"
+[ "$(st "$bin" plot "$tmp/self/figs/vx.png" -o "$tmp/self/figs" --width 320 --height 200)" -eq 2 ] \
+  && has "figs/vx.png is a scenario being read" && cmp -s "$lc" "$tmp/self/figs/vx.png" && [ "$(ls -A "$tmp/self/figs" | wc -l)" -eq 1 ]
+check "plot into the folder of a scenario named vx.png: exit 2, nothing written" $?
+mkdir "$tmp/self/a" "$tmp/self/b"
+gold="$src/tests/golden/lane_change_heavy_fwd"
+cp "$gold/follow_t07.png" "$tmp/self/a/f.png" && cp "$gold/follow_t14.png" "$tmp/self/b/f.png"
+[ "$(st "$bin" diff "$tmp/self/a/f.png" "$tmp/self/b/f.png" --diff-out "$tmp/self/a/f.png")" -eq 2 ] && has "is A being read" \
+  && cmp -s "$gold/follow_t07.png" "$tmp/self/a/f.png"
+check "diff A B --diff-out A: exit 2, A unchanged" $?
+[ "$(st "$bin" diff "$tmp/self/a" "$tmp/self/b" --diff-out "$tmp/self/b/")" -eq 2 ] && has "is B being read" \
+  && cmp -s "$gold/follow_t14.png" "$tmp/self/b/f.png"
+check "diff folders A B --diff-out B/: exit 2, B's frames unchanged" $?
 
 # ---- regenerating goldens removes the stale alternates (<tag>_N.png) ---------------------------------
 mkdir -p "$tmp/golden/case"
