@@ -101,6 +101,8 @@ static void cg_limits(void **st)
   (void)st;
   EXPECT(tt_variant("cg", "cg = 14.9"), "bad.ini:8: [aircraft] cg = 14.9:", "allowed 15 to 41 % MAC");
   EXPECT(tt_variant("cg", "cg = 42"), "bad.ini:8: [aircraft] cg = 42:", "allowed 15 to 41 % MAC");
+  /* a yaw inertia the integrator cannot follow (1e-3: non-finite at 2 s, exit 1) is bad input */
+  EXPECT(tt_variant("flaps", "flaps = 1+F\nizz = 1e-3"), "bad.ini:10: [aircraft] izz = 1e-3:", "allowed 1000 to 1e+09 kg m^2");
 }
 
 static void steering_limit(void **st)

@@ -211,7 +211,10 @@ static int read_aircraft(tsc_ini *ini, const char *assets_dir, tsc_scenario *sc,
   if (tsc_ini_choice(ini, "aircraft", "flaps", 0, flaps, "flap configuration", &f, err) < 0)
     return -1;
   m->flaps = (ts_flaps)f;
-  if (tsc_ini_number(ini, "aircraft", "izz", 0, (tsc_range){ 0, 1e9, 1, "kg m^2", "yaw inertia" },
+  /* at least 1000 kg m^2 (a light aircraft's; the A319's is about 4e6): far below, the yaw mode
+   * is so stiff that the integrator takes steps of nanoseconds or fails (izz = 1e-3: non-finite at
+   * 2 s; izz = 1: the fast 180-degree turn ran for minutes) */
+  if (tsc_ini_number(ini, "aircraft", "izz", 0, (tsc_range){ 1e3, 1e9, 0, "kg m^2", "yaw inertia" },
                      &m->izz_override, err) < 0)
     return -1;
   static const char *const tyres[] = { "linear", "saturating", NULL };
