@@ -21,6 +21,20 @@ static double num(const cJSON *o, const char *path)
   return c->valuedouble;
 }
 
+/* Every object's keys are distinct: a JSON reader keeps one of two equal keys, which one it likes
+ * (found: model.cd written twice). */
+static void no_duplicate_keys(const cJSON *o, const char *where)
+{
+  for (const cJSON *a = o ? o->child : NULL; a; a = a->next) {
+    if (cJSON_IsObject(o) && a->string)
+      for (const cJSON *b = a->next; b; b = b->next)
+        if (b->string && strcmp(a->string, b->string) == 0)
+          fail_msg("%s.%s appears twice", where, a->string);
+    if (cJSON_IsObject(a) || cJSON_IsArray(a))
+      no_duplicate_keys(a, a->string ? a->string : where);
+  }
+}
+
 static void summary_reports_peaks_and_resolved_model(void **st)
 {
   (void)st;
@@ -43,6 +57,7 @@ static void summary_reports_peaks_and_resolved_model(void **st)
   cJSON *j = cJSON_Parse(txt);
   assert_non_null(j);
   assert_string_equal(cJSON_GetObjectItem(j, "scenario")->valuestring, "lane_change_light_fwd");
+  no_duplicate_keys(j, "summary");
   assert_near(num(j, "samples"), 1501, 0);
   assert_true(peak_r > 0.1);
   assert_near(num(j, "peaks.abs_yaw_rate_degps"), peak_r * 180 / TS_PI, 1e-9);
@@ -89,6 +104,7 @@ static void summary_reports_the_stop_and_events(void **st)
   char *txt = tso_summary_json(&meta, &m, &stats);
   cJSON *j = cJSON_Parse(txt);
   assert_non_null(j);
+  no_duplicate_keys(j, "summary");
   assert_true(stats.t_stop > 0);
   assert_near(num(j, "stop.t_s"), stats.t_stop, 0);
   assert_near(num(j, "stop.distance_m"), stats.stop_distance, 0);
@@ -129,6 +145,7 @@ static void summary_reports_engine_failure_and_lateral_peaks(void **st)
   char *txt = tso_summary_json(&meta, &m, &stats);
   cJSON *j = cJSON_Parse(txt);
   assert_non_null(j);
+  no_duplicate_keys(j, "summary");
   assert_near(num(j, "peaks.abs_lateral_deviation_m"), dev, 1e-9);
   assert_near(num(j, "peaks.abs_sideslip_deg"), beta * 180 / TS_PI, 1e-9);
   cJSON *ev = cJSON_GetArrayItem(cJSON_GetObjectItem(j, "events"), 0);
@@ -163,6 +180,7 @@ static void summary_reports_margins_and_excursions(void **st)
   char *txt = tso_summary_json(&meta, &m, &stats);
   cJSON *j = cJSON_Parse(txt);
   assert_non_null(j);
+  no_duplicate_keys(j, "summary");
   const ts_excursion *ex = &stats.pavement;
   assert_near(num(j, "pavement.min_margin_m.nose"), ex->min_margin[0], 1e-9);
   assert_near(num(j, "pavement.min_margin_m.right"), ex->min_margin[2], 1e-9);

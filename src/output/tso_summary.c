@@ -40,7 +40,6 @@ static cJSON *model_json(const ts_model *m)
   cJSON_AddBoolToObject(o, "load_transfer", m->load_transfer);
   cJSON_AddBoolToObject(o, "lateral_aero", m->lateral_aero);
   cJSON_AddStringToObject(o, "drag", m->drag_buildup ? "buildup" : "calibrated");
-  cJSON_AddNumberToObject(o, "cd", m->cd);
   cJSON_AddNumberToObject(o, "wind_speed_mps", m->env.wind_speed);
   cJSON_AddNumberToObject(o, "wind_from_deg", m->env.wind_from * 180.0 / TS_PI);   /* the sim's frame */
   cJSON_AddBoolToObject(o, "nose_wheel_steering", !m->ctl.nws_off);
