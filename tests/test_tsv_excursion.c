@@ -64,27 +64,33 @@ static void marks_a_gear_off_the_pavement(void **st)
   tsv_scene_clear_frame(&sc);
   tsv_layout_reset(&sc.layout, 800, 600);
   sc.cam = (tsv_camera){ tr.s[k].s.x, tr.s[k].s.y, 0, 0.1, 800, 600 };
-  assert_int_equal(tsv_excursion_min_draw(&sc, &m, &tr, tr.s[k - 1].s.t, 14), -1);
+  assert_int_equal(tsv_excursion_min_draw(&sc, &m, &tr, tr.s[k - 1].s.t, 14, 0), -1);
   assert_true(sc.world.n == 0 && sc.ntexts == 0);
   const size_t full = tr.n;
   tr.n = k;
-  assert_int_equal(tsv_excursion_min_draw(&sc, &m, &tr, tr.s[k - 1].s.t + 2.0, 14), (long)(k - 1));
+  assert_int_equal(tsv_excursion_min_draw(&sc, &m, &tr, tr.s[k - 1].s.t + 2.0, 14, 0), (long)(k - 1));
   assert_true(sc.world.n > 0 && sc.ntexts == 1);
   snprintf(want, sizeof want, "min %.2f m", tr.s[k - 1].margin[TS_GEAR_RIGHT]);
   assert_string_equal(sc.texts[0].s, want);
   assert_true(tr.s[k - 1].margin[TS_GEAR_RIGHT] < tr.s[k - 1].margin[TS_GEAR_LEFT]);
+  /* --units aviation: in feet, as the scale bar and the telemetry */
+  tsv_scene_clear_frame(&sc);
+  tsv_layout_reset(&sc.layout, 800, 600);
+  assert_int_equal(tsv_excursion_min_draw(&sc, &m, &tr, tr.s[k - 1].s.t + 2.0, 14, 1), (long)(k - 1));
+  snprintf(want, sizeof want, "min %.1f ft", tr.s[k - 1].margin[TS_GEAR_RIGHT] / 0.3048);
+  assert_string_equal(sc.texts[0].s, want);
   /* a panel over the whole frame: the mark stays, its value is left out */
   tsv_scene_clear_frame(&sc);
   tsv_layout_reset(&sc.layout, 800, 600);
   assert_int_equal(tsv_layout_reserve(&sc.layout, TSV_BOX_PANEL, "charts", 0, 0, 800, 600), 1);
-  assert_int_equal(tsv_excursion_min_draw(&sc, &m, &tr, tr.s[k - 1].s.t + 2.0, 14), (long)(k - 1));
+  assert_int_equal(tsv_excursion_min_draw(&sc, &m, &tr, tr.s[k - 1].s.t + 2.0, 14, 0), (long)(k - 1));
   assert_true(sc.world.n > 0 && sc.ntexts == 0);
   /* only on an [airport]: the generated runway gets no least-margin mark */
   tsv_scene_clear_frame(&sc);
   tsv_layout_reset(&sc.layout, 800, 600);
   m.runway_area = &pv;
   m.pavement = NULL;
-  assert_int_equal(tsv_excursion_min_draw(&sc, &m, &tr, tr.s[k - 1].s.t + 2.0, 14), -1);
+  assert_int_equal(tsv_excursion_min_draw(&sc, &m, &tr, tr.s[k - 1].s.t + 2.0, 14, 0), -1);
   tr.n = full;
   m.runway_area = NULL;
   m.pavement = &pv;

@@ -79,7 +79,8 @@ void tsv_excursion_draw(tsv_scene *sc, const ts_model *m, const ts_trajectory *t
   }
 }
 
-long tsv_excursion_min_draw(tsv_scene *sc, const ts_model *m, const ts_trajectory *tr, double t, double fs)
+long tsv_excursion_min_draw(tsv_scene *sc, const ts_model *m, const ts_trajectory *tr, double t, double fs,
+                            int aviation_units)
 {
   if (!m || !m->pavement || tr->n == 0)
     return -1;
@@ -101,7 +102,10 @@ long tsv_excursion_min_draw(tsv_scene *sc, const ts_model *m, const ts_trajector
                 gear == TS_GEAR_NOSE ? 0.0 : gear == TS_GEAR_LEFT ? -m->lym : m->lym, &north, &east);
   tsv_disc(&sc->world, east, north, 0.7, AMBER);
   char txt[32];
-  snprintf(txt, sizeof txt, "min %.2f m", best);
+  if (aviation_units)
+    snprintf(txt, sizeof txt, "min %.1f ft", best / TSV_FT);
+  else
+    snprintf(txt, sizeof txt, "min %.2f m", best);
   double x, y;
   tsv_camera_to_px(&sc->cam, north, east, &x, &y);
   const double ls = 0.8 * fs, tw = tsv_text_width_of(txt, ls), th = 1.05 * ls;

@@ -16,8 +16,9 @@ void tsv_excursion_draw(tsv_scene *sc, const ts_model *m, const ts_trajectory *t
 
 /* The least gear margin of the samples up to the frame's time t [s], on an [airport] only, once it
  * is at least 1 s behind t (while it is where the aircraft is, nothing): an amber disc at that
- * gear's centre then, and "min X.XX m" beside it, placed by tsv_layout_place (left out when no
+ * gear's centre then, and "min X.XX m" ("min X.X ft" with aviation_units) beside it, placed by tsv_layout_place (left out when no
  * candidate is clear of the panels). Returns the sample's index, or -1 (nothing drawn). */
-long tsv_excursion_min_draw(tsv_scene *sc, const ts_model *m, const ts_trajectory *tr, double t, double fs);
+long tsv_excursion_min_draw(tsv_scene *sc, const ts_model *m, const ts_trajectory *tr, double t, double fs,
+                            int aviation_units);
 
 #endif

@@ -537,7 +537,7 @@ int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
   tsv_trail_draw(&sc->world, f->model, f->traj, &s);
   tsv_aircraft_draw(&sc->world, f->model, f->outline, &s);
   tsv_gear_vectors_draw(sc, &sc->world, f->model, &s, &f->scales, 0.9 * fs);
-  tsv_excursion_min_draw(sc, f->model, f->traj, s.s.t, fs);   /* the least margin so far, on an [airport] */
+  tsv_excursion_min_draw(sc, f->model, f->traj, s.s.t, fs, f->view.aviation_units);   /* the least margin so far, on an [airport] */
   if (v->stop)
     stop_label(f, sc, bar, fs);
   tsv_excursion_draw(sc, f->model, f->traj, &s, fs);   /* a gear off the pavement */
