@@ -138,7 +138,7 @@ void tsv_charts_draw(tsv_scene *sc, const tsv_charts *c, const ts_trajectory *tr
     }
     const double px0 = x0 + 0.4 * fs + lw + 0.4 * small, px1 = x1 - 0.4 * fs; /* plot area */
     const double py0 = bottom + 0.5 * fs, py1 = top - 1.8 * fs; /* room for the title above the top tick */
-    tsv_rect(&sc->screen, x0, bottom, x1, top, 0x0d1117c0u);
+    tsv_rect(&sc->screen, x0, bottom, x1, top, TSV_PANEL_RGBA);
     /* the rendered window on the whole run's axis: a lighter band */
     if (c->w1 > c->w0) {
       const double a = px0 + (px1 - px0) * fmax(0.0, (c->w0 - c->t0) / (c->t1 - c->t0));

@@ -73,7 +73,7 @@ void tsv_excursion_draw(tsv_scene *sc, const ts_model *m, const ts_trajectory *t
         || tsv_layout_hit(&sc->layout, x0, y0, x1, y1, TSV_BOX_LABEL | TSV_BOX_MARK) >= 0   /* placed labels too */
         || !tsv_layout_reserve(&sc->layout, TSV_BOX_PANEL, "excursion caption", x0, y0, x1, y1))
       continue;
-    tsv_rect(&sc->screen, x0, y0, x1, y1, 0x0d1117d0u);
+    tsv_rect(&sc->screen, x0, y0, x1, y1, TSV_PANEL_RGBA);
     tsv_text_add(sc, TSV_SCREEN, cx[k], cy[k], fs, TSV_CENTER, RED, "%s", text[k]);
     return;
   }

@@ -245,7 +245,7 @@ static void compare_legend(tsv_frames *f, double t, tsv_scene *sc, double fs0)
       continue;
     if (!tsv_layout_reserve(&sc->layout, TSV_BOX_PANEL, "compare legend", pad, top - h, pad + w, top))
       return;
-    tsv_rect(&sc->screen, pad, top - h, pad + w, top, 0x0d1117c8u);
+    tsv_rect(&sc->screen, pad, top - h, pad + w, top, TSV_PANEL_RGBA);
     tsv_text_add(sc, TSV_SCREEN, 2 * pad, top - pad - fs, fs, TSV_LEFT, 0xf0f3f6ffu,
                  "t %6.2f s   (Vx %s, r deg/s, psi deg)", t, av ? "kt" : "m/s");
     for (int j = 0; j < v->ncompare; j++) {
@@ -269,7 +269,7 @@ static void grid_clock(tsv_frames *f, double t, tsv_scene *sc, double fs)
   const double w = tsv_text_width_of(line, fs) + 2 * pad;
   if (!tsv_layout_reserve(&sc->layout, TSV_BOX_PANEL, "clock", pad, top - h, pad + w, top))
     return;
-  tsv_rect(&sc->screen, pad, top - h, pad + w, top, 0x0d1117c8u);
+  tsv_rect(&sc->screen, pad, top - h, pad + w, top, TSV_PANEL_RGBA);
   tsv_text_add(sc, TSV_SCREEN, 2 * pad, top - pad - fs, fs, TSV_LEFT, 0xf0f3f6ffu, "%s", line);
 }
 
@@ -306,7 +306,7 @@ static void grid_tile(tsv_frames *f, int j, double t, tsv_scene *sc, double fs)
     snprintf(vals, sizeof vals, "%.0f kg %.1f %%  Vx %.2f r %+.2f psi %+.1f", v->compare_model[j]->mass,
              100 * v->compare_model[j]->cg, av ? s.s.vx / TSV_KT : s.s.vx, fabs(s.s.r) < 5e-5 ? 0.0 : s.s.r * 180 / TS_PI,
              s.s.psi * 180 / TS_PI);
-    tsv_rect(&sc->screen, r[0], r[3] - lh, r[2], r[3], 0x0d1117d8u);
+    tsv_rect(&sc->screen, r[0], r[3] - lh, r[2], r[3], TSV_PANEL_RGBA);
     const double y1 = r[3] - pad - ls, y2 = y1 - 1.25 * ls;
     tsv_rect(&sc->screen, r[0] + pad, y1, r[0] + pad + 1.6 * ls, y1 + 0.7 * ls, ended ? (c & 0xffffff00u) | 0x60u : c);
     tsv_text_add(sc, TSV_SCREEN, r[0] + pad + 2.2 * ls, y1, ls, TSV_LEFT, ended ? grey : 0xf0f3f6ffu, "%s%s", name,
@@ -447,7 +447,7 @@ static void stop_label(tsv_frames *f, tsv_scene *sc, const double b[4], double f
   const int at = tsv_layout_place(&sc->layout, "stop label", xs, ys, nc, bw, bh);
   if (at < 0)
     return;
-  tsv_rect(&sc->screen, xs[at], ys[at], xs[at] + bw, ys[at] + bh, 0x0d1117c8u);
+  tsv_rect(&sc->screen, xs[at], ys[at], xs[at] + bw, ys[at] + bh, TSV_PANEL_RGBA);
   tsv_text_add(sc, TSV_SCREEN, xs[at] + 0.25 * ls, ys[at] + 0.38 * ls, ls, TSV_LEFT, TSV_COLOR_STOP, "%s", txt);
 }
 

@@ -11,7 +11,7 @@
 #include "ts_utf8.h"
 
 #define DEG (180.0 / TS_PI)
-#define PANEL 0x0d1117c0u
+#define PANEL TSV_PANEL_RGBA
 #define TEXT 0xf0f3f6ffu
 #define DIM 0xaab4bfffu
 #define WIND 0x82aaffffu
@@ -351,7 +351,7 @@ int tsv_hud_card(tsv_scene *sc, const char (*lines)[TSV_TEXT_BYTES], int n)
       }
     if (w < 8 * fs || !tsv_layout_reserve(lay(sc), TSV_BOX_CARD, "card", x0, y1 - h, x0 + w, y1))
       continue;
-    tsv_rect(&sc->screen, x0, y1 - h, x0 + w, y1, 0x0d1117d8u);
+    tsv_rect(&sc->screen, x0, y1 - h, x0 + w, y1, TSV_PANEL_RGBA);
     /* lines wider than the card end with an ellipsis */
     char fit[TSV_TEXT_BYTES];
     const double room = w - 2 * pad;

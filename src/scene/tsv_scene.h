@@ -18,6 +18,10 @@
 #define TSV_MONO_ADVANCE 0.6021   /* advance of the monospace font, in ems (DejaVu Sans Mono) */
 #define TSV_KT 0.514444444444     /* [m/s] per knot: display units only, the data stay SI */
 #define TSV_FT 0.3048             /* [m] per foot */
+/* The dark backing of every panel, card and label box: opaque enough (0.9) that runway markings
+ * and lines behind a chart or the telemetry do not read as data (at 0.75 a chart showed the
+ * runway's dashes through its plot) */
+#define TSV_PANEL_RGBA 0x0d1117e6u
 #define TSV_TEXT_BYTES 256        /* storage of one line of UTF-8 text (captions, card lines) */
 
 typedef uint32_t tsv_rgba;        /* 0xRRGGBBAA */
