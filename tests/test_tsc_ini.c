@@ -65,7 +65,7 @@ static void bad_files(void **st)
   memcpy(longline, "[a]\nk = ", 8);
   longline[sizeof longline - 2] = '\n';
   longline[sizeof longline - 1] = '\0';
-  rejects(longline, "t.ini:2: line longer than 199 characters");
+  rejects(longline, "t.ini:2: line longer than 199 bytes (a non-ASCII character takes 2 to 4)");
 }
 
 static void binary_garbage(void **st)

@@ -23,7 +23,7 @@ static int copy_text(tsc_ini *ini, const char *section, const char *key, char *d
   if (!e)
     return tsc_ini_fail_missing(ini, section, key, "text", err);
   if (strlen(e->value) >= cap)
-    return tsc_ini_fail(ini, e, err, "longer than %zu characters", cap - 1);
+    return tsc_ini_fail(ini, e, err, "longer than %zu bytes", cap - 1);
   strcpy(dst, e->value);
   return 0;
 }

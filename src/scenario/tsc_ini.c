@@ -116,7 +116,7 @@ static int on_value(void *user, const char *section, const char *key, const char
   if (rd->indented && last && strcmp(last->section, section) == 0 && strcmp(last->key, key) == 0) {
     size_t a = strlen(last->value), b = strlen(value);
     if (a + 1 + b > TSC_INI_MAX_VALUE)
-      return handler_fail(rd, "%s:%d: [%s] %s: value longer than %d characters", ini->path,
+      return handler_fail(rd, "%s:%d: [%s] %s: value longer than %d bytes", ini->path,
                           rd->line, section, key, TSC_INI_MAX_VALUE);
     char *v = ts_realloc(last->value, a + b + 2);
     if (!v) { rd->alloc_failed = 1; return 0; }
@@ -241,7 +241,7 @@ int tsc_ini_parse(tsc_ini *ini, const char *path, const char *buf, size_t len, t
   if (rd.alloc_failed)
     return tsc_fail(err, "%s: out of memory while parsing", path);
   if (rd.too_long)
-    return tsc_fail(err, "%s:%d: line longer than %d characters; continue long values on indented lines",
+    return tsc_fail(err, "%s:%d: line longer than %d bytes (a non-ASCII character takes 2 to 4); continue long values on indented lines",
                     path, rd.line, TSC_INI_MAX_LINE);
   if (rd.err_line && (bad <= 0 || rd.err_line <= bad)) {
     *err = rd.err;
@@ -308,7 +308,7 @@ int tsc_ini_set(tsc_ini *ini, const tsc_override *o, tsc_error *err)
     return tsc_fail(err, "%s:%d: [%s] %s: section or key name too long", file, o->line, o->section, o->key);
   const size_t n = strlen(o->value);
   if (n > TSC_INI_MAX_VALUE)
-    return tsc_fail(err, "%s:%d: [%s] %s: value longer than %d characters", file, o->line, o->section, o->key,
+    return tsc_fail(err, "%s:%d: [%s] %s: value longer than %d bytes", file, o->line, o->section, o->key,
                     TSC_INI_MAX_VALUE);
   char *v = ts_malloc(n + 1);
   if (!v)

@@ -149,7 +149,7 @@ static int read_name(tsc_ini *ini, tsc_scenario *sc, tsc_error *err)
   e = tsc_ini_find(ini, "scenario", "description");
   if (e) {
     if (strlen(e->value) >= sizeof sc->description)
-      return tsc_ini_fail(ini, e, err, "description longer than %zu characters", sizeof sc->description - 1);
+      return tsc_ini_fail(ini, e, err, "description longer than %zu bytes (a non-ASCII character takes 2 to 4)", sizeof sc->description - 1);
     strcpy(sc->description, e->value);
   }
   return 0;
