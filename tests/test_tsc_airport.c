@@ -93,7 +93,9 @@ static void expect_error(const char *text, const char *needle)
 static void bad_files_name_the_feature(void **st)
 {
   (void)st;
-  expect_error("{\"type\": ", "not valid JSON");
+  expect_error("{\"type\": ", "bad.geojson:1:9: not valid JSON (GeoJSON expected): the file ends inside a value");
+  /* where the parser stopped, and what stands there */
+  expect_error("{\"type\": \"FeatureCollection\",\n \"features\": [ {,] }", "bad.geojson:2:18: not valid JSON (GeoJSON expected) near '] }'");
   expect_error("{\"type\":\"Feature\"}", "FeatureCollection");
   expect_error(FC(TAXI(",\"ref\":\"A\"", "{\"type\":\"LineString\",\"coordinates\":[[10,45],[10.001,45]]}")),
                "feature 1 (aeroway=taxiway ref=A): a centreline (LineString) needs width");
@@ -180,7 +182,7 @@ static void scenario_errors(void **st)
   expect_scenario_error(SCEN_HEAD "[controls]\nthrust = 5\n[airport]\nfile = rw.geojson\n",
                         "ap.ini:15: [airport] file = rw.geojson: needs a [location]");
   expect_scenario_error(SCEN_HEAD "[controls]\nthrust = 5\n" LOC "[airport]\nfile = nothere.geojson\n",
-                        "nothere.geojson: cannot open the airport file");
+                        "nothere.geojson: cannot open: No such file or directory");
   tt_write("bad.geojson", FC(TAXI("", "{\"type\":\"LineString\",\"coordinates\":[[10,45],[10.001,45]]}")));
   expect_scenario_error(SCEN_HEAD "[controls]\nthrust = 5\n" LOC "[airport]\nfile = bad.geojson\n",
                         "[airport] file = bad.geojson: ");

@@ -233,9 +233,28 @@ int tsc_airport_parse(const char *name, const char *text, size_t len, const tsc_
                       tsc_error *err)
 {
   ts_pavement_init(pv);
-  cJSON *root = cJSON_ParseWithLength(text, len);
-  if (!root)
-    return tsc_fail(err, "%s: not valid JSON (GeoJSON expected)", name);
+  const char *end = NULL;
+  cJSON *root = cJSON_ParseWithLengthOpts(text, len, &end, 0);
+  if (!root) { /* where the parser stopped: line and column (1-based, in bytes) */
+    size_t at = end && end >= text && end <= text + len ? (size_t)(end - text) : 0;
+    int line = 1, col = 1;
+    for (size_t i = 0; i < at; i++, col++)
+      if (text[i] == '\n') {
+        line++;
+        col = 0;
+      }
+    char near[24] = "";
+    size_t k = 0;
+    for (size_t i = at; i < len && k < sizeof near - 1 && text[i] != '\n' && text[i] != '\r'; i++)
+      near[k++] = (unsigned char)text[i] >= 0x20 && (unsigned char)text[i] < 0x7f ? text[i] : '?';
+    near[k] = '\0';
+    size_t rest = at;
+    while (rest < len && (text[rest] == ' ' || text[rest] == '\t' || text[rest] == '\n' || text[rest] == '\r'))
+      rest++;
+    if (rest >= len)
+      return tsc_fail(err, "%s:%d:%d: not valid JSON (GeoJSON expected): the file ends inside a value", name, line, col);
+    return tsc_fail(err, "%s:%d:%d: not valid JSON (GeoJSON expected) near '%s'", name, line, col, near);
+  }
   int rc = 0;
   const cJSON *feats = cJSON_GetObjectItemCaseSensitive(root, "features");
   const char *type = prop_text(root, "type");
@@ -274,7 +293,7 @@ int tsc_airport_load(const char *path, const tsc_origin *o, ts_pavement *pv, tsc
   char *buf = tsc_read_file(path, TSC_AIRPORT_MAX_BYTES, "GeoJSON airport file", &n, &why, err->msg,
                             sizeof err->msg);
   if (!buf)
-    return why == TSC_READ_MISSING ? tsc_fail(err, "%s: cannot open the airport file", path) : -1;
+    return -1; /* err says why: "PATH: cannot open: No such file or directory", ... */
   const int rc = tsc_airport_parse(path, buf, n, o, pv, err);
   ts_free(buf);
   return rc;
