@@ -56,6 +56,7 @@ static void bad_files(void **st)
   (void)st;
   rejects("", "empty");
   rejects("  \n\n", "empty");
+  rejects("\n", "the file is empty; expected INI sections ([scenario] ... in a scenario, [sweep] and [vary] in a sweep plan)");
   rejects("[a]\nx = 1\nx = 2\n", "t.ini:3: [a] x: given twice (first at line 2)");
   rejects("x = 1\n", "t.ini:1: key 'x' is outside any [section]");
   rejects("[a]\nthis line has no equals sign\n", "t.ini:2: cannot parse");

@@ -212,12 +212,12 @@ int tsc_ini_parse(tsc_ini *ini, const char *path, const char *buf, size_t len, t
   memset(ini, 0, sizeof *ini);
   ini->path = path;
   if (len > TSC_INI_MAX_BYTES)
-    return tsc_fail(err, "%s: file larger than %d bytes; is this a scenario file?", path, TSC_INI_MAX_BYTES);
+    return tsc_fail(err, "%s: file larger than %d bytes; is this an INI file (a scenario, aircraft or sweep plan)?", path, TSC_INI_MAX_BYTES);
   size_t blank = 0;
   while (blank < len && (buf[blank] == ' ' || buf[blank] == '\t' || buf[blank] == '\n' || buf[blank] == '\r'))
     blank++;
   if (blank == len)
-    return tsc_fail(err, "%s: the file is empty; expected INI sections such as [scenario]", path);
+    return tsc_fail(err, "%s: the file is empty; expected INI sections ([scenario] ... in a scenario, [sweep] and [vary] in a sweep plan)", path);
   const char *nul = memchr(buf, '\0', len);
   if (nul) {
     int line = 1;
