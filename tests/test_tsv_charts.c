@@ -36,6 +36,13 @@ static void channels(void **st)
   assert_string_equal(tsv_channel_unit(TS_F_vx, 1), "kt");
   assert_string_equal(tsv_channel_unit(TS_F_vx, 0), "m/s");
   assert_string_equal(tsv_channel_unit(TS_F_alpha_l, 1), "deg");
+  /* lengths follow --units too: the lateral deviation in feet */
+  s.lateral_dev = 3.048;
+  assert_near(tsv_channel_display(TS_F_lateral_dev, &s, 1), 10.0, 1e-9);
+  assert_near(tsv_channel_display(TS_F_lateral_dev, &s, 0), 3.048, 1e-12);
+  assert_string_equal(tsv_channel_unit(TS_F_lateral_dev, 1), "ft");
+  assert_string_equal(tsv_channel_unit(TS_F_lateral_dev, 0), "m");
+  assert_near(tsv_channel_min_span(TS_F_lateral_dev, 0), 1.0, 0);
   s.brake[TS_GEAR_LEFT] = 98700.0;                                                   /* forces in kN */
   assert_near(tsv_channel_display(TS_F_brake_l, &s, 0), 98.7, 1e-12);
   assert_string_equal(tsv_channel_unit(TS_F_brake_l, 0), "kN");
@@ -95,6 +102,38 @@ static void curves_fit_their_boxes(void **st)
   for (size_t i = 0; i < sc.ntexts; i++)
     found |= strcmp(sc.texts[i].s, "vx +29.16 kt") == 0;   /* 15 m/s */
   assert_true(found);
+  tsv_scene_free(&sc);
+  ts_trajectory_free(&tr);
+}
+
+/* Stacked charts share one time axis: their tick labels (right-aligned at the plot's left edge)
+ * stand at one x whatever their widths ("15" against "-2.5"), so the "now" cursors line up (they
+ * stood 2-5 px apart) */
+static void stacked_charts_share_one_time_axis(void **st)
+{
+  (void)st;
+  ramp();
+  const tsv_channel ch[3] = { TS_F_vx, TS_F_r, TS_F_alpha_l };
+  tsv_charts c;
+  const ts_trajectory *trs[1] = { &tr };
+  tsv_charts_init(&c, ch, 3, trs, 1, NULL, 0.0, 10.0, 0);
+  tsv_scene sc;
+  tsv_scene_init(&sc);
+  tsv_charts_draw(&sc, &c, &tr, 5.0, 900, 100, 1260, 600, 14);
+  double x = NAN, wmin = INFINITY, wmax = 0;
+  int labels = 0;
+  for (size_t i = 0; i < sc.ntexts; i++) {
+    if (sc.texts[i].align != TSV_RIGHT)
+      continue;
+    if (labels++ == 0)
+      x = sc.texts[i].x;
+    assert_near(sc.texts[i].x, x, 1e-9);
+    const double w = tsv_text_width_of(sc.texts[i].s, sc.texts[i].size);
+    wmin = fmin(wmin, w);
+    wmax = fmax(wmax, w);
+  }
+  assert_true(labels >= 6);
+  assert_true(wmax > wmin + 1.0); /* labels of different widths, or the test would prove nothing */
   tsv_scene_free(&sc);
   ts_trajectory_free(&tr);
 }
@@ -173,6 +212,7 @@ int main(void)
   const struct CMUnitTest tests[] = {
     cmocka_unit_test(channels),
     cmocka_unit_test(curves_fit_their_boxes),
+    cmocka_unit_test(stacked_charts_share_one_time_axis),
     cmocka_unit_test(axes_never_below_their_minimum_span),
     cmocka_unit_test(every_axis_gets_two_ticks),
     cmocka_unit_test(slip_charts_show_two_labelled_ticks),

@@ -7,12 +7,15 @@
 #include "tsv_camera.h"
 
 static int is_force(tsv_channel c) { return strcmp(ts_fields[c].unit, "N") == 0; }
+static int is_length(tsv_channel c) { return strcmp(ts_fields[c].unit, "m") == 0; }
 
 double tsv_channel_display(tsv_channel c, const ts_sample *s, int aviation_units)
 {
   const double v = TS_FIELD_VALUE(s, c) * ts_fields[c].scale;
   if (is_force(c))
     return v / 1e3;
+  if (aviation_units && is_length(c)) /* the deviations, cross-track errors and height in feet */
+    return v / TSV_FT;
   return aviation_units && ts_fields[c].speed ? v / TSV_KT : v;
 }
 
@@ -20,6 +23,8 @@ const char *tsv_channel_unit(tsv_channel c, int aviation_units)
 {
   if (is_force(c))
     return "kN";
+  if (aviation_units && is_length(c))
+    return "ft";
   return aviation_units && ts_fields[c].speed ? "kt" : ts_fields[c].unit;
 }
 
@@ -32,6 +37,8 @@ double tsv_channel_min_span(tsv_channel c, int aviation_units)
   if (strcmp(u, "kt") == 0) return 2.0;
   if (strcmp(u, "kN") == 0) return 10.0;
   if (strcmp(u, "m/s^2") == 0) return 1.0;
+  if (strcmp(u, "m") == 0) return 1.0;
+  if (strcmp(u, "ft") == 0) return 3.0;
   return 0.2; /* ratios: slip, friction use */
 }
 
@@ -124,19 +131,26 @@ void tsv_charts_draw(tsv_scene *sc, const tsv_charts *c, const ts_trajectory *tr
   const double gap = 0.5 * fs, h = (y1 - y0 - (c->n - 1) * gap) / c->n, small = fmax(0.8 * fs, fmin(7.0, fs));
   ts_sample now;
   ts_trajectory_at(tr, t, &now);
-  for (int i = 0; i < c->n; i++) {
+  /* ticks: 1-2-5 steps inside each range; the widest label of all the charts sets one left margin,
+   * so that the time axes, and the "now" cursors, line up down the column */
+  double ticks_of[TSV_CHART_MAX][TSV_CHART_TICKS], step_of[TSV_CHART_MAX];
+  int nt_of[TSV_CHART_MAX];
+  char lab_of[TSV_CHART_MAX][TSV_CHART_TICKS][32];
+  double lw = 0;
+  for (int i = 0; i < c->n && i < TSV_CHART_MAX; i++) {
+    nt_of[i] = tsv_chart_ticks(c->lo[i], c->hi[i], &step_of[i], ticks_of[i]);
+    for (int k = 0; k < nt_of[i]; k++) {
+      tick_text(lab_of[i][k], sizeof lab_of[i][k], ticks_of[i][k], step_of[i]);
+      lw = fmax(lw, tsv_text_width_of(lab_of[i][k], small));
+    }
+  }
+  const double px0 = x0 + 0.4 * fs + lw + 0.4 * small, px1 = x1 - 0.4 * fs; /* plot area */
+  for (int i = 0; i < c->n && i < TSV_CHART_MAX; i++) {
     const double top = y1 - i * (h + gap), bottom = top - h;
     const double lo = c->lo[i], hi = c->hi[i];
-    /* ticks: 1-2-5 steps inside the range, two to five of them; their labels set the left margin */
-    double ticks[TSV_CHART_TICKS], step;
-    const int nt = tsv_chart_ticks(lo, hi, &step, ticks);
-    char lab[TSV_CHART_TICKS][32];
-    double lw = 0;
-    for (int k = 0; k < nt; k++) {
-      tick_text(lab[k], sizeof lab[k], ticks[k], step);
-      lw = fmax(lw, tsv_text_width_of(lab[k], small));
-    }
-    const double px0 = x0 + 0.4 * fs + lw + 0.4 * small, px1 = x1 - 0.4 * fs; /* plot area */
+    const double *ticks = ticks_of[i];
+    const int nt = nt_of[i];
+    char(*lab)[32] = lab_of[i];
     const double py0 = bottom + 0.5 * fs, py1 = top - 1.8 * fs; /* room for the title above the top tick */
     tsv_rect(&sc->screen, x0, bottom, x1, top, TSV_PANEL_RGBA);
     /* the rendered window on the whole run's axis: a lighter band */
