@@ -84,6 +84,11 @@ static void hud_shows_values_with_units(void **st)
   assert_near(tsv_hud_text_px(720, 1280), 11.0, 0.0);
   assert_near(tsv_hud_text_px(1000, 1000), 15.0, 0.0);
   assert_near(tsv_hud_text_px(1024, 768), 15.0, 0.0);
+  /* strokes keep their weight: 1 up to 1280x720 (never thinner), 26/17 at 1080p, 3 at 4K */
+  assert_near(tsv_hud_line_scale(640, 360), 1.0, 0.0);
+  assert_near(tsv_hud_line_scale(1280, 720), 1.0, 0.0);
+  assert_near(tsv_hud_line_scale(1920, 1080), 26.0 / 17.0, 1e-12);
+  assert_near(tsv_hud_line_scale(3840, 2160), 3.0, 1e-12);
   tsv_scene_free(&sc);
 }
 

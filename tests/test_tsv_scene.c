@@ -27,6 +27,14 @@ static void stroke_is_two_triangles_with_a_faded_rim(void **st)
   }
   assert_near(ymax, 1.5, 1e-6);
   assert_near(xmin, -1.0, 1e-6);
+  /* a layer of a larger frame draws its strokes wider by its line scale (the fade stays 1 px) */
+  l.n = 0;
+  l.line_scale = 1.5;
+  tsv_stroke(&l, 0, 0, 10, 0, 4.0, 0x11223344u);
+  for (size_t i = 0; i < l.n; i++) {
+    assert_near(l.v[i].hw, 3.0, 1e-6);
+    assert_near(fabs(l.v[i].d), 4.0, 1e-6);
+  }
   free(l.v);
 }
 

@@ -412,7 +412,8 @@ static int draw_tiles(tsr_renderer *r, const tsv_scene *sc, const float *pix, ch
       return -1;
     }
     const size_t w1 = t->world1 < sc->world.n ? t->world1 : sc->world.n;
-    const tsv_layer part = { sc->world.v + t->world0, w1 > t->world0 ? w1 - t->world0 : 0, 0, sc->world.unit_per_px, 0 };
+    const tsv_layer part = { .v = sc->world.v + t->world0, .n = w1 > t->world0 ? w1 - t->world0 : 0,
+                             .unit_per_px = sc->world.unit_per_px, .line_scale = sc->world.line_scale };
     gl->Scissor(t->x0, t->y0, t->x1 - t->x0, t->y1 - t->y0);
     if (draw_layer(r, L_GROUND, &sc->ground, cam, r->tex[0]) != 0 ||
         draw_layer(r, L_BIGTEXT, &r->text[1], pix, r->tex[1]) != 0 ||

@@ -188,6 +188,7 @@ void tsv_gear_vectors_draw(tsv_scene *sc, tsv_layer *l, const ts_model *m, const
     return; /* off the ground: no contact velocity, slip or tyre force to show */
   tsv_gear_geom q[TS_GEAR_COUNT];
   double radius[TS_GEAR_COUNT];
+  const double hs = l->line_scale > 0.0 ? l->line_scale : 1.0; /* arrow heads as wide as the strokes grow */
   for (int g = 0; g < TS_GEAR_COUNT; g++) {
     tsv_gear_geometry(m, s, (ts_gear_id)g, vs, &q[g]);
     const double head_len = fmax(q[g].vel_len * 1.15, 60.0 * upp);
@@ -195,7 +196,7 @@ void tsv_gear_vectors_draw(tsv_scene *sc, tsv_layer *l, const ts_model *m, const
     /* velocity under the wheel heading, so that the heading stays visible where they coincide */
     if (q[g].vel_len > 2.0 * upp) {
       ray(q[g].north, q[g].east, q[g].vel_bearing, q[g].vel_len, &n1, &e1);
-      tsv_arrow(l, q[g].east, q[g].north, e1, n1, 3.0, 9.0, TSV_COLOR_VELOCITY);
+      tsv_arrow(l, q[g].east, q[g].north, e1, n1, 3.0, 9.0 * hs, TSV_COLOR_VELOCITY);
       mark(sc, q[g].north, q[g].east, n1, e1, 2.0);
     }
     ray(q[g].north, q[g].east, q[g].wheel_bearing, head_len, &n1, &e1);
@@ -204,7 +205,7 @@ void tsv_gear_vectors_draw(tsv_scene *sc, tsv_layer *l, const ts_model *m, const
     tsv_arc(l, q[g].east, q[g].north, radius[g], q[g].arc_from, q[g].arc_to, 2.0, TSV_COLOR_SLIP);
     if (q[g].force_len > 2.0 * upp) {
       ray(q[g].north, q[g].east, q[g].force_bearing, q[g].force_len, &n1, &e1);
-      tsv_arrow(l, q[g].east, q[g].north, e1, n1, 2.5, 10.0, TSV_COLOR_FORCE);
+      tsv_arrow(l, q[g].east, q[g].north, e1, n1, 2.5, 10.0 * hs, TSV_COLOR_FORCE);
       mark(sc, q[g].north, q[g].east, n1, e1, 2.0);
     }
     /* brake force aft along the wheel: 4 ring radii at a force equal to the load */
@@ -214,7 +215,7 @@ void tsv_gear_vectors_draw(tsv_scene *sc, tsv_layer *l, const ts_model *m, const
         ray(q[g].north, q[g].east, q[g].wheel_bearing + TS_PI, len + ring, &n1, &e1);
         double nb, eb;
         ray(q[g].north, q[g].east, q[g].wheel_bearing + TS_PI, ring, &nb, &eb);
-        tsv_arrow(l, eb, nb, e1, n1, 3.0, 9.0, TSV_COLOR_BRAKE);
+        tsv_arrow(l, eb, nb, e1, n1, 3.0, 9.0 * hs, TSV_COLOR_BRAKE);
         mark(sc, nb, eb, n1, e1, 2.0);
       }
     }

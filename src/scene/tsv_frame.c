@@ -202,6 +202,7 @@ static void build_ground(tsv_frames *f, tsv_scene *sc)
   sc->ground.n = 0;
   sc->ground.failed = 0;
   sc->ground.unit_per_px = f->mpp;
+  sc->ground.line_scale = tsv_hud_line_scale(f->view.width, f->view.height);
   tsv_pavement_build(&sc->ground, f->model ? f->model->pavement : NULL);   /* an [airport]'s, under the runway */
   tsv_ground_build(&sc->ground, &f->runway, f->view.apron, f->grid, n0, n1, e0, e1);
   sc->ground_version++;
@@ -498,6 +499,7 @@ int tsv_frames_build(tsv_frames *f, double t, tsv_scene *sc)
   tsv_scene_clear_frame(sc);
   sc->world.unit_per_px = f->mpp;
   sc->screen.unit_per_px = 1.0;
+  sc->world.line_scale = sc->screen.line_scale = tsv_hud_line_scale(f->view.width, f->view.height);
 
   tsv_ground_texts(sc, &f->runway);
   const double fs = tsv_hud_text_px(f->view.width, f->view.height);

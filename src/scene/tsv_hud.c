@@ -23,6 +23,12 @@ double tsv_hud_text_px(int w, int h)
   return px < 7.0 ? 7.0 : px;
 }
 
+double tsv_hud_line_scale(int w, int h)
+{
+  const double s = tsv_hud_text_px(w, h) / 17.0;
+  return s > 1.0 ? s : 1.0;
+}
+
 static tsv_layout *lay(tsv_scene *sc)
 {
   if (sc->layout.w != sc->cam.w || sc->layout.h != sc->cam.h) {

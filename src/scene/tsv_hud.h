@@ -28,6 +28,10 @@ typedef struct tsv_hud_info {
  * landscape frame of its width, not ones as wide as itself. At least 7. */
 double tsv_hud_text_px(int w, int h);
 
+/* Stroke widths' scale for a w x h frame: its text size over 1280x720's (17 px), at least 1 (1.53
+ * at 1920x1080, 3 at 3840x2160), so lines keep their weight as the frame grows. */
+double tsv_hud_line_scale(int w, int h);
+
 /* Telemetry (top left), legend (bottom left), scale bar (bottom right), north arrow (top right)
  * and, when the model has wind, the wind panel under it. The telemetry shows the rudder [deg]
  * when tsv_hud_has_rudder, the tiller [deg] and pedals [%] when the run schedules either, the

@@ -123,8 +123,11 @@ static void quad(tsv_layer *l, double x0, double y0, double x1, double y1, doubl
   put(v + 5, x1 + nx, y1 + ny, e, hw, c);
 }
 
+static double scaled(const tsv_layer *l, double px) { return l->line_scale > 0.0 ? px * l->line_scale : px; }
+
 void tsv_stroke(tsv_layer *l, double x0, double y0, double x1, double y1, double width_px, tsv_rgba c)
 {
+  width_px = scaled(l, width_px);
   const double dx = x1 - x0, dy = y1 - y0, len = hypot(dx, dy);
   if (len <= 0.0)
     return;
@@ -134,6 +137,7 @@ void tsv_stroke(tsv_layer *l, double x0, double y0, double x1, double y1, double
 
 void tsv_polyline(tsv_layer *l, const double *xs, const double *ys, int n, double width_px, tsv_rgba c)
 {
+  width_px = scaled(l, width_px);
   for (int i = 0; i + 1 < n; i++)
     quad(l, xs[i], ys[i], xs[i + 1], ys[i + 1], 0.5 * width_px, c);
 }
@@ -152,12 +156,12 @@ void tsv_arrow(tsv_layer *l, double x0, double y0, double x1, double y1, double 
   const double dx = x1 - x0, dy = y1 - y0, len = hypot(dx, dy);
   if (len <= 0.0)
     return;
-  double head = head_px * l->unit_per_px;
+  double head = head_px * l->unit_per_px; /* callers size heads by the text size already */
   if (head > 0.6 * len)
     head = 0.6 * len;
   const double ux = dx / len, uy = dy / len;
   const double bx = x1 - ux * head, by = y1 - uy * head;
-  tsv_stroke(l, x0, y0, bx, by, width_px, c);
+  tsv_stroke(l, x0, y0, bx, by, width_px, c); /* scaled there */
   const double hw = 0.5 * head;
   const double xs[3] = { x1, bx - uy * hw, bx + uy * hw };
   const double ys[3] = { y1, by + ux * hw, by - ux * hw };

@@ -37,6 +37,8 @@ typedef struct tsv_layer {
   tsv_vertex *v;
   size_t n, cap;
   double unit_per_px;             /* metres per pixel (world layers) or 1 (screen) */
+  double line_scale;              /* stroke widths times this (0: 1); the frame's
+                                     size over 1280x720's, so a 4K frame is not drawn in hairlines */
   int failed;                     /* an allocation failed; the layer is incomplete */
 } tsv_layer;
 
