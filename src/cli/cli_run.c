@@ -84,6 +84,43 @@ static int usage_error(const char *fmt, const char *a, const char *b)
   return -1;
 }
 
+/* --compare draws one ground, the first case's: its [airport] (or generated runway) where its
+ * [location] puts it. A case on another airport, at another place, or starting from another runway
+ * would be drawn on the wrong pavement (found: a 90 deg fillet turn on the grass beside the lane
+ * change's runway), so such cases are refused. Returns 0, or -1 after a message. */
+static int compare_one_ground(const tsc_scenario *sc, const char *const *paths, int n)
+{
+  const tsc_scenario *a = &sc[0];
+  for (int i = 1; i < n; i++) {
+    const tsc_scenario *b = &sc[i];
+    const char *why = NULL;
+    char buf[2400];
+    if (strcmp(a->airport_path, b->airport_path) != 0) {
+      snprintf(buf, sizeof buf, "[airport] file = %s against %s", a->airport_path[0] ? a->airport_path : "(none)",
+               b->airport_path[0] ? b->airport_path : "(none)");
+      why = buf;
+    } else if (a->has_location != b->has_location
+               || (a->has_location && (fabs(a->latitude - b->latitude) > 1e-9 || fabs(a->longitude - b->longitude) > 1e-9
+                                       || fabs(a->location_heading - b->location_heading) > 1e-9))) {
+      why = "their [location] differs";
+    } else if (!a->airport_path[0]
+               && (fabs(a->render.runway_length - b->render.runway_length) > 1e-9
+                   || fabs(a->render.runway_heading - b->render.runway_heading) > 1e-9
+                   || fabs(a->render.threshold_behind - b->render.threshold_behind) > 1e-9
+                   || fabs(a->model.initial.x - b->model.initial.x) > 1e-6
+                   || fabs(a->model.initial.y - b->model.initial.y) > 1e-6)) {
+      why = "they start on different runways (the runway's length, heading or threshold, or the start position)";
+    }
+    if (why) {
+      fprintf(stderr, "taxisim run: --compare draws every case on one ground, the first one's: %s and %s are not on "
+                      "the same pavement (%s); compare cases of one airport and runway, or run them apart\n",
+              paths[0], paths[i], why);
+      return -1;
+    }
+  }
+  return 0;
+}
+
 /* Options that cannot apply together: refused, never silently ignored. */
 static int check_combinations(const run_values *v, int nscenarios)
 {
@@ -371,6 +408,8 @@ int cli_run(int argc, char **argv)
       rc = CLI_USAGE;
     }
   }
+  if (rc == CLI_OK && v.compare && compare_one_ground(sc, paths, n) != 0)
+    rc = CLI_USAGE;
   static char ffmpeg[4096];
   if (rc == CLI_OK && !v.no_video) {
     if (tso_video_find_ffmpeg(ffmpeg, sizeof ffmpeg, err, sizeof err) != 0) {

@@ -50,4 +50,19 @@ done
 "$bin" run "$src"/scenarios/lane_change_heavy_*.ini --compare --layout grid --camera follow -o "$tmp/bad" --quiet \
   2>"$tmp/err"
 [ $? -eq 2 ] && grep -q "overview camera" "$tmp/err" && [ ! -e "$tmp/bad" ]; check "--layout grid --camera follow: exit 2" $?
+# one ground for all the cases: a case on an [airport] beside one on the generated runway (either
+# order, either layout) would be drawn on the wrong pavement
+for order in "lane_change_heavy_fwd taxiway_90_fillet" "taxiway_90_fillet lane_change_heavy_fwd"; do
+  for layout in overlay grid; do
+    set -- $order
+    "$bin" run "$src/scenarios/$1.ini" "$src/scenarios/$2.ini" --compare --layout $layout -o "$tmp/bad" --quiet 2>"$tmp/err"
+    [ $? -eq 2 ] && grep -q "are not on the same pavement (\[airport\] file = " "$tmp/err" && [ ! -e "$tmp/bad" ]
+    check "--compare $1 + $2, $layout: exit 2, not on the same pavement" $?
+  done
+done
+{ cat "$src/scenarios/lane_change_heavy_rwd.ini"; printf '\n[render]\nthreshold_behind = 400\n'; } >"$tmp/other_runway.ini"
+"$bin" run "$src/scenarios/lane_change_heavy_fwd.ini" "$tmp/other_runway.ini" --assets "$src/assets" --compare \
+  -o "$tmp/bad" --quiet 2>"$tmp/err"
+[ $? -eq 2 ] && grep -q "start on different runways" "$tmp/err" && [ ! -e "$tmp/bad" ]
+check "--compare of cases on different generated runways: exit 2" $?
 finish
