@@ -32,7 +32,6 @@ pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 pkg_check_modules(CJSON REQUIRED IMPORTED_TARGET libcjson)
 pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
-pkg_check_modules(ISAL REQUIRED IMPORTED_TARGET libisal)
 pkg_check_modules(FREETYPE REQUIRED IMPORTED_TARGET freetype2)
 pkg_check_modules(FONTCONFIG REQUIRED IMPORTED_TARGET fontconfig)
 find_package(Threads REQUIRED)
@@ -145,7 +144,7 @@ target_include_directories(tsr_render PUBLIC src/render ${GL_CORE_INCLUDE} ${OSM
 target_link_libraries(tsr_render PUBLIC tsv_scene PkgConfig::FREETYPE PkgConfig::FONTCONFIG ${CMAKE_DL_LIBS})
 taxisim_target_defaults(tsr_render)
 
-# --- output: CSV, JSON summary, PNG (libpng around igzip and libdeflate), frame pipeline, atomic files ---------------------------------------
+# --- output: CSV, JSON summary, PNG (libpng around libdeflate), frame pipeline, atomic files ---------------------------------------
 add_library(tso_output STATIC
   src/output/tso_file.c
   src/output/tso_csv.c
@@ -163,7 +162,7 @@ set_source_files_properties(src/output/tso_spawn.c src/output/tso_file.c src/out
 # MAP_ANONYMOUS (the -j progress table shared with the children) and TIOCGWINSZ are BSD/SVID names
 set_source_files_properties(src/pipeline/tsp_run.c src/cli/cli_progress.c PROPERTIES COMPILE_DEFINITIONS _DEFAULT_SOURCE)
 target_include_directories(tso_output PUBLIC src/output)
-target_link_libraries(tso_output PUBLIC ts_core PkgConfig::CJSON PkgConfig::PNG PkgConfig::DEFLATE PkgConfig::ISAL Threads::Threads)
+target_link_libraries(tso_output PUBLIC ts_core PkgConfig::CJSON PkgConfig::PNG PkgConfig::DEFLATE Threads::Threads)
 taxisim_target_defaults(tso_output)
 
 # --- imgdiff: perceptual comparison (pixelmatch's algorithm) and sets of images (files, folders, videos)

@@ -5,7 +5,7 @@ set -eu
 cd "$(dirname "$0")/.."
 
 packages="build-essential cmake pkg-config libgsl-dev libinih-dev libcjson-dev libcmocka-dev
-  libpng-dev libdeflate-dev libisal-dev libfreetype-dev libfontconfig-dev fonts-dejavu-core
+  libpng-dev libdeflate-dev libfreetype-dev libfontconfig-dev fonts-dejavu-core
   libgl-dev libosmesa6-dev libosmesa6 libegl-dev libegl1 libegl-mesa0 libgl1-mesa-dri pngcheck ffmpeg clang libclang-rt-14-dev valgrind strace parallel"
 
 missing=""

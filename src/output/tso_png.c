@@ -6,7 +6,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <isa-l/igzip_lib.h>
 #include <libdeflate.h>
 #include <png.h>
 #include <sys/mman.h>
@@ -70,10 +69,12 @@ static void on_warning(png_structp png, png_const_charp msg)
 
 /* --png-level -> compressor and row filters. On rendered frames (flat fills, thin lines) deflate
  * does better on unfiltered rows than on filtered ones, so levels 0-5 do not filter.
- * 1, the frame default: ISA-L's igzip at its level 1. It compresses a 720p frame in 1.3 ms against
- *    4 ms for libdeflate's level 1 and 5.9 ms for zlib's, to within about 1 % of zlib's size
- *    (libdeflate's is 11 % smaller).
- * 0, 2-5: libdeflate's level of the same number (0 stored).
+ * 0-5: libdeflate's level of the same number (0 stored; 1 the frame default, TSO_PNG_FRAME_LEVEL).
+ *    ISA-L's igzip was the level 1 before: 2.4 times faster, but its files were up to 7 % larger
+ *    than zlib's level 1, its bytes depended on the CPU's features, and in taxisim runs under load
+ *    it now and then chose another valid encoding of the same frame (1 frame of 1801, in 2 of 15
+ *    runs: the same pixels, other bytes), which broke byte-identical frames. libdeflate is
+ *    deterministic by design, on any CPU.
  * 6-8: libdeflate's level, and the frame also compressed with its rows filtered adaptively; the
  *    smaller stream is kept, which wins on flat 2-D content (the compare view, the plots).
  * 9: the same with libdeflate's 9 for the unfiltered rows and 10 (near-optimal parsing) for the
@@ -82,7 +83,6 @@ static void on_warning(png_structp png, png_const_charp msg)
 static int plain_level(int level) { return level; }
 static int filtered_level(int level) { return level <= 8 ? level : 10; }
 static int both_ways(int level) { return level >= 6; }
-static int uses_isal(int level) { return level == 1; }
 
 struct tso_png_encoder {
   int level;
@@ -91,7 +91,6 @@ struct tso_png_encoder {
   uint8_t *out, *out2;        /* their compressed zlib streams */
   size_t raw_cap, out_cap;
   uint8_t *cand;              /* adaptive filtering: 4 candidate rows and the row itself, 3w bytes each */
-  uint8_t *isal_buf;          /* igzip's working memory (level 1) */
   size_t cand_cap;
 };
 
@@ -108,9 +107,7 @@ tso_png_encoder *tso_png_encoder_create(int level)
   e->z = libdeflate_alloc_compressor(plain_level(level));
   if (both_ways(level))
     e->zf = libdeflate_alloc_compressor(filtered_level(level));
-  if (uses_isal(level))
-    e->isal_buf = ts_malloc(ISAL_DEF_LVL1_SMALL);
-  if (!e->z || (both_ways(level) && !e->zf) || (uses_isal(level) && !e->isal_buf)) {
+  if (!e->z || (both_ways(level) && !e->zf)) {
     tso_png_encoder_free(e);
     return NULL;
   }
@@ -128,7 +125,6 @@ void tso_png_encoder_free(tso_png_encoder *e)
   ts_free(e->out);
   ts_free(e->out2);
   ts_free(e->cand);
-  ts_free(e->isal_buf);
   ts_free(e);
 }
 
@@ -232,30 +228,12 @@ static void scanlines(uint8_t *raw, const uint8_t *rgba, int w, int h, int top_d
   }
 }
 
-/* The zlib stream of the unfiltered scanlines, or 0 if it does not fit the buffer. igzip, should
- * its output not fit (incompressible noise), leaves the frame to libdeflate, whose bound does. */
+/* The zlib stream of the unfiltered scanlines (never 0: the buffer has libdeflate's bound) */
 static size_t compress_plain(tso_png_encoder *e, size_t n)
 {
-  if (uses_isal(e->level) && n <= UINT32_MAX && e->out_cap <= UINT32_MAX) {
-    struct isal_zstream zs;
-    isal_deflate_init(&zs);
-    zs.level = 1;
-    zs.level_buf = e->isal_buf;
-    zs.level_buf_size = ISAL_DEF_LVL1_SMALL;
-    zs.gzip_flag = IGZIP_ZLIB;
-    zs.end_of_stream = 1;
-    zs.next_in = e->raw;
-    zs.avail_in = (uint32_t)n;
-    zs.next_out = e->out;
-    zs.avail_out = (uint32_t)e->out_cap;
-    if (isal_deflate(&zs) == COMP_OK && zs.avail_in == 0 && zs.internal_state.state == ZSTATE_END)
-      return zs.total_out;
-  }
   return libdeflate_zlib_compress(e->z, e->raw, n, e->out, e->out_cap);
 }
 
-/* into: an open output the caller commits (and aborts on failure), or NULL: path opened and
- * committed here */
 static int write_png(tso_png_encoder *e, const char *path, tso_file *into, const uint8_t *rgba, int w, int h,
                      int top_down, const tso_png_text *text, int ntext, char *err, size_t cap)
 {

@@ -1,9 +1,9 @@
 /* tso_png.h: PNG files: 8-bit RGB from a bottom-up RGBA buffer (GL readback order). The rows are
- * flipped, packed to RGB and filtered into one buffer, compressed into a zlib stream by ISA-L's
- * igzip (level 1) or libdeflate (the other levels), and libpng writes the file around it (signature, IHDR, tEXt, IDAT and IEND chunks with
- * their CRCs). Written under a temporary name and renamed when complete. No time-of-day chunk,
- * and both compressors are deterministic: same pixels and level, same bytes (on one machine:
- * igzip picks its code by CPU features). */
+ * flipped, packed to RGB and filtered into one buffer, compressed into a zlib stream by
+ * libdeflate, and libpng writes the file around it (signature, IHDR, tEXt, IDAT and IEND chunks
+ * with their CRCs). Written under a temporary name and renamed when complete. No time-of-day
+ * chunk, and libdeflate is deterministic: same pixels and level, same bytes, on any CPU (for one
+ * libdeflate version). */
 #ifndef TSO_PNG_H
 #define TSO_PNG_H
 
@@ -19,8 +19,8 @@ typedef struct tso_png_text {
 /* The level of `taxisim run`'s frames, and of its --png-level default. */
 #define TSO_PNG_FRAME_LEVEL 1
 
-/* level 0..9, fast to small. 1 (the frame default): igzip's level 1, unfiltered rows. 0, 2-5:
- * libdeflate's level of the same number (0 = stored, no compression), unfiltered rows. 6-9: the
+/* level 0..9, fast to small. 0-5: libdeflate's level of the same number (0 = stored, no
+ * compression; 1 the frame default), unfiltered rows. 6-9: the
  * frame is compressed twice, unfiltered and with each row filtered adaptively (libpng's minimum-
  * sum rule), and the smaller stream is kept; libdeflate's level of the same number, and at 9 its
  * 10 (near-optimal parsing) for the filtered pass. Returns 0, or -1 with "PATH: reason" in err. */
