@@ -99,10 +99,11 @@ static int compare_one_ground(const tsc_scenario *sc, const char *const *paths, 
       snprintf(buf, sizeof buf, "[airport] file = %s against %s", a->airport_path[0] ? a->airport_path : "(none)",
                b->airport_path[0] ? b->airport_path : "(none)");
       why = buf;
-    } else if (a->has_location != b->has_location
-               || (a->has_location && (fabs(a->latitude - b->latitude) > 1e-9 || fabs(a->longitude - b->longitude) > 1e-9
-                                       || fabs(a->location_heading - b->location_heading) > 1e-9))) {
-      why = "their [location] differs";
+    } else if ((a->airport_path[0] && a->has_location != b->has_location) /* [location] places the airport */
+               || (a->has_location && b->has_location
+                   && (fabs(a->latitude - b->latitude) > 1e-9 || fabs(a->longitude - b->longitude) > 1e-9
+                       || fabs(a->location_heading - b->location_heading) > 1e-9))) {
+      why = "their [location] differs"; /* a case without one is drawn under the first one's north */
     } else if (!a->airport_path[0]
                && (fabs(a->render.runway_length - b->render.runway_length) > 1e-9
                    || fabs(a->render.runway_heading - b->render.runway_heading) > 1e-9

@@ -65,4 +65,9 @@ done
   -o "$tmp/bad" --quiet 2>"$tmp/err"
 [ $? -eq 2 ] && grep -q "start on different runways" "$tmp/err" && [ ! -e "$tmp/bad" ]
 check "--compare of cases on different generated runways: exit 2" $?
+sed 's/^heading = 183$/heading = 90/' "$src/scenarios/lane_change_heavy_rwd.ini" >"$tmp/other_place.ini"
+grep -q '^heading = 90$' "$tmp/other_place.ini" && "$bin" run "$src/scenarios/lane_change_heavy_fwd.ini" "$tmp/other_place.ini" \
+  --assets "$src/assets" --compare -o "$tmp/bad" --quiet 2>"$tmp/err"
+[ $? -eq 2 ] && grep -q "their \[location\] differs" "$tmp/err" && [ ! -e "$tmp/bad" ]
+check "--compare of cases at two [location]s: exit 2" $?
 finish
