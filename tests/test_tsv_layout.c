@@ -91,6 +91,17 @@ static void panels_refuse_overlaps_and_labels_take_a_free_place(void **st)
   assert_int_equal(tsv_layout_reserve(&g, TSV_BOX_PANEL, "charts", 460, 45, 635, 315), 1);
   tsv_layout_free_tiles(&g, &x0, &y0, &x1, &y1);
   assert_true(x0 == 0 && x1 == 460 && y0 == 0 && y1 == 330); /* the scale and north now beside the tiles */
+  /* a label that must lie on the aircraft (a main gear's, inside the aircraft's box) still keeps
+   * off the arrows: the first candidate is on an arrow, the second only on the aircraft */
+  tsv_layout a;
+  tsv_layout_reset(&a, 640, 360);
+  tsv_layout_reserve(&a, TSV_BOX_AIRCRAFT, "aircraft", 200, 100, 440, 300);
+  tsv_layout_reserve(&a, TSV_BOX_MARK, "arrow", 300, 150, 340, 250);
+  const double ax[2] = { 310, 250 }, ay[2] = { 200, 200 };
+  assert_int_equal(tsv_layout_place(&a, "slip label", ax, ay, 2, 30, 10), 1);
+  /* with nothing else left, on the arrow rather than not at all */
+  const double bx[1] = { 305 }, by[1] = { 160 };
+  assert_int_equal(tsv_layout_place(&a, "slip label", bx, by, 1, 30, 10), 0);
 }
 
 /* --- whole frames ------------------------------------------------------------------------ */

@@ -235,7 +235,9 @@ void tsv_gear_vectors_draw(tsv_scene *sc, tsv_layer *l, const ts_model *m, const
     const double deg = s->alpha[g] * 180.0 / TS_PI;
     char txt[32];
     snprintf(txt, sizeof txt, "%+.1f\xc2\xb0", fabs(deg) < 0.05 ? 0.0 : deg);
-    const double tw = tsv_text_width_of(txt, label_px), th = 1.05 * label_px, asc = 0.3 * label_px;
+    /* on a dark backing a little wider than the text: yellow on the white fuselage did not read */
+    const double pad = 0.2 * label_px, tw = tsv_text_width_of(txt, label_px) + 2.0 * pad, th = 1.05 * label_px,
+                 asc = 0.3 * label_px;
     const double mid = 0.5 * (q[g].arc_from + q[g].arc_to);
     enum { NC = 24 };
     double xs[NC], ys[NC];
@@ -252,8 +254,10 @@ void tsv_gear_vectors_draw(tsv_scene *sc, tsv_layer *l, const ts_model *m, const
         nc++;
       }
     const int at = tsv_layout_place(&sc->layout, "slip label", xs, ys, nc, tw, th);
-    if (at >= 0)
-      tsv_text_add(sc, TSV_SCREEN, xs[at], ys[at] + asc, label_px, TSV_LEFT, TSV_COLOR_SLIP, "%s", txt);
+    if (at >= 0) {
+      tsv_rect(&sc->screen, xs[at], ys[at], xs[at] + tw, ys[at] + th, 0x0d1117a0u);
+      tsv_text_add(sc, TSV_SCREEN, xs[at] + pad, ys[at] + asc, label_px, TSV_LEFT, TSV_COLOR_SLIP, "%s", txt);
+    }
   }
 }
 

@@ -48,12 +48,16 @@ int tsv_layout_reserve(tsv_layout *l, int kind, const char *what, double x0, dou
 int tsv_layout_place(tsv_layout *l, const char *what, const double *xs, const double *ys, int n, double w, double h)
 {
   const int hard = TSV_BOX_PANEL | TSV_BOX_CARD | TSV_BOX_LABEL;
-  for (int pass = 0; pass < 2; pass++)
+  /* clear of everything; then on the aircraft but clear of the arrows and rings (a main gear's
+   * label lies inside the aircraft's box whatever its place: without this pass it fell straight
+   * to the last one and sat on its own arrows); then clear of panels and labels alone */
+  const int avoid[3] = { hard | TSV_BOX_MARK | TSV_BOX_AIRCRAFT, hard | TSV_BOX_MARK, hard };
+  for (int pass = 0; pass < 3; pass++)
     for (int i = 0; i < n; i++) {
       const double x0 = xs[i], y0 = ys[i], x1 = x0 + w, y1 = y0 + h;
       if (!inside(l, x0, y0, x1, y1))
         continue;
-      if (tsv_layout_hit(l, x0, y0, x1, y1, pass == 0 ? hard | TSV_BOX_MARK | TSV_BOX_AIRCRAFT : hard) >= 0)
+      if (tsv_layout_hit(l, x0, y0, x1, y1, avoid[pass]) >= 0)
         continue;
       add(l, TSV_BOX_LABEL, what, x0, y0, x1, y1);
       return i;

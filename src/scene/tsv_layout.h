@@ -44,8 +44,9 @@ int tsv_layout_hit(const tsv_layout *l, double x0, double y0, double x1, double 
 int tsv_layout_reserve(tsv_layout *l, int kind, const char *what, double x0, double y0, double x1, double y1);
 
 /* Places a w x h label at the first of n candidate lower-left corners (xs, ys) that lies inside the
- * frame and overlaps no panel, card or label (and, in a first pass, no mark and no aircraft); reserves it and
- * returns its index in 0..n-1, or -1 when none fits (the label is not drawn). */
+ * frame and overlaps no panel, card or label: in a first pass also no mark and not the aircraft, in
+ * a second no mark; reserves it and returns its index in 0..n-1, or -1 when none fits (the label
+ * is not drawn). */
 int tsv_layout_place(tsv_layout *l, const char *what, const double *xs, const double *ys, int n, double w, double h);
 
 /* The free area: the frame less the panels that stand along its left and right edges (columns)
