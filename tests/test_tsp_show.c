@@ -1,6 +1,8 @@
 /* The scenario -> view mapping: the [render] settings, the cards, compare mode. */
 #include "tt.h"
 
+#include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "ts_stats.h"
@@ -59,6 +61,16 @@ static void one_scenario(void **st)
   assert_near(v.view.end_from, 29.5, 1e-12);
   assert_non_null(strstr(v.ending[1], "peak yaw rate"));
   assert_non_null(strstr(v.ending[1], "0.574 m/s"));
+  /* the final heading true, as the telemetry shows it: the sim's 1.3 deg plus the [location]'s
+   * 183 deg (the card said 1.3 under a telemetry showing 184.3) */
+  {
+    char want[64];
+    const double psi = tr[0].s[tr[0].n - 1].s.psi * 180.0 / TS_PI;
+    assert_true(sc[0].has_location);
+    snprintf(want, sizeof want, "heading %.1f deg", fmod(psi + sc[0].location_heading * 180.0 / TS_PI + 360.0, 360.0));
+    if (!strstr(v.ending[4], want))
+      fail_msg("end card '%s' lacks '%s'", v.ending[4], want);
+  }
   show.look.aviation_units = 1;                  /* the end card follows --units: 0.574 m/s = 1.116 kt */
   tsp_view_of(&v, &show);
   assert_null(strstr(v.ending[1], "m/s"));

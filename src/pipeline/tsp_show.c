@@ -1,5 +1,6 @@
 #include "tsp_show.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -47,8 +48,10 @@ static int title_lines(const tsc_scenario *sc, int aviation, char (*l)[TSV_TEXT_
   return n;
 }
 
-/* The end card: the run's key figures, speeds and distances in the display units. */
-static int end_lines(const ts_stats *st, int aviation, char (*l)[TSV_TEXT_BYTES])
+/* The end card: the run's key figures, speeds and distances in the display units; the final
+ * heading true, as the telemetry shows it (x_true_bearing: the true bearing of the sim's X axis,
+ * 0 without a [location]) [rad]. */
+static int end_lines(const ts_stats *st, int aviation, double x_true_bearing, char (*l)[TSV_TEXT_BYTES])
 {
   const double d = 180.0 / TS_PI;
   const ts_state *s = &st->last.s;
@@ -62,7 +65,7 @@ static int end_lines(const ts_stats *st, int aviation, char (*l)[TSV_TEXT_BYTES]
   snprintf(l[n++], TSV_TEXT_BYTES, "slip peaks: nose %.1f, left %.1f, right %.1f deg", st->peak[TS_F_alpha_n] * d,
            st->peak[TS_F_alpha_l] * d, st->peak[TS_F_alpha_r] * d);
   snprintf(l[n++], TSV_TEXT_BYTES, "at %.1f s: x %.1f %s, y %.1f %s, heading %.1f deg, Vx %.2f %s", s->t, s->x * x, xu,
-           s->y * x, xu, s->psi * d, s->vx * v, vu);
+           s->y * x, xu, fmod(fmod((s->psi + x_true_bearing) * d, 360.0) + 360.0, 360.0), s->vx * v, vu);
   if (st->t_stop >= 0)
     snprintf(l[n++], TSV_TEXT_BYTES, "came to rest at %.1f s, %.0f %s from the start", st->t_stop,
              st->stop_distance * x, xu);
@@ -143,7 +146,7 @@ void tsp_view_of(tsp_view *pv, const tsp_show *show)
     v->stop_distance = show->cases[0].stats->stop_distance;
   }
   if (look->end_card_s > 0 && show->ncases == 1 && show->cases[0].stats) {
-    v->nend = end_lines(show->cases[0].stats, look->aviation_units, pv->ending);
+    v->nend = end_lines(show->cases[0].stats, look->aviation_units, v->x_true_bearing, pv->ending);
     v->end_lines = (const char (*)[TSV_TEXT_BYTES])pv->ending;
     v->end_from = show->timeline.end - look->end_card_s * speed;
   }
