@@ -36,6 +36,9 @@
 #include "tsr_renderer.h"
 #include "tsv_frame.h"
 
+/* the lowest level whose files are no larger than zlib's level 1 on the layout goldens (test_tso_png) */
+#define SMALL_LEVEL 4
+
 #ifndef BENCH_SOURCE_DIR
 #define BENCH_SOURCE_DIR "."
 #endif
@@ -237,7 +240,7 @@ static void bench_size(tsc_scenario *sc, const ts_trajectory *tr, int w, int h, 
   const double t_encode1 = encode_alone(sc, w, h, 1, TSO_PNG_FRAME_LEVEL, frames, n, dir, &c_encode1);
   const long bytes1 = frame_bytes(dir, n);
   double c_level2;
-  const double t_level2 = encode_alone(sc, w, h, 1, 2, frames, n, dir, &c_level2);
+  const double t_level2 = encode_alone(sc, w, h, 1, SMALL_LEVEL, frames, n, dir, &c_level2);
   const long bytes2 = frame_bytes(dir, n);
   double c_zlib;
   long bytes_zlib;
@@ -278,11 +281,11 @@ static void bench_size(tsc_scenario *sc, const ts_trajectory *tr, int w, int h, 
          1e3 * t_zlib / n, n / t_zlib, 1e3 * c_zlib / n, (double)bytes_zlib / n);
   printf("  PNG encode, 1 thread %7.2f ms/frame  %7.1f frames/s  %6.2f core-ms/frame (level %d, %.0f bytes/frame)\n",
          1e3 * t_encode1 / n, n / t_encode1, 1e3 * c_encode1 / n, TSO_PNG_FRAME_LEVEL, (double)bytes1 / n);
-  printf("  PNG level 2, 1 thread%7.2f ms/frame  %7.1f frames/s  %6.2f core-ms/frame (%.0f bytes/frame)\n",
-         1e3 * t_level2 / n, n / t_level2, 1e3 * c_level2 / n, (double)bytes2 / n);
+  printf("  PNG level %d, 1 thread%7.2f ms/frame  %7.1f frames/s  %6.2f core-ms/frame (%.0f bytes/frame)\n",
+         SMALL_LEVEL, 1e3 * t_level2 / n, n / t_level2, 1e3 * c_level2 / n, (double)bytes2 / n);
   printf("  against before (target <= 0.5 of the CPU time, no larger files): level %d %.2f, files %+.1f %%;"
-         " level 2 %.2f, files %+.1f %%\n", TSO_PNG_FRAME_LEVEL, c_encode1 / c_zlib, 100.0 * bytes1 / bytes_zlib - 100,
-         c_level2 / c_zlib, 100.0 * bytes2 / bytes_zlib - 100);
+         " level %d %.2f, files %+.1f %%\n", TSO_PNG_FRAME_LEVEL, c_encode1 / c_zlib, 100.0 * bytes1 / bytes_zlib - 100,
+         SMALL_LEVEL, c_level2 / c_zlib, 100.0 * bytes2 / bytes_zlib - 100);
   printf("  PNG encode alone     %7.2f ms/frame  %7.1f frames/s  %6.2f core-ms/frame (%ld threads)\n",
          1e3 * t_encode / n, n / t_encode, 1e3 * c_enc / n, sysconf(_SC_NPROCESSORS_ONLN));
   printf("  run (overlapped)     %7.2f ms/frame  %7.1f frames/s  %6.2f core-ms/frame\n", 1e3 * t_run / n,

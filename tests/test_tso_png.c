@@ -369,11 +369,12 @@ static void errors_name_the_file(void **st)
   assert_non_null(strstr(err, "not.png"));
 }
 
-/* Level 2 against the encoder taxisim had before (libpng's zlib at level 1, unfiltered rows), for
- * users who need files no larger than before: no larger on real rendered frames, the layout goldens at 640x360, 1280x720 and 1920x1080 in
+/* Level 4 against the encoder taxisim had before (libpng's zlib at level 1, unfiltered rows), for
+ * users who need files no larger than before: no larger on real rendered frames (level 2 was,
+ * until the title cards' text grew: +0.9 % on the 640x360 one), the layout goldens at 640x360, 1280x720 and 1920x1080 in
  * three views. Both streams are of the same unfiltered scanlines, so the sizes compare the two
  * deflaters alone; the PNG's own chunks are the same either way. */
-static void level_2_no_larger_than_zlib_on_rendered_frames(void **st)
+static void level_4_no_larger_than_zlib_on_rendered_frames(void **st)
 {
   (void)st;
   static const char *const views[] = { "follow", "overview", "compare" };
@@ -389,9 +390,9 @@ static void level_2_no_larger_than_zlib_on_rendered_frames(void **st)
         int w, h;
         if (tso_png_read(tt_source(rel), &rgba, &w, &h, err, sizeof err) != 0)
           continue; /* not every view has every time */
-        /* the bytes of level 2 */
+        /* the bytes of level 4 */
         snprintf(out, sizeof out, "%s/default.png", tt_tmpdir());
-        assert_int_equal(tso_png_write_topdown(out, rgba, w, h, 2, err, sizeof err), 0);
+        assert_int_equal(tso_png_write_topdown(out, rgba, w, h, 4, err, sizeof err), 0);
         uint8_t *d;
         const long ours = read_all(out, &d);
         free(d);
@@ -411,7 +412,7 @@ static void level_2_no_larger_than_zlib_on_rendered_frames(void **st)
         if (getenv("TT_PNG_SIZES"))
           printf("%s %ld %ld %+.1f%%\n", rel, ours, zlib_png, 100.0 * ours / zlib_png - 100);
         else if (ours > zlib_png)
-          fail_msg("%s: level %d writes %ld bytes, zlib's level 1 %ld", rel, 2, ours, zlib_png);
+          fail_msg("%s: level %d writes %ld bytes, zlib's level 1 %ld", rel, 4, ours, zlib_png);
         free(z);
         free(raw);
         free(rgba);
@@ -432,7 +433,7 @@ int main(void)
     cmocka_unit_test(encoder_reuse_gives_the_same_bytes),
     cmocka_unit_test(levels_run_from_stored_to_small),
     cmocka_unit_test(errors_name_the_file),
-    cmocka_unit_test(level_2_no_larger_than_zlib_on_rendered_frames),
+    cmocka_unit_test(level_4_no_larger_than_zlib_on_rendered_frames),
   };
   return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -117,6 +117,45 @@ static void caption_fits_the_frame(void **st)
 }
 
 
+/* A card keeps the frame's text size and breaks a long line at spaces rather than shrinking all its
+ * text or cutting the line with an ellipsis (a 100-character description made the whole card 7 px
+ * at 1280x720) */
+static void card_breaks_long_lines_at_full_size(void **st)
+{
+  (void)st;
+  tsv_scene sc;
+  tsv_scene_init(&sc);
+  sc.cam = (tsv_camera){ 0, 0, 0, 0.1, 1280, 720 };
+  tsv_layout_reset(&sc.layout, 1280, 720);
+  tsv_layout_reserve(&sc.layout, TSV_BOX_PANEL, "telemetry", 10, 400, 370, 710); /* a left column */
+  static const char lines[4][TSV_TEXT_BYTES] = {
+    "turn_180_runway45_fast",
+    "The same 180 deg turn entered at 19 kt: the nose tyres skid and the aircraft leaves the runway, far side",
+    "Airbus A319-100, CFM56-5B5/P", "from 10.0 m/s, 40 s" };
+  assert_int_equal(tsv_hud_card(&sc, lines, 4), 1);
+  const double fs = tsv_hud_text_px(1280, 720);
+  int body = 0;
+  char joined[512] = "";
+  for (size_t i = 0; i < sc.ntexts; i++) {
+    const tsv_text *t = &sc.texts[i];
+    assert_null(strstr(t->s, "\xe2\x80\xa6"));        /* nothing cut */
+    if (fabs(t->size - fs) < 1e-9) {                   /* a body line at the full size */
+      body++;
+      const char *p = t->s;
+      while (*p == ' ')
+        p++;
+      if (strncmp(p, "The same", 8) == 0 || (joined[0] && strstr(lines[1], p) && !strstr(joined, p))) {
+        if (joined[0])
+          strcat(joined, " ");
+        strcat(joined, p);
+      }
+    }
+  }
+  assert_true(body >= 4);                               /* 3 lines, the long one in two or more */
+  assert_string_equal(joined, lines[1]);                /* every word, in order */
+  tsv_scene_free(&sc);
+}
+
 static int has_box(const tsv_scene *sc, const char *what, tsv_box *out)
 {
   for (int i = 0; i < sc->layout.n; i++)
@@ -277,6 +316,7 @@ static void hud_shows_wind_rudder_and_steering(void **st)
 int main(void)
 {
   const struct CMUnitTest tests[] = { cmocka_unit_test(hud_shows_values_with_units), cmocka_unit_test(caption_fits_the_frame),
+                                      cmocka_unit_test(card_breaks_long_lines_at_full_size),
                                       cmocka_unit_test(hud_shows_wind_rudder_and_steering),
                                       cmocka_unit_test(hud_shows_height_and_pitch_with_rotation),
                                       cmocka_unit_test(north_arrow_and_heading_are_true) };

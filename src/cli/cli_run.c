@@ -43,7 +43,7 @@ static const cli_option options[] = {
   { "--units", 0, CLI_CHOICE, "NAME", V(units), 0, 0, units, "units", "display units: si (m/s, m; default) or aviation (kt, ft); the CSV stays SI" },
   { "--title-card", 0, CLI_NUMBER, "S", V(title_card), 0, 60, NULL, "the title card (seconds of video)", "the scenario's set-up over the first S seconds of video (default 2, 0 = none); with --start T > 0, S seconds of frames of its own before the window (default none there)" },
   { "--end-card", 0, CLI_NUMBER, "S", V(end_card), 0, 60, NULL, "the end card (seconds of video)", "the summary figures over the last S seconds of video (default 0 = none)" },
-  { "--png-level", 0, CLI_WHOLE, "N", V(png_level), 0, 9, NULL, "the PNG level", "PNG compression 0-9: 0 stored, 1 fastest (default), 2-5 smaller (from 2:\nfiles no larger than zlib's level 1), 6-9 smallest (slow)" },
+  { "--png-level", 0, CLI_WHOLE, "N", V(png_level), 0, 9, NULL, "the PNG level", "PNG compression 0-9: 0 stored, 1 fastest (default), 2-5 smaller (from 4:\nfiles no larger than zlib's level 1), 6-9 smallest (slow)" },
   { "--msaa", 0, CLI_WHOLE, "N", V(msaa), 0, 16, NULL, "the sample count", "multisampling, 0 or up to the GL limit (default 0: shader anti-aliasing)" },
   { "--backend", 0, CLI_CHOICE, "NAME", V(backend), 0, 0, tsr_backend_names, "backend", "osmesa or egl (default osmesa, or $TAXISIM_GL_BACKEND)" },
   { "--threads", 0, CLI_WHOLE, "N", V(threads), 1, 64, NULL, "the encoder thread count", "PNG encoder threads (default: the number of CPUs)" },

@@ -322,6 +322,55 @@ void tsv_hud_caption(tsv_scene *sc, const char *text, int bottom)
   tsv_text_add(sc, TSV_SCREEN, cx, top - 1.15 * fs, fs, TSV_CENTER, 0xffffffffu, "%s", text);
 }
 
+/* The body lines (lines[1..n-1]) broken at spaces into lines of at most `chars` characters, the
+ * continuations indented by two; a word longer than that stays whole (the card cuts it). Returns
+ * the count, at most cap. */
+#define CARD_WRAPPED 40
+static int wrap_lines(const char (*lines)[TSV_TEXT_BYTES], int n, size_t chars, char (*out)[TSV_TEXT_BYTES], int cap)
+{
+  int k = 0;
+  for (int i = 1; i < n && k < cap; i++) {
+    const char *p = lines[i];
+    int first = 1;
+    while (*p && k < cap) {
+      char *o = out[k];
+      size_t used = 0, len = 0; /* bytes and characters in o */
+      if (!first) {
+        memcpy(o, "  ", 2);
+        used = len = 2;
+      }
+      o[used] = '\0';
+      while (*p == ' ' && !first)
+        p++;
+      for (int words = 0; *p;) {
+        const char *e = p;
+        while (*e == ' ')
+          e++;
+        while (*e && *e != ' ')
+          e++;
+        char word[TSV_TEXT_BYTES];
+        const size_t wb = (size_t)(e - p) < sizeof word ? (size_t)(e - p) : sizeof word - 1;
+        memcpy(word, p, wb);
+        word[wb] = '\0';
+        const size_t wc = ts_utf8_chars(word);
+        if (words > 0 && len + wc > chars)
+          break;
+        if (used + wb >= TSV_TEXT_BYTES)
+          break;
+        memcpy(o + used, p, wb);
+        used += wb;
+        len += wc;
+        o[used] = '\0';
+        p = e;
+        words++;
+      }
+      k++;
+      first = 0;
+    }
+  }
+  return k;
+}
+
 int tsv_hud_card(tsv_scene *sc, const char (*lines)[TSV_TEXT_BYTES], int n)
 {
   if (n <= 0)
@@ -330,6 +379,46 @@ int tsv_hud_card(tsv_scene *sc, const char (*lines)[TSV_TEXT_BYTES], int n)
   tsv_layout_free(lay(sc), &fx0, &fy0, &fx1, &fy1);
   const double base = tsv_hud_text_px(sc->cam.w, sc->cam.h), gap = 0.5 * base;
   fx0 += gap; fx1 -= gap; fy0 += gap; fy1 -= gap;
+  /* first at the full text size with the long lines broken at spaces to the free width (a long
+   * description shrank the whole card's text to 7 px, or was cut with an ellipsis beside free room);
+   * then smaller, then with fewer lines, as before */
+  for (int tries = 0; tries < 2; tries++) {
+    const double fs = fmax(fmin(base, 7.0), base * (tries == 0 ? 1.0 : 0.85));
+    const double big = 1.8 * fs, lh = 1.45 * fs, pad = 1.2 * fs;
+    const double room = fx1 - fx0 - 2 * pad;
+    const size_t chars = (size_t)fmax(8.0, floor(room / tsv_text_width(1, fs)));
+    char body[CARD_WRAPPED][TSV_TEXT_BYTES];
+    const int nb = wrap_lines(lines, n, chars, body, CARD_WRAPPED);
+    size_t wmax = 0;
+    for (int i = 0; i < nb; i++)
+      if (ts_utf8_chars(body[i]) > wmax)
+        wmax = ts_utf8_chars(body[i]);
+    const double w = fmin(fmax(tsv_text_width(wmax, fs), tsv_text_width_of(lines[0], big)) + 2 * pad, fx1 - fx0);
+    const double h = big + 0.6 * fs + nb * lh + 2 * pad;
+    if (nb >= CARD_WRAPPED || h > fy1 - fy0 || w < 8 * fs)
+      continue;
+    const double x0 = 0.5 * (fx0 + fx1 - w);
+    const double tops[3] = { 0.5 * (fy0 + fy1 + h), fy1, fy0 + h };
+    double y1 = tops[0];
+    for (int k = 0; k < 3; k++)
+      if (tops[k] - h >= fy0 - 1e-9 && tops[k] <= fy1 + 1e-9 &&
+          tsv_layout_hit(lay(sc), x0, tops[k] - h, x0 + w, tops[k], TSV_BOX_AIRCRAFT) < 0) {
+        y1 = tops[k];
+        break;
+      }
+    if (!tsv_layout_reserve(lay(sc), TSV_BOX_CARD, "card", x0, y1 - h, x0 + w, y1))
+      continue;
+    tsv_rect(&sc->screen, x0, y1 - h, x0 + w, y1, TSV_PANEL_RGBA);
+    char fit[TSV_TEXT_BYTES];
+    const double inner = w - 2 * pad;
+    tsv_text_add(sc, TSV_SCREEN, x0 + pad, y1 - pad - big * 0.8, big, TSV_LEFT, 0xffffffffu, "%s",
+                 tsv_text_fit(fit, sizeof fit, lines[0], (size_t)fmax(1.0, floor(inner / tsv_text_width(1, big)))));
+    double y = y1 - pad - big - 0.6 * fs - 0.8 * fs;
+    for (int i = 0; i < nb; i++, y -= lh)
+      tsv_text_add(sc, TSV_SCREEN, x0 + pad, y, fs, TSV_LEFT, 0xd8dee6ffu, "%s",
+                   tsv_text_fit(fit, sizeof fit, body[i], (size_t)fmax(1.0, floor(inner / tsv_text_width(1, fs)))));
+    return 1;
+  }
   for (int tries = 0; tries < 6; tries++) {
     const double fs = fmax(fmin(base, 7.0), base * pow(0.85, tries < 3 ? tries : 2)); /* never below 7 px */
     const int nl = tries < 3 ? n : n - (tries - 2) * 2 > 1 ? n - (tries - 2) * 2 : 1;
