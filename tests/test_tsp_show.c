@@ -140,6 +140,41 @@ static void compare_mode(void **st)
   assert_int_equal(f.ntiles, 2);
 }
 
+/* The title card says what drives the run: a [pilot]'s path and speed, or the tiller's schedule
+ * when the command is the tiller law (both said "steering (s:deg) 0:0", and the pilot's card
+ * "thrust 0.0 %" for a run the pilot drove at 6 %) */
+static int card_has(const tsp_view *v, const char *needle)
+{
+  for (int i = 0; i < v->view.ntitle; i++)
+    if (strstr(v->title[i], needle))
+      return 1;
+  return 0;
+}
+
+static void title_card_says_what_drives_the_run(void **st)
+{
+  (void)st;
+  static tsc_scenario pilot, tiller;
+  tsc_error e;
+  assert_int_equal(tsc_scenario_load(tt_source("scenarios/taxiway_90_fillet.ini"), NULL, &pilot, &e), 0);
+  assert_int_equal(tsc_scenario_load(tt_source("scenarios/turn_180_runway45.ini"), NULL, &tiller, &e), 0);
+  static ts_trajectory none; /* the title card needs no trajectory */
+  ts_sample s0 = { 0 };
+  ts_trajectory_push(&none, &s0);
+  tsp_show show = tsp_show_one(&pilot, &none, NULL);
+  show.look.title_card_s = 2;
+  static tsp_view v;
+  tsp_view_of(&v, &show);
+  assert_true(card_has(&v, "pilot: a "));
+  assert_true(card_has(&v, "steering with the tiller"));
+  assert_false(card_has(&v, "steering (s:deg)"));
+  show = tsp_show_one(&tiller, &none, NULL);
+  show.look.title_card_s = 2;
+  tsp_view_of(&v, &show);
+  assert_true(card_has(&v, "tiller (s:deg) 0:0, 1:0, 2:75, 9:75, 15:0"));
+  ts_trajectory_free(&none);
+}
+
 int main(void)
 {
   const struct CMUnitTest tests[] = {
@@ -147,6 +182,7 @@ int main(void)
     cmocka_unit_test(charts_come_from_the_scenario),
     cmocka_unit_test(the_stop_point_comes_from_the_summary),
     cmocka_unit_test(compare_mode),
+    cmocka_unit_test(title_card_says_what_drives_the_run),
   };
   return cmocka_run_group_tests(tests, setup, teardown);
 }

@@ -4,6 +4,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "ts_pilot.h"
+
 tsp_show tsp_show_one(const tsc_scenario *sc, const ts_trajectory *tr, const ts_stats *st)
 {
   tsp_show s = { .name = sc->name, .ncases = 1 };
@@ -25,15 +27,41 @@ static int title_lines(const tsc_scenario *sc, int aviation, char (*l)[TSV_TEXT_
            tsv_text_fit(engine, sizeof engine, sc->aircraft.engine, 40));
   snprintf(l[n++], TSV_TEXT_BYTES, "mass %.0f kg   CG %.1f %% MAC   flaps %s", m->mass, 100 * m->cg,
            m->flaps == TS_FLAPS_CONF1F ? "1+F" : "clean");
+  if (m->pilot) { /* a [pilot] drives: its path and speeds, not the [controls] schedules it overrides */
+    const ts_pilot *p = m->pilot;
+    double vlo = INFINITY, vhi = 0;
+    for (int i = 0; i < p->speed.n; i++) {
+      vlo = fmin(vlo, p->speed.v[i]);
+      vhi = fmax(vhi, p->speed.v[i]);
+    }
+    const double k = aviation ? 1.0 / TSV_KT : 1.0;
+    const char *u = aviation ? "kt" : "m/s";
+    if (p->speed.n > 0 && vhi - vlo > 1e-9)
+      snprintf(l[n++], TSV_TEXT_BYTES, "pilot: a %.0f m path at %.1f to %.1f %s", p->s[p->n - 1], vlo * k, vhi * k, u);
+    else if (p->speed.n > 0)
+      snprintf(l[n++], TSV_TEXT_BYTES, "pilot: a %.0f m path at %.1f %s", p->s[p->n - 1], vlo * k, u);
+    else
+      snprintf(l[n++], TSV_TEXT_BYTES, "pilot: a %.0f m path", p->s[p->n - 1]);
+    snprintf(l[n++], TSV_TEXT_BYTES, "steering with the %s, thrust up to %.0f %%",
+             p->steer_with == TS_STEER_WITH_NOSE_WHEEL ? "nose wheel" : "tiller", 100 * p->throttle_max);
+    if (aviation)
+      snprintf(l[n++], TSV_TEXT_BYTES, "from %.1f kt, %g s", m->initial.vx / TSV_KT, m->duration);
+    else
+      snprintf(l[n++], TSV_TEXT_BYTES, "from %.1f m/s, %g s", m->initial.vx, m->duration);
+    return n;
+  }
   const ts_schedule *tl = &m->ctl.throttle_left, *trr = &m->ctl.throttle_right;
   if (tl->n == 1 && trr->n == 1)
     snprintf(l[n++], TSV_TEXT_BYTES, "thrust %.1f %% left, %.1f %% right (of maximum)", 100 * tl->v[0], 100 * trr->v[0]);
   else
     snprintf(l[n++], TSV_TEXT_BYTES, "thrust: a schedule (%d and %d points)", tl->n, trr->n);
-  char steer[96] = "steering (s:deg)";
-  for (int i = 0; i < m->ctl.steering.n; i++) {
+  /* the schedule that steers: the tiller's when the command is the tiller law */
+  const ts_schedule *sched = m->ctl.steer_tiller ? &m->ctl.tiller : &m->ctl.steering;
+  char steer[96];
+  snprintf(steer, sizeof steer, "%s (s:deg)", m->ctl.steer_tiller ? "tiller" : "steering");
+  for (int i = 0; i < sched->n; i++) {
     char pt[32];
-    snprintf(pt, sizeof pt, "%s %g:%g", i ? "," : "", m->ctl.steering.t[i], m->ctl.steering.v[i] * 180.0 / TS_PI);
+    snprintf(pt, sizeof pt, "%s %g:%g", i ? "," : "", sched->t[i], sched->v[i] * 180.0 / TS_PI);
     if (strlen(steer) + strlen(pt) + 4 >= sizeof steer) {
       strcat(steer, " ...");
       break;
