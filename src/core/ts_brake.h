@@ -13,7 +13,7 @@ double ts_brake_force_max(const ts_aircraft *ac);
 /* [N] demand of one main gear at pedal fraction p (0..1): linear from the dead band to full. */
 double ts_brake_pedal(const ts_aircraft *ac, double p);
 
-/* The autobrake at time t. Returns 0 when it is off or not yet engaged. Otherwise 1, with *decel
+/* The autobrake at time t [s]. Returns 0 when it is off or not yet engaged. Otherwise 1, with *decel
  * the deceleration target [m/s^2] in force now (0 during the delay, rising over the ramp), or,
  * for MAX, *decel = 0 and *pressure the fraction of full pressure (0..1). */
 int ts_brake_autobrake(const ts_model *m, double t, double *decel, double *pressure);

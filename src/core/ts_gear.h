@@ -18,7 +18,7 @@ double ts_gear_wheel_angle(ts_gear_id g, double delta);
 void ts_gear_velocity(const ts_model *m, ts_gear_id g, const ts_state *s, double *u, double *v);
 
 /* Slip angle [rad] of a wheel with heading angle wheel (body axes) and contact velocity (u, v).
- * The rolling speed is floored at speed_min so that alpha stays finite and tends to a lateral
+ * The rolling speed is floored at speed_min [m/s] so that alpha stays finite and tends to a lateral
  * damper as the aircraft stops (docs/model.md, low-speed treatment). */
 double ts_gear_slip(double wheel, double u, double v, double speed_min, double *u_wheel);
 

@@ -62,11 +62,11 @@ void ts_pilot_defaults(ts_pilot *p);
 /* Fills p->s from the vertices. Returns 0, or -1 when a segment has zero length. */
 int ts_pilot_finish(ts_pilot *p);
 
-/* Point at path distance s (extended straight past both ends). */
+/* Point (x, y) [m, sim axes] at path distance s [m] (extended straight past both ends). */
 void ts_pilot_point(const ts_pilot *p, double s, double *x, double *y);
 
-/* Nearest point of the path to (x, y) among path distances [s_lo, s_hi]: returns its distance along
- * the path; *offset (may be NULL) the signed distance from the path, + to the right of it. */
+/* Nearest point of the path to (x, y) [m] among path distances [s_lo, s_hi] [m]: returns its distance
+ * along the path [m]; *offset (may be NULL) the signed distance from the path [m], + to its right. */
 double ts_pilot_project(const ts_pilot *p, double x, double y, double s_lo, double s_hi, double *offset);
 
 /* One look at state s: the commands, with mem updated (progress, last delta); dt [s] the time since

@@ -26,11 +26,13 @@ typedef struct ts_surface {
 /* ICAO runway condition code (RCAM) 0..6; compacted snow is 4 at or below -15 C (oat [K]), else 3. */
 int ts_runway_rwycc(ts_runway_condition c, double oat);
 
-/* Dry peak braking friction (ESDU-type fit): 0.912 (1 - 0.0011 p_psi) - 0.00079 V_kt. */
+/* Dry peak braking friction at ground speed v [m/s] and tyre pressure p [Pa] (ESDU-type fit, written
+ * in the fit's own units: 0.912 (1 - 0.0011 p_psi) - 0.00079 V_kt, the conversions inside). */
 double ts_runway_mu_dry(double v, double p);
 
-/* 14 CFR 25.109(c) wet maximum tyre-to-ground braking coefficient, interpolated linearly between
- * the 50, 100, 200 and 300 psi lines (clamped to them), speed clamped to 0..200 kt. */
+/* 14 CFR 25.109(c) wet maximum tyre-to-ground braking coefficient at ground speed v [m/s] and tyre
+ * pressure p [Pa], interpolated linearly between the rule's 50, 100, 200 and 300 psi lines (clamped
+ * to them), the speed clamped to the rule's 0..200 kt. */
 double ts_runway_mu_wet(double v, double p);
 
 /* Hydroplaning speed [m/s] (Horne): 9 sqrt(p_psi) kt for a rotating tyre, 7.7 sqrt(p_psi) kt

@@ -24,7 +24,7 @@ double ts_steer_tiller_map(const ts_aircraft *ac, double h);
  * angle for w at or beyond its wheel angle; 0 for w = 0 (inside the dead band). */
 double ts_steer_tiller_inverse(const ts_aircraft *ac, double w);
 
-/* The commanded nose-wheel angle [rad] at time t and ground speed v. */
+/* The commanded nose-wheel angle [rad] at time t [s] and ground speed v [m/s]. */
 double ts_steer_command(const ts_model *m, double t, double v);
 
 /* The servo's slew rate [rad/s] from the achieved angle delta towards the command. */

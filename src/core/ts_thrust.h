@@ -23,7 +23,7 @@ double ts_thrust_reverse(const ts_model *m, double fraction, double v);
  *   T = T_wm + (running - T_wm) exp(-(t - t_f) / spool_down),  T_wm = -windmill_cd q fan_area */
 double ts_thrust_failed(const ts_model *m, int e, double t, double running, double q);
 
-/* 1 when engine e has failed by time t. */
+/* 1 when engine e has failed by time t [s]. */
 int ts_thrust_engine_out(const ts_model *m, int e, double t);
 
 #endif

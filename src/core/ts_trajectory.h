@@ -20,7 +20,7 @@ int ts_trajectory_simulate(const ts_model *m, ts_trajectory *tr);
 int ts_trajectory_push(ts_trajectory *tr, const ts_sample *smp);
 void ts_trajectory_free(ts_trajectory *tr);
 
-/* The sample at time t, interpolated linearly between the two neighbouring samples (every real
+/* The sample at time t [s], interpolated linearly between the two neighbouring samples (every real
  * field, heading included: psi is continuous, never wrapped; flags come from the earlier sample,
  * at_rest only when both are). Clamped to the first and last sample. */
 void ts_trajectory_at(const ts_trajectory *tr, double t, ts_sample *out);

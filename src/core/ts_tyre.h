@@ -24,8 +24,9 @@ double ts_tyre_lateral(const ts_tyre_fit *fit, int n, double fz_gear, double alp
 double ts_tyre_lateral_saturating(const ts_tyre_fit *fit, int n, double fz_gear, double alpha, double scale,
                                   double floor);
 
-/* Rolling resistance [N] along the wheel heading for rolling speed u [m/s]: -muR Fz sign(u),
- * faded linearly to zero inside |u| < eps so that a stopping aircraft does not chatter. */
+/* Rolling resistance [N] along the wheel heading for rolling speed u [m/s] and gear load fz_gear [N]:
+ * -muR Fz sign(u), faded linearly to zero inside |u| < eps [m/s] so that a stopping aircraft does
+ * not chatter. */
 double ts_tyre_rolling(double mu_r, double fz_gear, double u, double eps);
 
 /* Normalised Burckhardt curve mu_x(s) = mu_peak K (1 - exp(-c2 s) - c3 s), peak mu_peak at s_peak
