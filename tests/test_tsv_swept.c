@@ -50,6 +50,19 @@ static void plans_a_run(void **st)
     if (p) {
       found = 1;
       assert_near(strtod(p + 13, NULL), 22.5 - 4.475, 0.006);   /* printed to 0.01 m */
+      /* on a dark backing that covers the line (the pavement's edges ran through it) */
+      const double tx = sc.texts[i].x, ty = sc.texts[i].y, tw = tsv_text_width_of(sc.texts[i].s, sc.texts[i].size);
+      int backed = 0;
+      for (size_t v = 0; v + 5 < sc.screen.n && !backed; v += 6) {
+        const tsv_vertex *q = &sc.screen.v[v];
+        double qx0 = 1e9, qx1 = -1e9, qy0 = 1e9, qy1 = -1e9;
+        for (int k = 0; k < 6; k++) {
+          qx0 = fmin(qx0, q[k].x); qx1 = fmax(qx1, q[k].x);
+          qy0 = fmin(qy0, q[k].y); qy1 = fmax(qy1, q[k].y);
+        }
+        backed = q[0].rgba[3] >= 0xc0 && q[0].rgba[0] < 0x30 && qx0 <= tx && qx1 >= tx + tw && qy0 <= ty && qy1 >= ty + 0.7 * sc.texts[i].size;
+      }
+      assert_true(backed);
     }
   }
   assert_true(found);

@@ -103,9 +103,12 @@ void tsv_swept_build(tsv_scene *sc, const tsv_swept_run *runs, int n, int w, int
       const double by = gear == TS_GEAR_NOSE ? 0.0 : gear == TS_GEAR_LEFT ? -m->lym : m->lym;
       const double nn = s->x + bx * cos(s->psi) - by * sin(s->psi), ee = s->y + bx * sin(s->psi) + by * cos(s->psi);
       tsv_disc(&sc->world, ee, nn, fmax(1.0, 4.0 * mpp), MIN_MARK);
-      tsv_text_add(sc, TSV_SCREEN, 20, h - 30.0 - 24.0 * i, 18, TSV_LEFT, r->color,
-                   "%s: least margin %.2f m (%s gear, t = %.1f s)", r->label ? r->label : "",
-                   best, gear == 0 ? "nose" : gear == 1 ? "left main" : "right main", s->t);
+      tsv_text *t = tsv_text_add(sc, TSV_SCREEN, 20, h - 30.0 - 24.0 * i, 18, TSV_LEFT, r->color,
+                                 "%s: least margin %.2f m (%s gear, t = %.1f s)", r->label ? r->label : "",
+                                 best, gear == 0 ? "nose" : gear == 1 ? "left main" : "right main", s->t);
+      if (t) /* on a backing: the pavement's edge lines ran through the figures */
+        tsv_rect(&sc->screen, 14, h - 36.0 - 24.0 * i, 26 + tsv_text_width_of(t->s, 18), h - 12.0 - 24.0 * i,
+                 TSV_PANEL_RGBA);
     }
   }
   /* scale bar, bottom left */
