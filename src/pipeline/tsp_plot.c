@@ -131,9 +131,10 @@ int tsp_plot_figures(const tsc_scenario *sc, int n, const char *dir, int w, int 
     rc = write_figure(r, &scene, rgba, w, h, path, files, open_files, &nfiles, err, cap);
   }
   if (rc == 0)
-    rc = tso_file_commit_all(open_files, nfiles, err, cap);
-  for (int i = 0; i < nfiles; i++)
-    tso_file_abort(open_files[i]); /* after a failure: no temporary left, no figure replaced */
+    rc = tso_file_commit_all(open_files, nfiles, err, cap); /* it closes every file, either way */
+  else
+    for (int i = 0; i < nfiles; i++)
+      tso_file_abort(open_files[i]); /* no temporary left, no figure replaced */
   ts_free(files);
   tsv_scene_free(&scene);
   tsr_renderer_destroy(r);

@@ -371,92 +371,81 @@ static int wrap_lines(const char (*lines)[TSV_TEXT_BYTES], int n, size_t chars, 
   return k;
 }
 
+/* the height of a card of nb body lines at text size fs [px] */
+static double card_height(int nb, double fs) { return 1.8 * fs + 0.6 * fs + nb * 1.45 * fs + 2 * 1.2 * fs; }
+
+/* A card of the title and nb body lines at text size fs, w wide, placed in the free area f (x0, y0,
+ * x1, y1): centred, or above or below the aircraft when that keeps it clear. Lines wider than the
+ * card end with an ellipsis. Returns 1, or 0 when it does not fit (nothing drawn). */
+static int place_card(tsv_scene *sc, const char *title, const char (*body)[TSV_TEXT_BYTES], int nb, double fs,
+                      double w, const double f[4])
+{
+  const double big = 1.8 * fs, lh = 1.45 * fs, pad = 1.2 * fs, h = card_height(nb, fs);
+  if (w < 8 * fs)
+    return 0;
+  const double x0 = 0.5 * (f[0] + f[2] - w);
+  const double tops[3] = { 0.5 * (f[1] + f[3] + h), f[3], f[1] + h };
+  double y1 = tops[0];
+  for (int k = 0; k < 3; k++)
+    if (tops[k] - h >= f[1] - 1e-9 && tops[k] <= f[3] + 1e-9 &&
+        tsv_layout_hit(lay(sc), x0, tops[k] - h, x0 + w, tops[k], TSV_BOX_AIRCRAFT) < 0) {
+      y1 = tops[k];
+      break;
+    }
+  if (!tsv_layout_reserve(lay(sc), TSV_BOX_CARD, "card", x0, y1 - h, x0 + w, y1))
+    return 0;
+  tsv_rect(&sc->screen, x0, y1 - h, x0 + w, y1, TSV_PANEL_RGBA);
+  char fit[TSV_TEXT_BYTES];
+  const double inner = w - 2 * pad;
+  tsv_text_add(sc, TSV_SCREEN, x0 + pad, y1 - pad - big * 0.8, big, TSV_LEFT, 0xffffffffu, "%s",
+               tsv_text_fit(fit, sizeof fit, title, (size_t)fmax(1.0, floor(inner / tsv_text_width(1, big)))));
+  double y = y1 - pad - big - 0.6 * fs - 0.8 * fs;
+  for (int i = 0; i < nb; i++, y -= lh)
+    tsv_text_add(sc, TSV_SCREEN, x0 + pad, y, fs, TSV_LEFT, 0xd8dee6ffu, "%s",
+                 tsv_text_fit(fit, sizeof fit, body[i], (size_t)fmax(1.0, floor(inner / tsv_text_width(1, fs)))));
+  return 1;
+}
+
+/* the width of a card of this title and these body lines at text size fs [px] */
+static double card_width(const char *title, const char (*body)[TSV_TEXT_BYTES], int nb, double fs)
+{
+  size_t wmax = 0;
+  for (int i = 0; i < nb; i++)
+    if (ts_utf8_chars(body[i]) > wmax)
+      wmax = ts_utf8_chars(body[i]);
+  return fmax(tsv_text_width(wmax, fs), tsv_text_width_of(title, 1.8 * fs)) + 2 * 1.2 * fs;
+}
+
 int tsv_hud_card(tsv_scene *sc, const char (*lines)[TSV_TEXT_BYTES], int n)
 {
   if (n <= 0)
     return 0;
-  double fx0, fy0, fx1, fy1;
-  tsv_layout_free(lay(sc), &fx0, &fy0, &fx1, &fy1);
+  double f[4];
+  tsv_layout_free(lay(sc), &f[0], &f[1], &f[2], &f[3]);
   const double base = tsv_hud_text_px(sc->cam.w, sc->cam.h), gap = 0.5 * base;
-  fx0 += gap; fx1 -= gap; fy0 += gap; fy1 -= gap;
+  f[0] += gap; f[1] += gap; f[2] -= gap; f[3] -= gap;
+  const double room = f[2] - f[0];
   /* first at the full text size with the long lines broken at spaces to the free width (a long
-   * description shrank the whole card's text to 7 px, or was cut with an ellipsis beside free room);
-   * then smaller, then with fewer lines, as before */
+   * description shrank the whole card's text to 7 px, or was cut with an ellipsis beside free room) */
   for (int tries = 0; tries < 2; tries++) {
     const double fs = fmax(fmin(base, 7.0), base * (tries == 0 ? 1.0 : 0.85));
-    const double big = 1.8 * fs, lh = 1.45 * fs, pad = 1.2 * fs;
-    const double room = fx1 - fx0 - 2 * pad;
-    const size_t chars = (size_t)fmax(8.0, floor(room / tsv_text_width(1, fs)));
+    const size_t chars = (size_t)fmax(8.0, floor((room - 2 * 1.2 * fs) / tsv_text_width(1, fs)));
     char body[CARD_WRAPPED][TSV_TEXT_BYTES];
     const int nb = wrap_lines(lines, n, chars, body, CARD_WRAPPED);
-    size_t wmax = 0;
-    for (int i = 0; i < nb; i++)
-      if (ts_utf8_chars(body[i]) > wmax)
-        wmax = ts_utf8_chars(body[i]);
-    const double w = fmin(fmax(tsv_text_width(wmax, fs), tsv_text_width_of(lines[0], big)) + 2 * pad, fx1 - fx0);
-    const double h = big + 0.6 * fs + nb * lh + 2 * pad;
-    if (nb >= CARD_WRAPPED || h > fy1 - fy0 || w < 8 * fs)
-      continue;
-    const double x0 = 0.5 * (fx0 + fx1 - w);
-    const double tops[3] = { 0.5 * (fy0 + fy1 + h), fy1, fy0 + h };
-    double y1 = tops[0];
-    for (int k = 0; k < 3; k++)
-      if (tops[k] - h >= fy0 - 1e-9 && tops[k] <= fy1 + 1e-9 &&
-          tsv_layout_hit(lay(sc), x0, tops[k] - h, x0 + w, tops[k], TSV_BOX_AIRCRAFT) < 0) {
-        y1 = tops[k];
-        break;
-      }
-    if (!tsv_layout_reserve(lay(sc), TSV_BOX_CARD, "card", x0, y1 - h, x0 + w, y1))
-      continue;
-    tsv_rect(&sc->screen, x0, y1 - h, x0 + w, y1, TSV_PANEL_RGBA);
-    char fit[TSV_TEXT_BYTES];
-    const double inner = w - 2 * pad;
-    tsv_text_add(sc, TSV_SCREEN, x0 + pad, y1 - pad - big * 0.8, big, TSV_LEFT, 0xffffffffu, "%s",
-                 tsv_text_fit(fit, sizeof fit, lines[0], (size_t)fmax(1.0, floor(inner / tsv_text_width(1, big)))));
-    double y = y1 - pad - big - 0.6 * fs - 0.8 * fs;
-    for (int i = 0; i < nb; i++, y -= lh)
-      tsv_text_add(sc, TSV_SCREEN, x0 + pad, y, fs, TSV_LEFT, 0xd8dee6ffu, "%s",
-                   tsv_text_fit(fit, sizeof fit, body[i], (size_t)fmax(1.0, floor(inner / tsv_text_width(1, fs)))));
-    return 1;
+    const char(*wrapped)[TSV_TEXT_BYTES] = (const char(*)[TSV_TEXT_BYTES])body;
+    if (nb < CARD_WRAPPED && card_height(nb, fs) <= f[3] - f[1]
+        && place_card(sc, lines[0], wrapped, nb, fs, fmin(card_width(lines[0], wrapped, nb, fs), room), f))
+      return 1;
   }
+  /* then smaller, then with fewer lines, cut with an ellipsis */
   for (int tries = 0; tries < 6; tries++) {
     const double fs = fmax(fmin(base, 7.0), base * pow(0.85, tries < 3 ? tries : 2)); /* never below 7 px */
     const int nl = tries < 3 ? n : n - (tries - 2) * 2 > 1 ? n - (tries - 2) * 2 : 1;
-    const double big = 1.8 * fs, lh = 1.45 * fs, pad = 1.2 * fs;
-    size_t wmax = 0;
-    for (int i = 1; i < nl; i++)
-      if (ts_utf8_chars(lines[i]) > wmax)
-        wmax = ts_utf8_chars(lines[i]);
-    double w = fmax(tsv_text_width(wmax, fs), tsv_text_width_of(lines[0], big)) + 2 * pad;
-    if (w > fx1 - fx0) {
-      if (tries < 2)
-        continue; /* smaller text before lines cut with an ellipsis */
-      w = fx1 - fx0;
-    }
-    const double h = big + 0.6 * fs + (nl - 1) * lh + 2 * pad;
-    /* centred in the free area, or above or below the aircraft when that keeps it clear */
-    const double x0 = 0.5 * (fx0 + fx1 - w);
-    const double tops[3] = { 0.5 * (fy0 + fy1 + h), fy1, fy0 + h };
-    double y1 = tops[0];
-    for (int k = 0; k < 3; k++)
-      if (tops[k] - h >= fy0 - 1e-9 && tops[k] <= fy1 + 1e-9 &&
-          tsv_layout_hit(lay(sc), x0, tops[k] - h, x0 + w, tops[k], TSV_BOX_AIRCRAFT) < 0) {
-        y1 = tops[k];
-        break;
-      }
-    if (w < 8 * fs || !tsv_layout_reserve(lay(sc), TSV_BOX_CARD, "card", x0, y1 - h, x0 + w, y1))
-      continue;
-    tsv_rect(&sc->screen, x0, y1 - h, x0 + w, y1, TSV_PANEL_RGBA);
-    /* lines wider than the card end with an ellipsis */
-    char fit[TSV_TEXT_BYTES];
-    const double room = w - 2 * pad;
-    tsv_text_add(sc, TSV_SCREEN, x0 + pad, y1 - pad - big * 0.8, big, TSV_LEFT, 0xffffffffu, "%s",
-                 tsv_text_fit(fit, sizeof fit, lines[0], (size_t)fmax(1.0, floor(room / tsv_text_width(1, big)))));
-    double y = y1 - pad - big - 0.6 * fs - 0.8 * fs;
-    for (int i = 1; i < nl; i++, y -= lh)
-      tsv_text_add(sc, TSV_SCREEN, x0 + pad, y, fs, TSV_LEFT, 0xd8dee6ffu, "%s",
-                   tsv_text_fit(fit, sizeof fit, lines[i], (size_t)fmax(1.0, floor(room / tsv_text_width(1, fs)))));
-    return 1;
+    const double w = card_width(lines[0], lines + 1, nl - 1, fs);
+    if (w > room && tries < 2)
+      continue; /* smaller text before lines cut with an ellipsis */
+    if (place_card(sc, lines[0], lines + 1, nl - 1, fs, fmin(w, room), f))
+      return 1;
   }
   return 0;
 }
